@@ -1,0 +1,11 @@
+// ice-impact: explicit finite element simulation of ship-iceberg collision.
+#include <deal.II/base/mpi.h>
+
+#include <ice_impact/application.h>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  return IceImpact::run_command_line(argc, argv, "ice-impact", "");
+}

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <ice_impact/material/point_state.h>
+
+namespace IceImpact
+{
+  namespace Material
+  {
+    /**
+     * Element failure of Liu et al. (2011) as improved by Gao et al. (2015),
+     * paper Eq. (2):
+     *
+     *   ε_f = ε0 + (p / p_ref - shift)²,
+     *   fail if p < p_cutoff (tension)  or  ε_eq > ε_f (compression),
+     *
+     * with p_ref = 1e8 Pa and shift = 0.6 in the paper. ε0 and p_cutoff are
+     * not stated by the paper; the defaults (0.01, -2 MPa) are the values
+     * used with this criterion in the literature (SPEC §1). Declared in
+     * subsection "Failure" of the ice model.
+     */
+    struct IceFailureCriterion
+    {
+      /** Which plastic strain measure is compared with ε_f. */
+      enum class StrainMeasure
+      {
+        accumulated, ///< sum of sqrt(2/3 Δεp:Δεp) over the steps (SPEC default)
+        total        ///< sqrt(2/3 εp:εp) of the current plastic strain tensor
+      };
+
+      bool          enabled                = true;
+      double        initial_failure_strain = 0.01; ///< ε0
+      double        reference_pressure     = 1e8;  ///< p_ref [Pa]
+      double        pressure_shift         = 0.6;
+      double        cutoff_pressure        = -2e6; ///< p_cutoff [Pa]
+      StrainMeasure strain_measure         = StrainMeasure::accumulated;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      /** ε_f(p) of Eq. (2). */
+      double
+      failure_strain(const double p) const
+      {
+        const double x = p / reference_pressure - pressure_shift;
+        return initial_failure_strain + x * x;
+      }
+
+      /** The strain measure of @p state that enters the criterion. */
+      double
+      strain_measure_of(const PointState &state) const;
+
+      /** Evaluate Eq. (2) at pressure @p p and strain measure @p eps_eq. */
+      FailureMode
+      evaluate(const double p, const double eps_eq) const
+      {
+        if (!enabled)
+          return FailureMode::none;
+        if (p < cutoff_pressure)
+          return FailureMode::tension;
+        if (eps_eq > failure_strain(p))
+          return FailureMode::plastic_strain;
+        return FailureMode::none;
+      }
+    };
+  } // namespace Material
+} // namespace IceImpact

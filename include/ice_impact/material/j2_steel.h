@@ -1,0 +1,70 @@
+#pragma once
+
+#include <ice_impact/material/elastic_constants.h>
+#include <ice_impact/material/hardening_curve.h>
+#include <ice_impact/material/material_model.h>
+
+#include <memory>
+
+namespace IceImpact
+{
+  namespace Material
+  {
+    /**
+     * Von Mises (J2) plasticity with piecewise-linear isotropic hardening
+     * and erosion at a failure strain: LS-DYNA's
+     * *MAT_PIECEWISE_LINEAR_PLASTICITY, the hull steel of paper Table 2
+     * (SPEC §3). Radial return, exact for piecewise-linear hardening.
+     * Registered as "j2 steel".
+     */
+    class J2Steel : public Interface
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      double
+      density() const override
+      {
+        return elastic.density;
+      }
+      double
+      p_wave_modulus() const override
+      {
+        return elastic.p_wave_modulus;
+      }
+
+      void
+      update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &strain_increments,
+                      const dealii::ArrayView<PointState> &states) const override;
+
+      /** sqrt(3 J2) - σ_y(ε_eq). */
+      double
+      yield_function(const PointState &state) const override;
+
+      /** Fails (erodes) when ε_eq reaches the failure strain. */
+      FailureMode
+      failure_mode(const double pressure, const double strain_measure) const override;
+
+      double
+      strain_energy_density(const SymmetricTensor<2, 3> &stress) const override
+      {
+        return elastic.strain_energy_density(stress);
+      }
+
+      const HardeningCurve &
+      hardening() const
+      {
+        return *curve;
+      }
+
+    private:
+      ElasticConstants                elastic;
+      std::unique_ptr<HardeningCurve> curve;
+      double                          failure_strain = 0.2;
+      bool                            erosion        = true;
+    };
+  } // namespace Material
+} // namespace IceImpact

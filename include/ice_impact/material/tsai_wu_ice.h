@@ -1,0 +1,105 @@
+#pragma once
+
+#include <ice_impact/material/elastic_constants.h>
+#include <ice_impact/material/ice_failure_criterion.h>
+#include <ice_impact/material/material_model.h>
+#include <ice_impact/material/yield_coefficient_table.h>
+
+#include <memory>
+
+namespace IceImpact
+{
+  namespace Material
+  {
+    /**
+     * The temperature-dependent elastic-perfectly-plastic iceberg ice of the
+     * paper (§2): Hooke elasticity, Tsai-Wu yield surface whose coefficients
+     * follow the point's temperature (Table 1, interpolated), associated
+     * flow, and the failure criterion of Eq. (2). Registered as
+     * "tsai-wu ice".
+     */
+    class TsaiWuIce : public Interface
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      double
+      density() const override
+      {
+        return elastic.density;
+      }
+      double
+      p_wave_modulus() const override
+      {
+        return elastic.p_wave_modulus;
+      }
+
+      /** Stores the coefficients at the point's temperature. */
+      void
+      initialize_point(PointState &state) const override;
+
+      void
+      update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &strain_increments,
+                      const dealii::ArrayView<PointState> &states) const override;
+
+      double
+      yield_function(const PointState &state) const override;
+
+      double
+      failure_strain_measure(const PointState &state) const override
+      {
+        return failure.strain_measure_of(state);
+      }
+
+      FailureMode
+      failure_mode(const double pressure, const double strain_measure) const override
+      {
+        return failure.evaluate(pressure, strain_measure);
+      }
+
+      bool
+      evaluates_failure_at_mean() const override
+      {
+        return failure_at_mean;
+      }
+
+      double
+      strain_energy_density(const SymmetricTensor<2, 3> &stress) const override
+      {
+        return elastic.strain_energy_density(stress);
+      }
+
+      /** The coefficients of a point prepared by initialize_point(). */
+      static TsaiWuCoefficients
+      coefficients_of(const PointState &state)
+      {
+        return {state.point_constants[0], state.point_constants[1], state.point_constants[2]};
+      }
+
+      const ElasticConstants &
+      elastic_constants() const
+      {
+        return elastic;
+      }
+      const YieldCoefficientTable &
+      yield_table() const
+      {
+        return *table;
+      }
+      const IceFailureCriterion &
+      failure_criterion() const
+      {
+        return failure;
+      }
+
+    private:
+      ElasticConstants                       elastic;
+      std::unique_ptr<YieldCoefficientTable> table;
+      IceFailureCriterion                    failure;
+      bool                                   failure_at_mean = true;
+    };
+  } // namespace Material
+} // namespace IceImpact

@@ -1,0 +1,173 @@
+#include <deal.II/base/mpi.h>
+
+#include <ice_impact/application.h>
+#include <ice_impact/config.h>
+#include <ice_impact/material/material_model.h>
+#include <ice_impact/material_point/material_point_run.h>
+#include <ice_impact/temperature/temperature_profile.h>
+#include <ice_impact/utilities/input_error.h>
+#include <ice_impact/utilities/output_files.h>
+#include <ice_impact/utilities/warnings.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace IceImpact
+{
+  namespace
+  {
+    void
+    print_usage(std::ostream &out, const std::string &program)
+    {
+      out << "Usage: " << program << " [options] FILE.prm\n"
+          << "\n"
+          << "Runs the scenario described by the parameter file FILE.prm\n"
+          << "(deal.II ParameterHandler format). Results go to the folder named in\n"
+          << "'Output/Directory'; an existing, non-empty folder is only replaced if\n"
+          << "'Output/Overwrite existing output = true'.\n"
+          << "\n"
+          << "Options:\n"
+          << "  -h, --help                  show this text and exit\n"
+          << "  --print-parameters [FILE]   write every parameter with its default and\n"
+          << "                              documentation (a ready-to-edit annotated\n"
+          << "                              parameter file) to FILE or standard output\n"
+          << "  --version                   print the version and exit\n"
+          << "\n"
+          << "Modes ('set Mode = ...' at the top of the file):\n"
+          << "  material point   drive one material point along stress/strain paths\n"
+          << "\n"
+          << "Example: " << program << " prm/material_point_ice.prm\n";
+    }
+
+    int
+    print_parameters(const std::string &filename)
+    {
+      dealii::ParameterHandler prm;
+      declare_parameters(prm);
+      if (filename.empty())
+        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+      else
+        {
+          std::ofstream out(filename);
+          prm.print_parameters(out, dealii::ParameterHandler::PRM);
+          if (!out)
+            {
+              std::cerr << "error: cannot write '" << filename << "'\n";
+              return 1;
+            }
+        }
+      return 0;
+    }
+  } // namespace
+
+
+  void
+  declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.declare_entry("Mode", "material point", dealii::Patterns::Selection("material point"),
+                      "What to run. 'material point': one material point along "
+                      "prescribed stress/strain paths (subsection 'Material point').");
+    OutputSettings::declare_parameters(prm, "output");
+    TemperatureProfile::declare_parameters(prm);
+    Material::declare_parameters(prm);
+    MaterialPoint::Run::declare_parameters(prm);
+  }
+
+
+  int
+  run_command_line(int                argc,
+                   char **            argv,
+                   const std::string &program_name,
+                   const std::string &forced_mode)
+  {
+    const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    if (!root)
+      set_warning_sink([](const std::string &) {});
+
+    std::string input_file;
+    for (int i = 1; i < argc; ++i)
+      {
+        const std::string arg = argv[i];
+        if (arg == "-h" || arg == "--help")
+          {
+            if (root)
+              print_usage(std::cout, program_name);
+            return 0;
+          }
+        if (arg == "--version")
+          {
+            if (root)
+              std::cout << program_name << " " << ICE_IMPACT_VERSION << '\n';
+            return 0;
+          }
+        if (arg == "--print-parameters")
+          {
+            const std::string file =
+              (i + 1 < argc && argv[i + 1][0] != '-') ? std::string(argv[i + 1]) : "";
+            return root ? print_parameters(file) : 0;
+          }
+        if (!arg.empty() && arg[0] == '-')
+          {
+            if (root)
+              {
+                std::cerr << program_name << ": unknown option '" << arg << "'\n\n";
+                print_usage(std::cerr, program_name);
+              }
+            return 2;
+          }
+        if (!input_file.empty())
+          {
+            if (root)
+              std::cerr << program_name << ": only one parameter file may be given\n";
+            return 2;
+          }
+        input_file = arg;
+      }
+    if (input_file.empty())
+      {
+        if (root)
+          print_usage(std::cerr, program_name);
+        return 2;
+      }
+
+    try
+      {
+        if (!std::filesystem::is_regular_file(input_file))
+          throw std::runtime_error("cannot open the file (it does not exist or is not a "
+                                   "regular file)");
+        dealii::ParameterHandler prm;
+        declare_parameters(prm);
+        prm.parse_input(input_file, "", /*skip_undefined=*/false, /*assert_mandatory=*/true);
+        const std::string mode = forced_mode.empty() ? prm.get("Mode") : forced_mode;
+
+        if (mode == "material point")
+          {
+            MaterialPoint::Run run;
+            run.parse_parameters(prm);
+            if (root)
+              run.execute(std::cout);
+          }
+        return 0;
+      }
+    catch (const InputError &error)
+      {
+        if (root)
+          std::cerr << program_name << ": " << describe_input_error(error, input_file) << '\n';
+        return 1;
+      }
+    catch (const dealii::ExceptionBase &error)
+      {
+        if (root)
+          std::cerr << program_name << ": " << describe_input_error(error, input_file) << '\n';
+        return 1;
+      }
+    catch (const std::exception &error)
+      {
+        if (root)
+          std::cerr << program_name << ": error while running '" << input_file
+                    << "':\n  " << error.what() << '\n';
+        return 1;
+      }
+  }
+} // namespace IceImpact

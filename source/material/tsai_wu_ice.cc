@@ -1,0 +1,98 @@
+#include <ice_impact/material/tsai_wu_ice.h>
+#include <ice_impact/material/tsai_wu_return_mapping.h>
+#include <ice_impact/utilities/input_error.h>
+
+#include <cmath>
+
+namespace IceImpact
+{
+  namespace Material
+  {
+    void
+    TsaiWuIce::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      // Paper §3.1: E = 9 500 MPa, nu = 0.3, rho = 900 kg/m^3.
+      ElasticConstants::declare_parameters(prm, 900., 9.5e9, 0.3);
+      prm.declare_entry(
+        "Yield coefficient table",
+        YieldCoefficientTable::paper_table_1(),
+        dealii::Patterns::Anything(),
+        "Tsai-Wu coefficients by temperature, rows 'T, a0, a1, a2' separated by "
+        "';' in the paper's units (T [C], a0 [MPa^2], a1 [MPa], a2 [-]). At least "
+        "two rows, temperatures strictly monotone. Interpolated linearly in T, "
+        "clamped (with a warning) outside the table. Default: paper Table 1 "
+        "(strain rate about 4e-3 1/s).");
+      prm.declare_entry("Failure evaluation", "mean",
+                        dealii::Patterns::Selection("mean|any point"),
+                        "'mean': the failure criterion uses the element means of p "
+                        "and the plastic strain over its quadrature points (SPEC "
+                        "default); 'any point': one point meeting it fails the "
+                        "element.");
+      IceFailureCriterion::declare_parameters(prm);
+    }
+
+
+    void
+    TsaiWuIce::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      elastic.parse_parameters(prm);
+      const std::string entry = "Yield coefficient table";
+      table = std::make_unique<YieldCoefficientTable>(
+        parse_number_table(prm.get(entry), entry, 4), entry_path(entry));
+      failure_at_mean = prm.get("Failure evaluation") == "mean";
+      failure.parse_parameters(prm);
+    }
+
+
+    void
+    TsaiWuIce::initialize_point(PointState &state) const
+    {
+      const TsaiWuCoefficients c = table->coefficients(state.temperature);
+      state.point_constants      = {{c.a0, c.a1, c.a2}};
+    }
+
+
+    void
+    TsaiWuIce::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
+                               const dealii::ArrayView<PointState> &states) const
+    {
+      AssertDimension(increments.size(), states.size());
+      for (unsigned int q = 0; q < states.size(); ++q)
+        {
+          PointState &state = states[q];
+          if (state.failed)
+            {
+              state.stress = SymmetricTensor<2, 3>();
+              continue;
+            }
+          const SymmetricTensor<2, 3> trial =
+            elastic.elastic_predictor(state.stress, increments[q]);
+          const TsaiWuReturn r = tsai_wu_return_mapping(trial,
+                                                        coefficients_of(state),
+                                                        elastic.bulk_modulus,
+                                                        elastic.shear_modulus);
+          state.stress = r.stress;
+          if (r.plastic)
+            {
+              state.plastic_strain += r.plastic_strain_increment;
+              state.equivalent_plastic_strain +=
+                std::sqrt(2. / 3. * (r.plastic_strain_increment * r.plastic_strain_increment));
+            }
+        }
+    }
+
+
+    double
+    TsaiWuIce::yield_function(const PointState &state) const
+    {
+      return coefficients_of(state).yield_function(second_deviatoric_invariant(state.stress),
+                                                   pressure(state.stress));
+    }
+  } // namespace Material
+} // namespace IceImpact
+
+ICE_IMPACT_REGISTER_MATERIAL_MODEL(
+  IceImpact::Material::TsaiWuIce,
+  "tsai-wu ice",
+  "temperature-dependent elastic-perfectly-plastic iceberg ice with the "
+  "Tsai-Wu yield surface and the failure criterion of paper Eq. (2)")

@@ -1,0 +1,187 @@
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <ice_impact/material_point/driver.h>
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace IceImpact
+{
+  namespace MaterialPoint
+  {
+    namespace
+    {
+      double
+      component(const dealii::SymmetricTensor<2, 3> &t, const unsigned int c)
+      {
+        return t[voigt_indices[c][0]][voigt_indices[c][1]];
+      }
+
+      dealii::SymmetricTensor<2, 3>
+      from_voigt(const std::array<double, n_components> &v)
+      {
+        dealii::SymmetricTensor<2, 3> t;
+        for (unsigned int c = 0; c < n_components; ++c)
+          t[voigt_indices[c][0]][voigt_indices[c][1]] = v[c];
+        return t;
+      }
+    } // namespace
+
+
+    Driver::Driver(const Material::Interface &model)
+      : model(model)
+    {}
+
+
+    std::vector<Record>
+    Driver::run(const std::vector<PathSegment> &segments, Material::PointState initial) const
+    {
+      model.initialize_point(initial);
+      std::vector<Record> records(1);
+      records[0].state          = initial;
+      records[0].yield_function = model.yield_function(initial);
+
+      std::array<double, n_components> previous_increment{};
+      unsigned int                     step = 0;
+      for (const PathSegment &segment : segments)
+        {
+          const Record start = records.back();
+          std::vector<unsigned int> unknowns;
+          for (unsigned int c = 0; c < n_components; ++c)
+            if (segment.control[c] == Control::stress)
+              unknowns.push_back(c);
+
+          for (unsigned int k = 1; k <= segment.n_steps; ++k)
+            {
+              ++step;
+              const Record &last = records.back();
+              std::array<double, n_components> de{};
+              std::array<double, n_components> target{};
+              for (unsigned int c = 0; c < n_components; ++c)
+                if (segment.control[c] == Control::strain)
+                  de[c] = segment.increment[c] / segment.n_steps;
+                else
+                  {
+                    target[c] = component(start.state.stress, c) +
+                                segment.increment[c] * k / segment.n_steps;
+                    de[c]     = previous_increment[c];
+                  }
+
+              const auto stress_after = [&](const std::array<double, n_components> &d) {
+                Material::PointState trial = last.state;
+                model.update_stress(from_voigt(d), trial);
+                return trial;
+              };
+
+              Material::PointState next = stress_after(de);
+              const unsigned int   n    = unknowns.size();
+              if (n > 0)
+                {
+                  double scale = 1.;
+                  for (const unsigned int c : unknowns)
+                    scale = std::max(scale, std::abs(target[c]));
+                  const double tolerance = 1e-6 + 1e-12 * scale;
+                  // Finite-difference step: resolves the tangent but stays
+                  // far above round-off of the stress (≈ 1e-16 |σ|).
+                  const double        h = 1e-9;
+                  dealii::FullMatrix<double> J(n, n);
+                  dealii::Vector<double>     r(n), delta(n);
+                  bool                       converged = false;
+                  for (unsigned int it = 0; it < 60 && !converged; ++it)
+                    {
+                      double norm = 0;
+                      for (unsigned int i = 0; i < n; ++i)
+                        {
+                          r[i] = component(next.stress, unknowns[i]) - target[unknowns[i]];
+                          norm = std::max(norm, std::abs(r[i]));
+                        }
+                      if (norm <= tolerance)
+                        {
+                          converged = true;
+                          break;
+                        }
+                      for (unsigned int j = 0; j < n; ++j)
+                        {
+                          auto perturbed = de;
+                          perturbed[unknowns[j]] += h;
+                          const Material::PointState p = stress_after(perturbed);
+                          for (unsigned int i = 0; i < n; ++i)
+                            J(i, j) = (component(p.stress, unknowns[i]) -
+                                       component(next.stress, unknowns[i])) /
+                                      h;
+                        }
+                      try
+                        {
+                          J.gauss_jordan();
+                        }
+                      catch (...)
+                        {
+                          break; // singular tangent: no stiffness left to meet the target
+                        }
+                      J.vmult(delta, r);
+                      for (unsigned int i = 0; i < n; ++i)
+                        de[unknowns[i]] -= delta[i];
+                      next = stress_after(de);
+                    }
+                  if (!converged)
+                    {
+                      std::ostringstream message;
+                      message << "material point: step " << step
+                              << " of the load path cannot reach the prescribed "
+                                 "stresses (the material has no stiffness left in "
+                                 "that direction, e.g. a stress above its strength)";
+                      throw std::runtime_error(message.str());
+                    }
+                }
+              previous_increment = de;
+
+              Record record;
+              record.step   = step;
+              record.strain = last.strain + from_voigt(de);
+              record.state  = next;
+              record.failure =
+                model.failure_mode(Material::pressure(next.stress), model.failure_strain_measure(next));
+              if (record.failure != Material::FailureMode::none)
+                {
+                  record.state.failed = true;
+                  record.state.stress = dealii::SymmetricTensor<2, 3>();
+                }
+              record.yield_function = model.yield_function(record.state);
+              records.push_back(record);
+              if (record.failure != Material::FailureMode::none)
+                return records;
+            }
+        }
+      return records;
+    }
+
+
+    std::string
+    csv_header()
+    {
+      return "step,eps_xx,eps_yy,eps_zz,eps_yz,eps_xz,eps_xy,"
+             "sigma_xx,sigma_yy,sigma_zz,sigma_yz,sigma_xz,sigma_xy,"
+             "p,J2,eps_eq,f,failed";
+    }
+
+
+    std::string
+    csv_row(const Record &r)
+    {
+      std::ostringstream out;
+      out << std::setprecision(10) << r.step;
+      for (unsigned int c = 0; c < n_components; ++c)
+        out << ',' << component(r.strain, c);
+      for (unsigned int c = 0; c < n_components; ++c)
+        out << ',' << component(r.state.stress, c);
+      out << ',' << Material::pressure(r.state.stress) << ','
+          << Material::second_deviatoric_invariant(r.state.stress) << ','
+          << r.state.equivalent_plastic_strain << ',' << r.yield_function << ','
+          << (r.state.failed ? 1 : 0);
+      return out.str();
+    }
+  } // namespace MaterialPoint
+} // namespace IceImpact
