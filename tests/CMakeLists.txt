@@ -1,1 +1,16 @@
+# Tests follow deal.II's testsuite conventions: <name>.cc (or <name>.prm, run
+# by ice-impact) with <name>.output, or <name>.mpirun=N.output for N MPI
+# ranks. Each program also checks an independent reference itself.
+set(TEST_LIBRARIES ice_impact)
+set(TEST_TARGET ice-impact)
+set(TEST_TIME_LIMIT 900)
 
+# Open MPI refuses to start as root unless told; allow more ranks than cores.
+execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(_uid STREQUAL "0")
+  set(DEAL_II_MPIEXEC_PREFLAGS --allow-run-as-root --oversubscribe)
+else()
+  set(DEAL_II_MPIEXEC_PREFLAGS --oversubscribe)
+endif()
+
+deal_ii_pickup_tests()

@@ -48,7 +48,7 @@ namespace IceImpact
         }
       else
         curve = std::make_unique<HardeningCurve>(
-          parse_number_table(table, "Hardening table", 2), entry_path("Hardening table"));
+          parse_number_table(table, "Hardening table", 2), "Hardening table");
       failure_strain = prm.get_double("Failure strain");
       erosion        = prm.get_bool("Erosion");
       require(failure_strain > 0, "Failure strain", "must be positive");

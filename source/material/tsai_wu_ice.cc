@@ -38,7 +38,7 @@ namespace IceImpact
       elastic.parse_parameters(prm);
       const std::string entry = "Yield coefficient table";
       table = std::make_unique<YieldCoefficientTable>(
-        parse_number_table(prm.get(entry), entry, 4), entry_path(entry));
+        parse_number_table(prm.get(entry), entry, 4), entry);
       failure_at_mean = prm.get("Failure evaluation") == "mean";
       failure.parse_parameters(prm);
     }

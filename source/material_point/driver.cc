@@ -144,11 +144,9 @@ namespace IceImpact
               record.state  = next;
               record.failure =
                 model.failure_mode(Material::pressure(next.stress), model.failure_strain_measure(next));
-              if (record.failure != Material::FailureMode::none)
-                {
-                  record.state.failed = true;
-                  record.state.stress = dealii::SymmetricTensor<2, 3>();
-                }
+              // The failed point keeps the stress at which it failed in
+              // this last record; it would carry none from the next step.
+              record.state.failed = record.failure != Material::FailureMode::none;
               record.yield_function = model.yield_function(record.state);
               records.push_back(record);
               if (record.failure != Material::FailureMode::none)

@@ -27,7 +27,8 @@ namespace IceImpact
      * Newton's method on the stress residual with a finite-difference
      * tangent of the model's own stress update (so any model works).
      * The point's failure criterion is checked after each step (the point
-     * stands for an element); a failed point ends the path.
+     * stands for an element); a failed point ends the path, its last record
+     * showing the state at failure.
      */
     class Driver
     {
