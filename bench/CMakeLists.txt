@@ -1,1 +1,10 @@
-# benchmarks
+# Benchmarks print timings; they are not tests (DEVELOPERS.md). Build with
+# `cmake --build build --target benchmarks` and run the executables.
+add_executable(material-point-benchmark EXCLUDE_FROM_ALL material_point_benchmark.cc)
+target_link_libraries(material-point-benchmark ice_impact)
+deal_ii_setup_target(material-point-benchmark)
+if(ICE_IMPACT_NATIVE)
+  target_compile_options(material-point-benchmark PRIVATE -march=native)
+endif()
+
+add_custom_target(benchmarks DEPENDS material-point-benchmark)
