@@ -25,28 +25,6 @@ namespace IceImpact
         s << stem << "_T" << temperature;
         return s.str();
       }
-
-      std::vector<double>
-      parse_double_list(const std::string &text, const std::string &entry)
-      {
-        std::vector<double> values;
-        for (const std::string &item : dealii::Utilities::split_string_list(text, ','))
-          {
-            std::size_t used = 0;
-            double      v    = 0;
-            try
-              {
-                v = std::stod(item, &used);
-              }
-            catch (const std::exception &)
-              {
-                used = 0;
-              }
-            require(used == item.size() && used > 0, entry, "'" + item + "' is not a number");
-            values.push_back(v);
-          }
-        return values;
-      }
     } // namespace
 
 
@@ -103,7 +81,7 @@ namespace IceImpact
       const std::string depth_text = prm.get("Depths");
       if (depth_text.find_first_not_of(" \t") != std::string::npos)
         {
-          depths = parse_double_list(depth_text, "Depths");
+          depths = parse_number_list(depth_text, "Depths");
           for (const double d : depths)
             {
               require(d >= 0, "Depths", "depths must not be negative");
@@ -111,7 +89,7 @@ namespace IceImpact
             }
         }
       else
-        temperatures = parse_double_list(prm.get("Temperatures"), "Temperatures");
+        temperatures = parse_number_list(prm.get("Temperatures"), "Temperatures");
       require(!temperatures.empty(), "Temperatures", "give at least one temperature");
 
       path_names = dealii::Utilities::split_string_list(prm.get("Load paths"), ',');
@@ -121,7 +99,7 @@ namespace IceImpact
         for (const std::string &name : path_names)
           paths.push_back(LoadPathRegistry::create(name, prm));
       }
-      const auto range = parse_double_list(prm.get("Yield surface pressure range"),
+      const auto range = parse_number_list(prm.get("Yield surface pressure range"),
                                            "Yield surface pressure range");
       pressure_min = range[0];
       pressure_max = range[1];

@@ -36,17 +36,17 @@ namespace IceImpact
           rate = 8.;
         else
           {
-            std::size_t used = 0;
+            const std::string message =
+              "must be 'moderate', 'sharp' or a positive number (got '" + text + "')";
             try
               {
-                rate = std::stod(text, &used);
+                rate = parse_number(text, "Rate");
               }
-            catch (const std::exception &)
+            catch (const InputError &)
               {
-                used = 0;
+                input_error("Rate", message);
               }
-            require(used > 0 && used == text.size() && rate > 0, "Rate",
-                    "must be 'moderate', 'sharp' or a positive number (got '" + text + "')");
+            require(rate > 0, "Rate", message);
           }
       }
 

@@ -49,6 +49,23 @@ namespace IceImpact
       return result;
     }
 
+    // True if all of @p text (but surrounding blanks) is one number.
+    bool
+    to_number(const std::string &text, double &value)
+    {
+      const std::string t = trim(text);
+      std::size_t       used = 0;
+      try
+        {
+          value = std::stod(t, &used);
+        }
+      catch (const std::exception &)
+        {
+          return false;
+        }
+      return !t.empty() && used == t.size();
+    }
+
     std::vector<std::string>
     split_path(const std::string &path)
     {
@@ -172,6 +189,28 @@ namespace IceImpact
   }
 
 
+  double
+  parse_number(const std::string &text, const std::string &entry)
+  {
+    double value = 0;
+    require(to_number(text, value), entry, "'" + text + "' is not a number");
+    return value;
+  }
+
+
+  std::vector<double>
+  parse_number_list(const std::string &text, const std::string &entry)
+  {
+    std::vector<double> values;
+    std::stringstream   in(text);
+    std::string         item;
+    while (std::getline(in, item, ','))
+      if (!trim(item).empty())
+        values.push_back(parse_number(item, entry));
+    return values;
+  }
+
+
   std::vector<std::vector<double>>
   parse_number_table(const std::string &text,
                      const std::string &entry,
@@ -192,17 +231,8 @@ namespace IceImpact
         std::string         token;
         while (in >> token)
           {
-            std::size_t used  = 0;
-            double      value = 0;
-            try
-              {
-                value = std::stod(token, &used);
-              }
-            catch (const std::exception &)
-              {
-                used = 0;
-              }
-            require(used == token.size(),
+            double value = 0;
+            require(to_number(token, value),
                     entry,
                     "'" + token + "' in row " + std::to_string(rows.size() + 1) +
                       " is not a number");

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <ice_impact/material/elastic_constants.h>
+#include <ice_impact/material/elastic_material.h>
 #include <ice_impact/material/hardening_curve.h>
-#include <ice_impact/material/material_model.h>
 
 #include <memory>
 
@@ -17,24 +16,13 @@ namespace IceImpact
      * (SPEC §3). Radial return, exact for piecewise-linear hardening.
      * Registered as "j2 steel".
      */
-    class J2Steel : public Interface
+    class J2Steel : public ElasticMaterial
     {
     public:
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm) override;
-
-      double
-      density() const override
-      {
-        return elastic.density;
-      }
-      double
-      p_wave_modulus() const override
-      {
-        return elastic.p_wave_modulus;
-      }
 
       void
       update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &strain_increments,
@@ -48,12 +36,6 @@ namespace IceImpact
       FailureMode
       failure_mode(const double pressure, const double strain_measure) const override;
 
-      double
-      strain_energy_density(const SymmetricTensor<2, 3> &stress) const override
-      {
-        return elastic.strain_energy_density(stress);
-      }
-
       const HardeningCurve &
       hardening() const
       {
@@ -61,7 +43,6 @@ namespace IceImpact
       }
 
     private:
-      ElasticConstants                elastic;
       std::unique_ptr<HardeningCurve> curve;
       double                          failure_strain = 0.2;
       bool                            erosion        = true;

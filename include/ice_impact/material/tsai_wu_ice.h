@@ -1,8 +1,7 @@
 #pragma once
 
-#include <ice_impact/material/elastic_constants.h>
+#include <ice_impact/material/elastic_material.h>
 #include <ice_impact/material/ice_failure_criterion.h>
-#include <ice_impact/material/material_model.h>
 #include <ice_impact/material/yield_coefficient_table.h>
 
 #include <memory>
@@ -18,24 +17,13 @@ namespace IceImpact
      * flow, and the failure criterion of Eq. (2). Registered as
      * "tsai-wu ice".
      */
-    class TsaiWuIce : public Interface
+    class TsaiWuIce : public ElasticMaterial
     {
     public:
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm) override;
-
-      double
-      density() const override
-      {
-        return elastic.density;
-      }
-      double
-      p_wave_modulus() const override
-      {
-        return elastic.p_wave_modulus;
-      }
 
       /** Stores the coefficients at the point's temperature. */
       void
@@ -66,12 +54,6 @@ namespace IceImpact
         return failure_at_mean;
       }
 
-      double
-      strain_energy_density(const SymmetricTensor<2, 3> &stress) const override
-      {
-        return elastic.strain_energy_density(stress);
-      }
-
       /** The coefficients of a point prepared by initialize_point(). */
       static TsaiWuCoefficients
       coefficients_of(const PointState &state)
@@ -79,11 +61,6 @@ namespace IceImpact
         return {state.point_constants[0], state.point_constants[1], state.point_constants[2]};
       }
 
-      const ElasticConstants &
-      elastic_constants() const
-      {
-        return elastic;
-      }
       const YieldCoefficientTable &
       yield_table() const
       {
@@ -96,7 +73,6 @@ namespace IceImpact
       }
 
     private:
-      ElasticConstants                       elastic;
       std::unique_ptr<YieldCoefficientTable> table;
       IceFailureCriterion                    failure;
       bool                                   failure_at_mean = true;

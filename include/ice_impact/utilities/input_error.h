@@ -90,6 +90,17 @@ namespace IceImpact
   describe_input_error(const std::exception &error, const std::string &filename);
 
   /**
+   * The number in @p text (all of it, surrounding blanks allowed); an
+   * InputError about @p entry otherwise.
+   */
+  double
+  parse_number(const std::string &text, const std::string &entry);
+
+  /** Comma-separated numbers, e.g. "-1, -16"; errors name @p entry. */
+  std::vector<double>
+  parse_number_list(const std::string &text, const std::string &entry);
+
+  /**
    * Parse @p text as rows separated by ';' of numbers separated by ',' or
    * white space. Each row must have @p n_columns numbers (0: any, but the
    * same in every row). Errors name @p entry.

@@ -5,8 +5,13 @@ namespace IceImpact
 {
   namespace MaterialPoint
   {
-    /** ε_xx prescribed, all other stresses zero (unconfined compression). */
-    class UniaxialStress : public LoadPath
+    /**
+     * ε_xx prescribed; the other components either stress-free (uniaxial
+     * stress: unconfined compression) or strain-free (uniaxial strain:
+     * confined compression), as chosen by @p lateral.
+     */
+    template <Control lateral>
+    class Axial : public LoadPath
     {
     public:
       static void
@@ -27,7 +32,7 @@ namespace IceImpact
       segments() const override
       {
         PathSegment s{};
-        s.control.fill(Control::stress);
+        s.control.fill(lateral);
         s.control[0]   = Control::strain;
         s.increment[0] = strain;
         s.n_steps      = n_steps;
@@ -38,9 +43,15 @@ namespace IceImpact
       double       strain  = -0.01;
       unsigned int n_steps = 200;
     };
+
+    using UniaxialStress = Axial<Control::stress>;
+    using UniaxialStrain = Axial<Control::strain>;
   } // namespace MaterialPoint
 } // namespace IceImpact
 
 ICE_IMPACT_REGISTER_LOAD_PATH(IceImpact::MaterialPoint::UniaxialStress,
                               "uniaxial stress",
                               "eps_xx prescribed, other stresses zero")
+ICE_IMPACT_REGISTER_LOAD_PATH(IceImpact::MaterialPoint::UniaxialStrain,
+                              "uniaxial strain",
+                              "eps_xx prescribed, other strains zero (confined compression)")
