@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <ice_impact/application.h>
+#include <ice_impact/collision/collision_run.h>
 #include <ice_impact/config.h>
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/material_point/material_point_run.h>
@@ -35,9 +36,12 @@ namespace IceImpact
           << "  --version                   print the version and exit\n"
           << "\n"
           << "Modes ('set Mode = ...' at the top of the file):\n"
+          << "  collision        an iceberg struck by a rigid plate (default)\n"
           << "  material point   drive one material point along stress/strain paths\n"
           << "\n"
-          << "Example: " << program << " prm/material_point_ice.prm\n";
+          << "Runs on N MPI ranks with: mpirun -n N " << program << " FILE.prm\n"
+          << "\n"
+          << "Example: " << program << " prm/sphere_rigid_plate_constant.prm\n";
     }
 
     int
@@ -65,13 +69,16 @@ namespace IceImpact
   void
   declare_parameters(dealii::ParameterHandler &prm)
   {
-    prm.declare_entry("Mode", "material point", dealii::Patterns::Selection("material point"),
-                      "What to run. 'material point': one material point along "
-                      "prescribed stress/strain paths (subsection 'Material point').");
+    prm.declare_entry("Mode", "collision", dealii::Patterns::Selection("collision|material point"),
+                      "What to run. 'collision': an iceberg struck by a rigid plate, "
+                      "explicit dynamics (subsections 'Iceberg', 'Rigid plate', ...). "
+                      "'material point': one material point along prescribed "
+                      "stress/strain paths (subsection 'Material point').");
     OutputSettings::declare_parameters(prm, "output");
     TemperatureProfile::declare_parameters(prm);
     Material::declare_parameters(prm);
     MaterialPoint::Run::declare_parameters(prm);
+    Collision::Run::declare_parameters(prm);
   }
 
 
@@ -147,6 +154,12 @@ namespace IceImpact
             run.parse_parameters(prm);
             if (root)
               run.execute(std::cout);
+          }
+        else
+          {
+            Collision::Run run;
+            run.parse_parameters(prm);
+            run.execute(std::cout, MPI_COMM_WORLD);
           }
         return 0;
       }

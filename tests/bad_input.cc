@@ -96,7 +96,8 @@ main(int argc, char **argv)
 
   // A finished run's folder is not overwritten unless asked.
   {
-    std::ofstream("first_run.prm") << "subsection Output\n  set Directory = kept_results\n"
+    std::ofstream("first_run.prm") << "set Mode = material point\n"
+                                      "subsection Output\n  set Directory = kept_results\n"
                                       "  set Plots = false\nend\n"
                                       "subsection Material point\n  set Load paths = uniaxial stress\nend\n";
     const auto first = run("first_run.prm");

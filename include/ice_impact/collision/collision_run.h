@@ -1,0 +1,87 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <ice_impact/contact/rigid_plate.h>
+#include <ice_impact/geometry/shape.h>
+#include <ice_impact/solver/explicit_solver.h>
+#include <ice_impact/utilities/output_files.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace IceImpact
+{
+  namespace Collision
+  {
+    /** A design pressure-area curve p = C A^exponent (p in MPa, A in m²). */
+    struct DesignCurve
+    {
+      std::string name;
+      double      coefficient;
+      double      exponent;
+    };
+
+    /** Collision-mode output settings (subsection "Output", besides OutputSettings). */
+    struct HistorySettings
+    {
+      unsigned int             history_interval = 20;   ///< steps between CSV rows
+      double                   vtu_interval     = 0;    ///< simulated seconds; 0: start and end only
+      double                   progress_interval = 5.;  ///< wall seconds between progress lines
+      std::vector<DesignCurve> design_curves;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /**
+     * The collision mode of ice-impact: an iceberg (shape, ice material,
+     * temperature profile) struck by a rigid plate, run by the explicit
+     * solver, with time-history CSV, VTU/PVD output, a progress line, an
+     * end-of-run summary and PNG plots (SPEC §9).
+     */
+    class Run
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      /**
+       * Run to the end time. Rank 0 prints progress and the summary to
+       * @p out. On instability the last state is written and the error
+       * rethrown.
+       */
+      void
+      execute(std::ostream &out, const MPI_Comm communicator) const;
+
+      /** Set up a solver for this scenario (for tests and benchmarks). */
+      std::unique_ptr<Solver::ExplicitSolver>
+      make_solver(const MPI_Comm communicator) const;
+
+      const OutputSettings &
+      output_settings() const
+      {
+        return output;
+      }
+
+    private:
+      std::string                                          shape_name;
+      std::unique_ptr<Geometry::Shape>                     shape;
+      std::shared_ptr<Material::Interface>                 material;
+      std::shared_ptr<TemperatureProfile::Interface>       profile;
+      std::string                                          held_ids_text;
+      Solver::BoundaryConditions                           boundary_conditions;
+      Contact::RigidPlate                                  plate;
+      Contact::ContactSettings                             contact;
+      Solver::ElementSettings                              element;
+      Solver::TimeSettings                                 time;
+      OutputSettings                                       output;
+      HistorySettings                                      history;
+    };
+  } // namespace Collision
+} // namespace IceImpact

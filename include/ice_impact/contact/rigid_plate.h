@@ -1,0 +1,99 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <vector>
+
+namespace IceImpact
+{
+  namespace Contact
+  {
+    /**
+     * An analytic rigid plate (or infinite plane) in prescribed motion with
+     * constant velocity (SPEC §6): the paper's validation case strikes the
+     * spherical iceberg with a rigid plate (§3.1). Its unit normal points
+     * from the plate towards the body it strikes; the plate's solid side is
+     * where (x - point(t))·n < 0.
+     */
+    struct RigidPlate
+    {
+      bool                 enabled = false;
+      dealii::Point<3>     initial_point;
+      dealii::Tensor<1, 3> normal;
+      dealii::Tensor<1, 3> velocity;
+      /** Half extents along the two in-plane axes; 0 = unbounded. */
+      double               half_width[2] = {0., 0.};
+      dealii::Tensor<1, 3> in_plane[2];
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+
+      dealii::Point<3>
+      point(const double t) const
+      {
+        return initial_point + t * velocity;
+      }
+
+      /** Signed distance of @p x from the plate surface at time @p t. */
+      double
+      gap(const dealii::Point<3> &x, const double t) const
+      {
+        return (x - point(t)) * normal;
+      }
+
+      /** Whether the projection of @p x lies on the (finite) plate. */
+      bool
+      covers(const dealii::Point<3> &x, const double t) const;
+    };
+
+    /** Penalty and friction settings (subsection "Contact"). */
+    struct ContactSettings
+    {
+      /** s in k = s m / Δt² (LS-DYNA SOFT=1 style), 0 < s <= 0.5. */
+      double penalty_scale        = 0.1;
+      double friction_coefficient = 0.15;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** What one contact sweep adds up on this rank. */
+    struct ContactTotals
+    {
+      dealii::Tensor<1, 3> force; ///< on the body, sum over nodes
+      double               contact_work = 0; ///< stored + dissipated in the interface, this step
+      double               plate_work   = 0; ///< external work of the plate on the body, this step
+      unsigned int         n_contact_nodes = 0;
+    };
+
+    /**
+     * Node-to-plate penalty contact with regularised Coulomb friction.
+     * For each candidate node with gap g < 0 the normal force is -k g n with
+     * the node's own stiffness k = s m / Δt², so that contact never lowers
+     * the stable time step (the node's contact frequency is sqrt(s)/Δt) and
+     * works for any material. The tangential force is an elastic-slip
+     * predictor f_t - k Δs_t on the relative slip, returned to the Coulomb
+     * cone |f_t| <= μ |f_n|. Energies use the trapezoidal rule on the
+     * step's displacement increment, consistent with the central-difference
+     * kinetic energy.
+     */
+    ContactTotals
+    compute_plate_contact(const RigidPlate &              plate,
+                          const ContactSettings &         settings,
+                          const double                    time,
+                          const double                    time_step,
+                          const std::vector<unsigned int> &candidate_nodes,
+                          const double *                   reference_position,
+                          const double *                   displacement,
+                          const double *                   velocity,
+                          const double *                   mass,
+                          double *                         contact_force,
+                          double *                         force);
+  } // namespace Contact
+} // namespace IceImpact

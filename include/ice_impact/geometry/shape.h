@@ -1,0 +1,53 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/grid/tria.h>
+
+#include <ice_impact/utilities/plugin_registry.h>
+
+#include <set>
+#include <string>
+
+namespace IceImpact
+{
+  namespace Geometry
+  {
+    /**
+     * The geometry and hexahedral mesh of a body (an iceberg shape, a test
+     * block, an imported mesh). Shapes are plugins chosen by name; each
+     * reads its parameters from its own subsection. The mesh is built in
+     * the body's reference configuration on a serial triangulation, with
+     * boundary ids that the shape documents; the solver turns it into the
+     * coarse mesh of a distributed triangulation.
+     */
+    class Shape
+    {
+    public:
+      virtual ~Shape() = default;
+
+      virtual void
+      parse_parameters(dealii::ParameterHandler &prm) = 0;
+
+      /** Fill @p tria (empty on entry) with the body's mesh. */
+      virtual void
+      create_mesh(dealii::Triangulation<3> &tria) const = 0;
+
+      /**
+       * Boundary ids of faces held by a support or driving layer (not
+       * exposed to the ambient water, SPEC §2) unless the parameter file
+       * says otherwise; e.g. the flat back face of the sphere.
+       */
+      virtual std::set<dealii::types::boundary_id>
+      default_held_boundary_ids() const
+      {
+        return {};
+      }
+    };
+
+    using ShapeRegistry = PluginRegistry<Shape>;
+  } // namespace Geometry
+} // namespace IceImpact
+
+/** Register a shape; use once in the shape's .cc file. */
+#define ICE_IMPACT_REGISTER_SHAPE(Class, name, description) \
+  ICE_IMPACT_REGISTER_PLUGIN(::IceImpact::Geometry::Shape, Class, name, description)

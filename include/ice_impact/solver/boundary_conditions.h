@@ -1,0 +1,37 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/tensor.h>
+
+#include <ice_impact/solver/node_selector.h>
+
+#include <string>
+#include <vector>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    /**
+     * Kinematic boundary conditions (SPEC §7), subsection "Boundary
+     * conditions": fixed nodes (zero velocity), a driven layer with a
+     * prescribed constant velocity (the rigid layer glued to the back of
+     * the iceberg in paper §3.2), symmetry planes (zero normal velocity)
+     * and the initial velocity of the body.
+     */
+    struct BoundaryConditions
+    {
+      NodeSelector         fixed;
+      NodeSelector         driven;
+      dealii::Tensor<1, 3> driven_velocity;
+      /** Symmetry planes: (axis, coordinate). */
+      std::vector<std::pair<unsigned int, double>> symmetry_planes;
+      dealii::Tensor<1, 3>                         initial_velocity;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+  } // namespace Solver
+} // namespace IceImpact

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <ice_impact/material/material_model.h>
+#include <ice_impact/solver/element_arrays.h>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    /** Element technology settings (subsection "Element"). */
+    struct ElementSettings
+    {
+      /** Finite deformation (Hughes-Winget objective update) or small strain. */
+      bool finite_deformation = true;
+      /**
+       * κ of the Flanagan-Belytschko stiffness hourglass control: the mode
+       * stiffness is κ (λ + 2G) V Σ_I b_I·b_I / 8; κ ≈ 0.1 matches the
+       * stiffness a fully integrated cube gives the mode.
+       */
+      double hourglass_coefficient = 0.05;
+      /** LS-DYNA-style bulk viscosity q = ρ l (C_q l ε̇_v² - C_l c ε̇_v), ε̇_v < 0. */
+      bool   bulk_viscosity = true;
+      double bulk_viscosity_quadratic = 1.5;
+      double bulk_viscosity_linear    = 0.06;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** Nodal data the kernel reads and writes (local vector storage). */
+    struct NodalView
+    {
+      const double *reference_position; ///< X
+      const double *displacement;       ///< u^{n+1}
+      const double *velocity;           ///< v^{n+½} (Δu = Δt v)
+      double *      force;              ///< f (internal forces are subtracted)
+    };
+
+    /** What one kernel sweep adds up. */
+    struct KernelTotals
+    {
+      double       hourglass_work        = 0; ///< this step
+      double       bulk_viscosity_work   = 0; ///< this step
+      double       eroded_internal       = 0; ///< energy of elements that failed now
+      double       eroded_mass           = 0; ///< their mass
+      unsigned int newly_failed          = 0;
+      int          inverted_element      = -1; ///< first element with V <= 0, or -1
+    };
+
+    /**
+     * One-point (uniform strain) hexahedra with Flanagan-Belytschko
+     * stiffness hourglass control for elements [begin, end) of one material:
+     * strain increment and rotation on the mid-step configuration (Hughes-
+     * Winget), batched stress update by @p model, failure check (the
+     * element's single point is its mean), hourglass update, and the nodal
+     * forces on the end-of-step configuration, subtracted from
+     * @p nodes.force. Failed elements carry no stress or hourglass force.
+     */
+    KernelTotals
+    compute_internal_forces(const Material::Interface &model,
+                            const ElementSettings &    settings,
+                            const double               time_step,
+                            const NodalView &          nodes,
+                            ElementArrays &            elements,
+                            const unsigned int         begin,
+                            const unsigned int         end);
+
+    /**
+     * Stable time step of elements [begin, end): min over elements of
+     * l / c with l = V / (largest face area) and c the dilatational wave
+     * speed at the current density (SPEC §5), without safety factor.
+     */
+    double
+    stable_time_step(const Material::Interface &model,
+                     const NodalView &          nodes,
+                     const ElementArrays &      elements,
+                     const unsigned int         begin,
+                     const unsigned int         end,
+                     const bool                 current_configuration);
+  } // namespace Solver
+} // namespace IceImpact

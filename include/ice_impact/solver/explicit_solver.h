@@ -1,0 +1,276 @@
+#pragma once
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/hp/fe_collection.h>
+#include <deal.II/lac/la_parallel_vector.h>
+
+#include <ice_impact/contact/rigid_plate.h>
+#include <ice_impact/material/material_model.h>
+#include <ice_impact/solver/boundary_conditions.h>
+#include <ice_impact/solver/element_kernel.h>
+#include <ice_impact/solver/energy_balance.h>
+#include <ice_impact/temperature/temperature_profile.h>
+
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
+
+    /** Time stepping and erosion settings (subsections "Time", "Erosion"). */
+    struct TimeSettings
+    {
+      double       end_time         = 0.1;
+      double       safety_factor    = 0.9;
+      double       fixed_time_step  = 0; ///< 0: stable step, re-estimated
+      unsigned int update_interval  = 10; ///< steps between stable-step estimates
+      unsigned int erosion_interval = 10; ///< steps between removals of failed elements
+      bool         repartition      = true; ///< rebalance ranks when elements are removed
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /** The deformable body: mesh, material and how its temperature is set. */
+    struct Body
+    {
+      /** The body's mesh (serial, reference configuration, boundary ids set). */
+      std::shared_ptr<const dealii::Triangulation<3>> mesh;
+      std::shared_ptr<const Material::Interface>      material;
+      /** Temperature from depth (SPEC §2); may be null for depth-free models. */
+      std::shared_ptr<const TemperatureProfile::Interface> temperature_profile;
+      /** Boundary ids not exposed to the water (held by supports, driven). */
+      std::set<dealii::types::boundary_id> held_boundary_ids;
+    };
+
+    /** Contact state reported to the outputs (collective, all ranks). */
+    struct ContactReport
+    {
+      dealii::Tensor<1, 3> force;        ///< on the body [N]
+      double               normal_force = 0; ///< force·n [N]
+      double               penetration  = 0; ///< relative approach since first touch [m]
+      double               nominal_area = 0; ///< undeformed body ∩ plate plane [m²]
+      double               actual_area  = 0; ///< tributary area of nodes in contact [m²]
+      unsigned int         n_contact_nodes = 0;
+    };
+
+    /** Thrown when the run becomes unstable; carries step, time and cell. */
+    class InstabilityError : public std::runtime_error
+    {
+    public:
+      using std::runtime_error::runtime_error;
+    };
+
+    /**
+     * The explicit dynamics solver (SPEC §4-§6, §11): one DoFHandler with
+     * hp::FECollection {FE_Q(1)^3, FE_Nothing^3} on a p4est triangulation,
+     * lumped mass, central differences (Newmark β = 0, γ = ½), one-point
+     * hexahedra with hourglass control (element_kernel.h), rigid-plate
+     * penalty contact with friction, kinematic boundary conditions, and
+     * erosion by switching failed cells to FE_Nothing.
+     *
+     * The time loop never allocates or re-initialises FEValues: element
+     * connectivity and reference data are built once (and again only after
+     * erosion), and the kernel works on the vectors' local storage.
+     */
+    class ExplicitSolver
+    {
+    public:
+      ExplicitSolver(const MPI_Comm              communicator,
+                     const Body &                body,
+                     const BoundaryConditions &  boundary_conditions,
+                     const Contact::RigidPlate & plate,
+                     const Contact::ContactSettings &contact_settings,
+                     const ElementSettings &     element_settings,
+                     const TimeSettings &        time_settings);
+      ~ExplicitSolver();
+
+      /** Build mesh, DoFs, elements, masses, temperatures, initial state. */
+      void
+      setup();
+
+      /** Advance one step; throws InstabilityError on NaN or inverted cells. */
+      void
+      advance();
+
+      bool
+      finished() const
+      {
+        return current_time >= time.end_time * (1 - 1e-12);
+      }
+
+      double
+      get_time() const
+      {
+        return current_time;
+      }
+      double
+      get_time_step() const
+      {
+        return dt;
+      }
+      unsigned int
+      get_step() const
+      {
+        return step_number;
+      }
+
+      /** Global energy account (collective). */
+      EnergyBalance
+      energies() const;
+
+      /** Contact force, penetration and areas (collective). */
+      ContactReport
+      contact_report() const;
+
+      /** Number of eroded elements so far (global). */
+      unsigned int
+      n_eroded() const
+      {
+        return total_eroded;
+      }
+
+      /** Global counts (collective). */
+      unsigned int
+      n_active_elements() const;
+      double
+      total_mass() const;
+      /** Mass of the failed elements so far (collective). */
+      double
+      eroded_mass() const;
+
+      /** Write the current state as VTU/PVTU (collective); returns the .pvtu name. */
+      std::string
+      write_vtu(const std::string &directory, const std::string &basename,
+                const unsigned int counter) const;
+
+      // Access for tests and postprocessing.
+      const dealii::DoFHandler<3> &
+      get_dof_handler() const
+      {
+        return dof_handler;
+      }
+      const VectorType &
+      get_displacement() const
+      {
+        return displacement;
+      }
+      const VectorType &
+      get_velocity() const
+      {
+        return velocity;
+      }
+      const VectorType &
+      get_reference_position() const
+      {
+        return reference_position;
+      }
+      ElementArrays &
+      get_elements()
+      {
+        return elements;
+      }
+      const std::vector<typename dealii::DoFHandler<3>::active_cell_iterator> &
+      get_element_cells() const
+      {
+        return element_cells;
+      }
+      MPI_Comm
+      get_communicator() const
+      {
+        return communicator;
+      }
+      /** Element cycles done so far on this rank (for performance figures). */
+      double
+      element_cycles() const
+      {
+        return local_element_cycles;
+      }
+
+      /** Wall-clock seconds spent in each part of the loop on this rank. */
+      struct Timings
+      {
+        double internal_force = 0, contact = 0, erosion = 0, update = 0;
+      };
+      const Timings &
+      get_timings() const
+      {
+        return timings;
+      }
+
+    private:
+      void
+      distribute_and_build();
+      /**
+       * (Re)build the element list from the owned active cells; data of
+       * cells that were elements before come from @p previous, found through
+       * @p previous_index (active cell index -> old element, or -1).
+       */
+      void
+      build_elements(const ElementArrays *previous, const std::vector<int> &previous_index);
+      void
+      build_node_sets();
+      void
+      compute_mass();
+      void
+      set_temperatures();
+      double
+      estimate_stable_time_step() const;
+      void
+      remove_failed_elements();
+      /** Set prescribed velocities; returns the reaction work of this step. */
+      double
+      apply_prescribed_velocities(const double time_step_mean, const double previous_step);
+      /** ½ Σ m v² over the owned DoFs. */
+      double
+      local_kinetic_energy() const;
+
+      MPI_Comm                                    communicator;
+      Body                                        body;
+      BoundaryConditions                          bc;
+      Contact::RigidPlate                         plate;
+      Contact::ContactSettings                    contact_settings;
+      ElementSettings                             element_settings;
+      TimeSettings                                time;
+
+      dealii::parallel::distributed::Triangulation<3> triangulation;
+      dealii::hp::FECollection<3>                 fe;
+      dealii::DoFHandler<3>                       dof_handler;
+      dealii::IndexSet                            locally_relevant;
+
+      VectorType reference_position, displacement, velocity, force, mass, contact_force,
+        reaction;
+
+      ElementArrays                                                      elements;
+      std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>  element_cells;
+      /** Owned node indices (component 0) that may touch the plate. */
+      std::vector<unsigned int> contact_candidates;
+      /** Owned DoF indices (local) with a prescribed velocity, and its value. */
+      std::vector<std::pair<unsigned int, double>> prescribed;
+
+      double       length_scale = 1; ///< body size, for tolerances
+      double       initial_gap  = 0; ///< plate to body at t = 0
+      double       current_time = 0;
+      double       dt           = 0;
+      unsigned int step_number  = 0;
+      unsigned int steps_since_dt_update = 0;
+      unsigned int steps_since_removal   = 0;
+      unsigned int failed_not_removed    = 0; ///< local
+      unsigned int total_eroded          = 0; ///< global
+      double       mass_eroded           = 0; ///< local
+
+      EnergyBalance accumulated; ///< local sums of the incremental terms
+      double        local_element_cycles = 0;
+      Timings       timings;
+    };
+  } // namespace Solver
+} // namespace IceImpact

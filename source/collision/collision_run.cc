@@ -1,0 +1,316 @@
+#include <deal.II/base/data_out_base.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/tria.h>
+
+#include <ice_impact/collision/collision_run.h>
+#include <ice_impact/utilities/input_error.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace IceImpact
+{
+  namespace Collision
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      std::string
+      hms(const double seconds)
+      {
+        const long         s = std::lround(std::max(0., seconds));
+        std::ostringstream out;
+        out << std::setfill('0') << std::setw(2) << s / 3600 << ':' << std::setw(2) << (s / 60) % 60
+            << ':' << std::setw(2) << s % 60;
+        return out.str();
+      }
+
+      const char *history_header =
+        "time,dt,penetration,force_x,force_y,force_z,normal_force,nominal_area,actual_area,"
+        "nominal_pressure,actual_pressure,kinetic,elastic,plastic,contact,hourglass,"
+        "bulk_viscosity,external_work,eroded_kinetic,eroded_internal,energy_error,"
+        "eroded_elements,contact_nodes";
+    } // namespace
+
+
+    void
+    HistorySettings::declare_parameters(ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Output");
+      prm.declare_entry("Time history interval", "20", Patterns::Integer(1),
+                        "Steps between rows of time_history.csv (SPEC §9).");
+      prm.declare_entry("VTU interval", "0", Patterns::Double(0),
+                        "Simulated time [s] between VTU/PVTU snapshots for ParaView; 0: "
+                        "first and last state only.");
+      prm.declare_entry("Progress interval", "5", Patterns::Double(0),
+                        "Wall-clock seconds between progress lines.");
+      prm.declare_entry("Design curves", "ISO 19906 ALIE: 7.40, -0.70", Patterns::Anything(),
+                        "Pressure-area design curves p = C A^e (p in MPa, A in m^2) drawn "
+                        "on the pressure-area plot, 'name: C, e' separated by ';'. "
+                        "Default: the ISO 19906 abnormal-level ice event curve of Masterson "
+                        "et al. (2007), p = 7.40 A^-0.70, as commonly cited.");
+    }
+
+
+    void
+    HistorySettings::parse_parameters(ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Output");
+      history_interval  = prm.get_integer("Time history interval");
+      vtu_interval      = prm.get_double("VTU interval");
+      progress_interval = prm.get_double("Progress interval");
+      design_curves.clear();
+      std::stringstream curves(prm.get("Design curves"));
+      std::string       curve;
+      while (std::getline(curves, curve, ';'))
+        {
+          if (curve.find_first_not_of(" \t") == std::string::npos)
+            continue;
+          const auto colon = curve.find(':');
+          require(colon != std::string::npos, "Design curves",
+                  "each curve is 'name: C, exponent', got '" + curve + "'");
+          const auto values = parse_number_list(curve.substr(colon + 1), "Design curves");
+          require(values.size() == 2 && values[0] > 0, "Design curves",
+                  "each curve needs a positive C and an exponent, got '" + curve + "'");
+          std::string name = curve.substr(0, colon);
+          name.erase(0, name.find_first_not_of(" \t"));
+          name.erase(name.find_last_not_of(" \t") + 1);
+          design_curves.push_back({name, values[0], values[1]});
+        }
+    }
+
+
+    void
+    Run::declare_parameters(ParameterHandler &prm)
+    {
+      {
+        const ScopedSubsection scope(prm, "Iceberg");
+        prm.declare_entry("Shape", "sphere",
+                          Patterns::Selection(Geometry::ShapeRegistry::selection_pattern()),
+                          "Geometry and mesh of the iceberg, configured in "
+                          "'Iceberg/Shapes/<name>'. Choices:" +
+                            Geometry::ShapeRegistry::documentation());
+        prm.declare_entry("Material model", "tsai-wu ice",
+                          Patterns::Selection(Material::Registry::selection_pattern()),
+                          "Material of the iceberg (parameters in 'Material models/<name>'); "
+                          "must be deformable.");
+        prm.declare_entry("Held boundary ids", "shape default", Patterns::Anything(),
+                          "Boundary ids of faces held by a support or driving layer, which "
+                          "do not count as exposed surface for the depth and temperature "
+                          "of the ice (SPEC §2): comma-separated ids, 'none', or 'shape "
+                          "default' (sphere: its flat back face, id 1; block and mesh "
+                          "file: none).");
+        const ScopedSubsection shapes(prm, "Shapes");
+        Geometry::ShapeRegistry::declare_plugin_parameters(prm);
+      }
+      Contact::RigidPlate::declare_parameters(prm);
+      Contact::ContactSettings::declare_parameters(prm);
+      Solver::BoundaryConditions::declare_parameters(prm);
+      Solver::ElementSettings::declare_parameters(prm);
+      Solver::TimeSettings::declare_parameters(prm);
+      HistorySettings::declare_parameters(prm);
+    }
+
+
+    void
+    Run::parse_parameters(ParameterHandler &prm)
+    {
+      std::string material_name;
+      {
+        const ScopedSubsection scope(prm, "Iceberg");
+        shape_name    = prm.get("Shape");
+        material_name = prm.get("Material model");
+        held_ids_text = prm.get("Held boundary ids");
+        {
+          const ScopedSubsection shapes(prm, "Shapes");
+          shape = Geometry::ShapeRegistry::create(shape_name, prm);
+        }
+        if (held_ids_text != "shape default" && held_ids_text != "none")
+          for (const double id : parse_number_list(held_ids_text, "Held boundary ids"))
+            require(id >= 0 && id < 255 && id == std::floor(id), "Held boundary ids",
+                    "must be 'shape default', 'none' or boundary ids 0-254");
+      }
+      material = Material::create(material_name, prm);
+      if (material->is_rigid())
+        throw InputError("Iceberg/Material model",
+                         "'" + material_name + "' is rigid: the scenario has no deformable "
+                                               "ice body");
+      profile = TemperatureProfile::create(prm);
+      boundary_conditions.parse_parameters(prm);
+      plate.parse_parameters(prm);
+      contact.parse_parameters(prm);
+      element.parse_parameters(prm);
+      time.parse_parameters(prm);
+      output.parse_parameters(prm);
+      history.parse_parameters(prm);
+    }
+
+
+    std::unique_ptr<Solver::ExplicitSolver>
+    Run::make_solver(const MPI_Comm communicator) const
+    {
+      auto mesh = std::make_shared<Triangulation<3>>();
+      shape->create_mesh(*mesh);
+      if (mesh->n_active_cells() == 0)
+        throw InputError("Iceberg/Shape", "the shape produced no elements: there is no ice body");
+
+      Solver::Body body;
+      body.mesh                = mesh;
+      body.material            = material;
+      body.temperature_profile = profile;
+      if (held_ids_text == "shape default")
+        body.held_boundary_ids = shape->default_held_boundary_ids();
+      else if (held_ids_text != "none")
+        for (const double id : parse_number_list(held_ids_text, "Iceberg/Held boundary ids"))
+          body.held_boundary_ids.insert(static_cast<types::boundary_id>(id));
+
+      auto solver = std::make_unique<Solver::ExplicitSolver>(
+        communicator, body, boundary_conditions, plate, contact, element, time);
+      solver->setup();
+      return solver;
+    }
+
+
+    void
+    Run::execute(std::ostream &out, const MPI_Comm communicator) const
+    {
+      const bool root = Utilities::MPI::this_mpi_process(communicator) == 0;
+      // Rank 0 checks and creates the folder; everybody learns the verdict.
+      std::string error;
+      if (root)
+        try
+          {
+            prepare_output_directory(output);
+          }
+        catch (const InputError &e)
+          {
+            error = e.what();
+          }
+      error = Utilities::MPI::broadcast(communicator, error, 0);
+      if (!error.empty())
+        throw InputError("Output/Directory", error.substr(error.find(": ") + 2));
+
+      const auto wall_start = std::chrono::steady_clock::now();
+      const auto wall       = [&]() {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      };
+
+      auto solver = make_solver(communicator);
+      const unsigned int n_elements = solver->n_active_elements();
+      if (root)
+        out << "Collision: " << shape_name << " iceberg, " << n_elements << " elements on "
+            << Utilities::MPI::n_mpi_processes(communicator) << " rank(s), time step "
+            << solver->get_time_step() << " s, end time " << time.end_time << " s\n";
+
+      std::ofstream csv;
+      if (root)
+        {
+          csv.open(output.directory + "/time_history.csv");
+          csv << history_header << '\n' << std::setprecision(9);
+        }
+      std::vector<std::pair<double, std::string>> snapshots;
+      unsigned int                                 vtu_counter = 0;
+      const auto write_snapshot = [&]() {
+        const std::string name = solver->write_vtu(output.directory, "solution", vtu_counter++);
+        snapshots.emplace_back(solver->get_time(), name);
+        if (root)
+          {
+            std::ofstream pvd(output.directory + "/solution.pvd");
+            DataOutBase::write_pvd_record(pvd, snapshots);
+          }
+      };
+
+      double peak_force = 0, max_penetration = 0;
+      const auto record = [&]() {
+        const Solver::EnergyBalance e = solver->energies();
+        const Solver::ContactReport c = solver->contact_report();
+        peak_force      = std::max(peak_force, c.normal_force);
+        max_penetration = std::max(max_penetration, c.penetration);
+        if (root)
+          {
+            const auto pressure = [&](const double area) { return area > 0 ? c.normal_force / area : 0.; };
+            csv << solver->get_time() << ',' << solver->get_time_step() << ',' << c.penetration << ','
+                << c.force[0] << ',' << c.force[1] << ',' << c.force[2] << ',' << c.normal_force << ','
+                << c.nominal_area << ',' << c.actual_area << ',' << pressure(c.nominal_area) << ','
+                << pressure(c.actual_area) << ',' << e.kinetic << ',' << e.elastic << ',' << e.plastic
+                << ',' << e.contact << ',' << e.hourglass << ',' << e.bulk_viscosity << ','
+                << e.external_work << ',' << e.eroded_kinetic << ',' << e.eroded_internal << ','
+                << e.relative_error() << ',' << solver->n_eroded() << ',' << c.n_contact_nodes
+                << std::endl; // flushed: a killed run keeps every finished row
+          }
+        return e;
+      };
+
+      record();
+      write_snapshot();
+      double next_vtu      = history.vtu_interval;
+      double next_progress = history.progress_interval;
+      try
+        {
+          while (!solver->finished())
+            {
+              solver->advance();
+              if (solver->get_step() % history.history_interval == 0)
+                record();
+              if (history.vtu_interval > 0 && solver->get_time() >= next_vtu && !solver->finished())
+                {
+                  write_snapshot();
+                  next_vtu += history.vtu_interval;
+                }
+              if (root && wall() >= next_progress)
+                {
+                  const double fraction = solver->get_time() / time.end_time;
+                  out << "  t = " << std::scientific << std::setprecision(3) << solver->get_time()
+                      << " s (" << std::fixed << std::setprecision(1) << 100 * fraction << " %), step "
+                      << solver->get_step() << ", " << std::setprecision(0)
+                      << solver->get_step() / wall() << " steps/s, ETA "
+                      << hms(wall() * (1 - fraction) / std::max(fraction, 1e-12)) << std::endl;
+                  out.unsetf(std::ios::floatfield);
+                  out << std::setprecision(6);
+                  next_progress += history.progress_interval;
+                }
+            }
+        }
+      catch (const Solver::InstabilityError &)
+        {
+          // Keep what is known: the time history so far and the state that
+          // went wrong, for inspection in ParaView.
+          write_snapshot();
+          throw;
+        }
+      const Solver::EnergyBalance final_energy = record();
+      write_snapshot();
+
+      const double cycles = Utilities::MPI::sum(solver->element_cycles(), communicator);
+      if (root)
+        {
+          std::ofstream curves(output.directory + "/design_curves.csv");
+          curves << "name,coefficient_MPa,exponent\n";
+          for (const auto &c : history.design_curves)
+            curves << c.name << ',' << c.coefficient << ',' << c.exponent << '\n';
+          curves.close();
+
+          const double seconds = wall();
+          out << "Summary\n"
+              << "  wall time            " << hms(seconds) << " (" << std::setprecision(4) << seconds
+              << " s)\n"
+              << "  steps                " << solver->get_step() << '\n'
+              << "  element-cycles/s     " << std::setprecision(4) << cycles / seconds << " ("
+              << 1e9 * seconds / cycles << " ns per element-cycle, all ranks)\n"
+              << "  peak contact force   " << peak_force / 1e6 << " MN\n"
+              << "  max penetration      " << max_penetration << " m\n"
+              << "  eroded elements      " << solver->n_eroded() << '\n'
+              << "  energy balance error " << 100 * final_energy.relative_error() << " %\n"
+              << "Results in " << output.directory << "/ (time_history.csv, solution.pvd)\n";
+          if (output.plots &&
+              run_plot_script("plot_collision.py", shell_quote(output.directory)))
+            out << "Plots: " << output.directory << "/pressure_area.png, force_penetration.png, "
+                << "energies.png\n";
+        }
+    }
+  } // namespace Collision
+} // namespace IceImpact

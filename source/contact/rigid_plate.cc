@@ -1,0 +1,165 @@
+#include <ice_impact/contact/rigid_plate.h>
+#include <ice_impact/utilities/input_error.h>
+
+#include <cmath>
+
+namespace IceImpact
+{
+  namespace Contact
+  {
+    namespace
+    {
+      dealii::Tensor<1, 3>
+      parse_vector(const dealii::ParameterHandler &prm, const std::string &entry)
+      {
+        const auto v = parse_number_list(prm.get(entry), entry);
+        return dealii::Tensor<1, 3>({v[0], v[1], v[2]});
+      }
+    } // namespace
+
+
+    void
+    RigidPlate::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Rigid plate");
+      const auto             vector3 = dealii::Patterns::List(dealii::Patterns::Double(), 3, 3);
+      prm.declare_entry("Enabled", "true", dealii::Patterns::Bool(),
+                        "Whether an analytic rigid plate strikes the body.");
+      prm.declare_entry("Point", "0, 0, -1.0", vector3,
+                        "A point on the plate surface at t = 0 [m].");
+      prm.declare_entry("Normal", "0, 0, 1", vector3,
+                        "Normal of the plate surface, pointing towards the body it "
+                        "strikes (normalised on input).");
+      prm.declare_entry("Velocity", "0, 0, 1", vector3,
+                        "Constant plate velocity [m/s] (prescribed motion).");
+      prm.declare_entry("Half widths", "0, 0",
+                        dealii::Patterns::List(dealii::Patterns::Double(0), 2, 2),
+                        "Half extents of a finite plate along its two in-plane axes "
+                        "[m]; 0 means unbounded in that direction.");
+    }
+
+
+    void
+    RigidPlate::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Rigid plate");
+      enabled       = prm.get_bool("Enabled");
+      const auto p  = parse_vector(prm, "Point");
+      initial_point = dealii::Point<3>(p);
+      normal        = parse_vector(prm, "Normal");
+      velocity      = parse_vector(prm, "Velocity");
+      require(normal.norm() > 0, "Normal", "must not be the zero vector");
+      normal /= normal.norm();
+      const auto w = parse_number_list(prm.get("Half widths"), "Half widths");
+      half_width[0] = w[0];
+      half_width[1] = w[1];
+      // In-plane axes: project the coordinate axis least aligned with n.
+      unsigned int axis = 0;
+      for (unsigned int d = 1; d < 3; ++d)
+        if (std::abs(normal[d]) < std::abs(normal[axis]))
+          axis = d;
+      dealii::Tensor<1, 3> e;
+      e[axis]     = 1;
+      in_plane[0] = e - (e * normal) * normal;
+      in_plane[0] /= in_plane[0].norm();
+      in_plane[1] = dealii::cross_product_3d(normal, in_plane[0]);
+    }
+
+
+    bool
+    RigidPlate::covers(const dealii::Point<3> &x, const double t) const
+    {
+      const dealii::Tensor<1, 3> r = x - point(t);
+      for (unsigned int k = 0; k < 2; ++k)
+        if (half_width[k] > 0 && std::abs(r * in_plane[k]) > half_width[k])
+          return false;
+      return true;
+    }
+
+
+    void
+    ContactSettings::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Contact");
+      prm.declare_entry("Penalty scale", "0.1", dealii::Patterns::Double(),
+                        "s in the penalty stiffness k = s m / dt^2 of a node of mass m "
+                        "(LS-DYNA SOFT=1 style; its default SOFSCL is 0.1). Contact then "
+                        "never limits the time step; 0 < s <= 0.5.");
+      prm.declare_entry("Friction coefficient", "0.15", dealii::Patterns::Double(),
+                        "Coulomb friction coefficient, static = dynamic (paper §3.1: "
+                        "0.15).");
+    }
+
+
+    void
+    ContactSettings::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Contact");
+      penalty_scale        = prm.get_double("Penalty scale");
+      friction_coefficient = prm.get_double("Friction coefficient");
+      require(penalty_scale > 0 && penalty_scale <= 0.5, "Penalty scale",
+              "must lie in (0, 0.5]; larger values make the contact spring unstable "
+              "at the stable time step");
+      require(friction_coefficient >= 0, "Friction coefficient", "must not be negative");
+    }
+
+
+    ContactTotals
+    compute_plate_contact(const RigidPlate &               plate,
+                          const ContactSettings &          settings,
+                          const double                     t,
+                          const double                     dt,
+                          const std::vector<unsigned int> &nodes,
+                          const double *                   X,
+                          const double *                   u,
+                          const double *                   v,
+                          const double *                   mass,
+                          double *                         contact_force,
+                          double *                         force)
+    {
+      ContactTotals               totals;
+      const dealii::Tensor<1, 3> &n = plate.normal;
+      const dealii::Point<3>      p = plate.point(t);
+      for (const unsigned int i : nodes)
+        {
+          dealii::Tensor<1, 3> old_force, slip;
+          dealii::Point<3>     x;
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              old_force[c] = contact_force[i + c];
+              x[c]         = X[i + c] + u[i + c];
+              slip[c]      = (v[i + c] - plate.velocity[c]) * dt;
+            }
+          const double         g = (x - p) * n;
+          dealii::Tensor<1, 3> new_force;
+          if (g < 0 && plate.covers(x, t))
+            {
+              const double k  = settings.penalty_scale * mass[i] / (dt * dt);
+              const double fn = -k * g;
+              // Elastic-slip predictor on the old tangential force (kept in
+              // the current tangent plane), then the Coulomb cone.
+              dealii::Tensor<1, 3> ft = old_force - (old_force * n) * n;
+              ft -= k * (slip - (slip * n) * n);
+              const double limit = settings.friction_coefficient * fn;
+              const double norm  = ft.norm();
+              if (norm > limit)
+                ft *= (norm > 0 ? limit / norm : 0.);
+              new_force = fn * n + ft;
+              ++totals.n_contact_nodes;
+            }
+          if (old_force.norm_square() == 0 && new_force.norm_square() == 0)
+            continue;
+          const dealii::Tensor<1, 3> mean = 0.5 * (old_force + new_force);
+          totals.contact_work -= mean * slip;
+          totals.plate_work += mean * (plate.velocity * dt);
+          totals.force += new_force;
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              contact_force[i + c] = new_force[c];
+              force[i + c] += new_force[c];
+            }
+        }
+      return totals;
+    }
+  } // namespace Contact
+} // namespace IceImpact

@@ -1,0 +1,61 @@
+#include <ice_impact/solver/boundary_conditions.h>
+#include <ice_impact/utilities/input_error.h>
+
+#include <sstream>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    void
+    BoundaryConditions::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Boundary conditions");
+      const std::string selector_help =
+        " A list of criteria separated by ';': 'boundary ID', 'box x0 y0 z0 x1 y1 "
+        "z1', 'plane x|y|z VALUE' (reference coordinates) or 'all'; empty: none.";
+      prm.declare_entry("Fixed nodes", "", dealii::Patterns::Anything(),
+                        "Nodes held fixed (zero velocity)." + selector_help);
+      prm.declare_entry("Driven nodes", "", dealii::Patterns::Anything(),
+                        "Nodes moved at the constant 'Driven velocity' (the rigid "
+                        "driving layer of paper §3.2)." + selector_help);
+      prm.declare_entry("Driven velocity", "0, 0, 0",
+                        dealii::Patterns::List(dealii::Patterns::Double(), 3, 3),
+                        "Velocity of the driven nodes [m/s] (paper §3.2: 2 m/s).");
+      prm.declare_entry("Symmetry planes", "", dealii::Patterns::Anything(),
+                        "Planes 'x|y|z VALUE' separated by ';' on which nodes keep zero "
+                        "normal velocity (symmetry of the model about the plane).");
+      prm.declare_entry("Initial velocity", "0, 0, 0",
+                        dealii::Patterns::List(dealii::Patterns::Double(), 3, 3),
+                        "Velocity of every node of the body at t = 0 [m/s].");
+    }
+
+
+    void
+    BoundaryConditions::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Boundary conditions");
+      fixed  = NodeSelector(prm.get("Fixed nodes"), "Fixed nodes");
+      driven = NodeSelector(prm.get("Driven nodes"), "Driven nodes");
+      const auto v = parse_number_list(prm.get("Driven velocity"), "Driven velocity");
+      driven_velocity = dealii::Tensor<1, 3>({v[0], v[1], v[2]});
+      const auto w = parse_number_list(prm.get("Initial velocity"), "Initial velocity");
+      initial_velocity = dealii::Tensor<1, 3>({w[0], w[1], w[2]});
+
+      std::stringstream planes(prm.get("Symmetry planes"));
+      std::string       plane;
+      while (std::getline(planes, plane, ';'))
+        {
+          std::istringstream in(plane);
+          std::string        axis;
+          double             value = 0;
+          if (!(in >> axis))
+            continue;
+          in >> value;
+          require(!in.fail() && (axis == "x" || axis == "y" || axis == "z"), "Symmetry planes",
+                  "each plane is 'x|y|z VALUE', got '" + plane + "'");
+          symmetry_planes.emplace_back(axis[0] - 'x', value);
+        }
+    }
+  } // namespace Solver
+} // namespace IceImpact

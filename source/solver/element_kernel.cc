@@ -1,0 +1,310 @@
+#include <ice_impact/kinematics/objective_rotation.h>
+#include <ice_impact/solver/element_kernel.h>
+#include <ice_impact/solver/hexahedron.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    namespace
+    {
+      using dealii::SymmetricTensor;
+      using dealii::Tensor;
+
+      /** Elements handled together: one virtual material call per batch. */
+      constexpr unsigned int batch_size = 64;
+
+      void
+      gather(const double *values, const std::array<unsigned int, 8> &nodes, double (&out)[8][3])
+      {
+        for (unsigned int I = 0; I < 8; ++I)
+          for (unsigned int c = 0; c < 3; ++c)
+            out[I][c] = values[nodes[I] + c];
+      }
+
+      /** Per-element quantities carried from the kinematic stage to the force stage. */
+      struct Scratch
+      {
+        SymmetricTensor<2, 3> strain_increment;
+        SymmetricTensor<2, 3> rotated_old_stress;
+        Tensor<2, 3>          rotation;
+        double                end_modes[8][3];
+        double                hourglass_increment[4][3];
+        double                mid_volume;
+        double                hourglass_stiffness;
+        double                bulk_viscosity;
+        bool                  active;
+      };
+    } // namespace
+
+
+    KernelTotals
+    compute_internal_forces(const Material::Interface &model,
+                            const ElementSettings &    settings,
+                            const double               dt,
+                            const NodalView &          nodal,
+                            ElementArrays &            elements,
+                            const unsigned int         begin,
+                            const unsigned int         end)
+    {
+      KernelTotals                                 totals;
+      Scratch                                      scratch[batch_size];
+      SymmetricTensor<2, 3>                        increments[batch_size];
+      const double                                 wave_modulus = model.p_wave_modulus();
+      const bool                                   finite       = settings.finite_deformation;
+
+      for (unsigned int first = begin; first < end; first += batch_size)
+        {
+          const unsigned int n = std::min(batch_size, end - first);
+
+          // Stage 1: kinematics on the mid-step configuration.
+          for (unsigned int b = 0; b < n; ++b)
+            {
+              const unsigned int e  = first + b;
+              Scratch &          s  = scratch[b];
+              Material::PointState &state = elements.states[e];
+              s.active = !state.failed;
+              increments[b] = SymmetricTensor<2, 3>();
+              if (!s.active)
+                continue;
+
+              double X[8][3], du[8][3];
+              gather(nodal.reference_position, elements.nodes[e], X);
+              gather(nodal.velocity, elements.nodes[e], du);
+              double x_mid[8][3];
+              if (finite)
+                {
+                  double u[8][3];
+                  gather(nodal.displacement, elements.nodes[e], u);
+                  for (unsigned int I = 0; I < 8; ++I)
+                    for (unsigned int c = 0; c < 3; ++c)
+                      {
+                        du[I][c] *= dt;
+                        x_mid[I][c] = X[I][c] + u[I][c] - 0.5 * du[I][c];
+                      }
+                }
+              else
+                for (unsigned int I = 0; I < 8; ++I)
+                  for (unsigned int c = 0; c < 3; ++c)
+                    {
+                      du[I][c] *= dt;
+                      x_mid[I][c] = X[I][c];
+                    }
+
+              double a_mid[8][3], du_modes[8][3], g[8][3];
+              Hexahedron::to_modes(x_mid, a_mid);
+              Hexahedron::to_modes(du, du_modes);
+              const double V_mid = Hexahedron::volume_gradient(a_mid, g);
+              s.mid_volume       = V_mid;
+              if (!(V_mid > 0))
+                {
+                  if (totals.inverted_element < 0)
+                    totals.inverted_element = e;
+                  s.active = false;
+                  continue;
+                }
+
+              // L = ∂Δu/∂x_mid = (1/V) Σ_p Δũ_p ⊗ g_p.
+              Tensor<2, 3> L;
+              for (const unsigned int p : Hexahedron::gradient_modes)
+                for (unsigned int i = 0; i < 3; ++i)
+                  for (unsigned int j = 0; j < 3; ++j)
+                    L[i][j] += du_modes[p][i] * g[p][j];
+              L /= V_mid;
+
+              s.strain_increment = Kinematics::strain_increment(L);
+              if (finite)
+                {
+                  s.rotation           = Kinematics::hughes_winget_rotation(L);
+                  state.stress         = Kinematics::rotate(state.stress, s.rotation);
+                  state.plastic_strain = Kinematics::rotate(state.plastic_strain, s.rotation);
+                }
+              else
+                s.rotation = dealii::unit_symmetric_tensor<3>();
+              s.rotated_old_stress = state.stress;
+              increments[b]        = s.strain_increment;
+
+              // Hourglass increments Δq_α = 8 (Δũ_α - L a_α): orthogonal to
+              // every linear field, so they vanish in the patch test.
+              double gg = 0;
+              for (const unsigned int p : Hexahedron::gradient_modes)
+                gg += g[p][0] * g[p][0] + g[p][1] * g[p][1] + g[p][2] * g[p][2];
+              s.hourglass_stiffness = settings.hourglass_coefficient * wave_modulus * gg / (64. * V_mid);
+              for (unsigned int m = 0; m < 4; ++m)
+                {
+                  const unsigned int p = Hexahedron::hourglass_modes[m];
+                  for (unsigned int i = 0; i < 3; ++i)
+                    {
+                      double La = 0;
+                      for (unsigned int j = 0; j < 3; ++j)
+                        La += L[i][j] * a_mid[p][j];
+                      s.hourglass_increment[m][i] = 8. * (du_modes[p][i] - La);
+                    }
+                }
+
+              // End-of-step geometry: modes are linear, a_end = a_mid + ½ Δũ.
+              for (unsigned int p = 0; p < 8; ++p)
+                for (unsigned int c = 0; c < 3; ++c)
+                  s.end_modes[p][c] = finite ? a_mid[p][c] + 0.5 * du_modes[p][c] : a_mid[p][c];
+
+              // Bulk viscosity from the volumetric strain rate (compression only).
+              s.bulk_viscosity = 0;
+              const double rate = dealii::trace(s.strain_increment) / dt;
+              if (settings.bulk_viscosity && rate < 0)
+                {
+                  const double rho = elements.density[e] * elements.reference_volume[e] / V_mid;
+                  const double l   = std::cbrt(V_mid);
+                  const double c   = std::sqrt(wave_modulus / rho);
+                  s.bulk_viscosity = rho * l *
+                                     (settings.bulk_viscosity_quadratic * l * rate * rate -
+                                      settings.bulk_viscosity_linear * c * rate);
+                }
+            }
+
+          // Stage 2: the material update, one call for the batch.
+          model.update_stresses(dealii::make_array_view(increments, increments + n),
+                                dealii::make_array_view(&elements.states[first],
+                                                        &elements.states[first] + n));
+
+          // Stage 3: failure, hourglass forces, nodal forces, energies.
+          for (unsigned int b = 0; b < n; ++b)
+            {
+              const unsigned int    e     = first + b;
+              Scratch &             s     = scratch[b];
+              Material::PointState &state = elements.states[e];
+              if (!s.active)
+                continue;
+
+              elements.internal_energy[e] +=
+                s.mid_volume * 0.5 * ((s.rotated_old_stress + state.stress) * s.strain_increment);
+
+              const Material::FailureMode failure =
+                model.failure_mode(Material::pressure(state.stress),
+                                   model.failure_strain_measure(state));
+              if (failure != Material::FailureMode::none)
+                {
+                  // A failed element carries no stress from now on; its
+                  // energy leaves the active balance for the eroded term.
+                  state.failed  = true;
+                  state.stress  = SymmetricTensor<2, 3>();
+                  totals.eroded_internal += elements.internal_energy[e] + elements.hourglass_energy[e];
+                  totals.eroded_mass += elements.density[e] * elements.reference_volume[e];
+                  elements.internal_energy[e]  = 0;
+                  elements.hourglass_energy[e] = 0;
+                  elements.hourglass[e].fill(0.);
+                  ++totals.newly_failed;
+                  continue;
+                }
+
+              // Q_α ← R Q_α + k Δq_α (rotated with the material, Hughes-Winget).
+              double Q[4][3];
+              auto & stored = elements.hourglass[e];
+              double work   = 0;
+              for (unsigned int m = 0; m < 4; ++m)
+                for (unsigned int i = 0; i < 3; ++i)
+                  {
+                    double rotated = 0;
+                    for (unsigned int j = 0; j < 3; ++j)
+                      rotated += s.rotation[i][j] * stored[3 * m + j];
+                    Q[m][i] = rotated + s.hourglass_stiffness * s.hourglass_increment[m][i];
+                    work += 0.5 * (rotated + Q[m][i]) * s.hourglass_increment[m][i];
+                    stored[3 * m + i] = Q[m][i];
+                  }
+              elements.hourglass_energy[e] += work;
+              totals.hourglass_work += work;
+              totals.bulk_viscosity_work +=
+                -s.bulk_viscosity * dealii::trace(s.strain_increment) * s.mid_volume;
+
+              double g[8][3];
+              const double V = Hexahedron::volume_gradient(s.end_modes, g);
+              if (!(V > 0))
+                {
+                  if (totals.inverted_element < 0)
+                    totals.inverted_element = e;
+                  continue;
+                }
+              // Stress used for the forces: σ - q I; hourglass part enters as
+              // T = Σ_α Q_α ⊗ a_α (F_p = (σ - 8T/V) g_p) plus 8 Q_α on mode α.
+              Tensor<2, 3> S = static_cast<Tensor<2, 3>>(state.stress);
+              for (unsigned int d = 0; d < 3; ++d)
+                S[d][d] -= s.bulk_viscosity;
+              for (unsigned int m = 0; m < 4; ++m)
+                {
+                  const unsigned int p = Hexahedron::hourglass_modes[m];
+                  for (unsigned int i = 0; i < 3; ++i)
+                    for (unsigned int j = 0; j < 3; ++j)
+                      S[i][j] -= 8. / V * Q[m][i] * s.end_modes[p][j];
+                }
+              double F[8][3] = {};
+              for (const unsigned int p : Hexahedron::gradient_modes)
+                for (unsigned int i = 0; i < 3; ++i)
+                  F[p][i] = S[i][0] * g[p][0] + S[i][1] * g[p][1] + S[i][2] * g[p][2];
+              for (unsigned int m = 0; m < 4; ++m)
+                for (unsigned int i = 0; i < 3; ++i)
+                  F[Hexahedron::hourglass_modes[m]][i] += 8. * Q[m][i];
+              double f[8][3];
+              Hexahedron::from_modes(F, f);
+              for (unsigned int I = 0; I < 8; ++I)
+                for (unsigned int c = 0; c < 3; ++c)
+                  nodal.force[elements.nodes[e][I] + c] -= f[I][c];
+            }
+        }
+      return totals;
+    }
+
+
+    double
+    stable_time_step(const Material::Interface &model,
+                     const NodalView &          nodal,
+                     const ElementArrays &      elements,
+                     const unsigned int         begin,
+                     const unsigned int         end,
+                     const bool                 current_configuration)
+    {
+      // Faces of the hexahedron in deal.II vertex numbering, vertices in
+      // cyclic order.
+      constexpr unsigned int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                            {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+      double dt = std::numeric_limits<double>::infinity();
+      if (model.p_wave_modulus() <= 0)
+        return dt;
+      for (unsigned int e = begin; e < end; ++e)
+        {
+          if (elements.states[e].failed)
+            continue;
+          double x[8][3];
+          gather(nodal.reference_position, elements.nodes[e], x);
+          if (current_configuration)
+            {
+              double u[8][3];
+              gather(nodal.displacement, elements.nodes[e], u);
+              for (unsigned int I = 0; I < 8; ++I)
+                for (unsigned int c = 0; c < 3; ++c)
+                  x[I][c] += u[I][c];
+            }
+          double a[8][3], g[8][3];
+          Hexahedron::to_modes(x, a);
+          const double V = Hexahedron::volume_gradient(a, g);
+          double       max_area = 0;
+          for (const auto &f : faces)
+            {
+              double d1[3], d2[3], n[3] = {0, 0, 0};
+              for (unsigned int c = 0; c < 3; ++c)
+                {
+                  d1[c] = x[f[2]][c] - x[f[0]][c];
+                  d2[c] = x[f[3]][c] - x[f[1]][c];
+                }
+              Hexahedron::cross(d1, d2, 0.5, n);
+              max_area = std::max(max_area, std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]));
+            }
+          const double rho = elements.density[e] * elements.reference_volume[e] / std::max(V, 1e-300);
+          const double c   = std::sqrt(model.p_wave_modulus() / rho);
+          dt               = std::min(dt, (V > 0 ? V : 0.) / max_area / c);
+        }
+      return dt;
+    }
+  } // namespace Solver
+} // namespace IceImpact

@@ -1,0 +1,581 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_nothing.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <ice_impact/geometry/surface_distance.h>
+#include <ice_impact/solver/explicit_solver.h>
+#include <ice_impact/solver/hexahedron.h>
+#include <ice_impact/utilities/input_error.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      constexpr unsigned int active_fe = 0;
+      constexpr unsigned int eroded_fe = 1;
+
+      using Clock = std::chrono::steady_clock;
+      double
+      seconds_since(const Clock::time_point &start)
+      {
+        return std::chrono::duration<double>(Clock::now() - start).count();
+      }
+
+      double
+      sum(const double x, const MPI_Comm comm)
+      {
+        return Utilities::MPI::sum(x, comm);
+      }
+
+      std::string
+      format(const double x)
+      {
+        std::ostringstream s;
+        s << x;
+        return s.str();
+      }
+    } // namespace
+
+
+    ExplicitSolver::ExplicitSolver(const MPI_Comm                  communicator,
+                                   const Body &                    body,
+                                   const BoundaryConditions &      boundary_conditions,
+                                   const Contact::RigidPlate &     plate,
+                                   const Contact::ContactSettings &contact_settings,
+                                   const ElementSettings &         element_settings,
+                                   const TimeSettings &            time_settings)
+      : communicator(communicator)
+      , body(body)
+      , bc(boundary_conditions)
+      , plate(plate)
+      , contact_settings(contact_settings)
+      , element_settings(element_settings)
+      , time(time_settings)
+      , triangulation(communicator)
+      , dof_handler(triangulation)
+    {
+      fe.push_back(FESystem<3>(FE_Q<3>(1), 3));
+      fe.push_back(FESystem<3>(FE_Nothing<3>(), 3));
+    }
+
+
+    ExplicitSolver::~ExplicitSolver()
+    {
+      dof_handler.clear();
+    }
+
+
+    void
+    ExplicitSolver::setup()
+    {
+      const auto description = GridTools::get_coarse_mesh_description(*body.mesh);
+      triangulation.create_triangulation(std::get<0>(description),
+                                         std::get<1>(description),
+                                         std::get<2>(description));
+      const BoundingBox<3> box(body.mesh->get_vertices());
+      length_scale = box.get_boundary_points().first.distance(box.get_boundary_points().second);
+
+      if (plate.enabled)
+        {
+          initial_gap = std::numeric_limits<double>::infinity();
+          for (const auto &v : body.mesh->get_vertices())
+            initial_gap = std::min(initial_gap, plate.gap(v, 0.));
+          if (initial_gap < -1e-9 * length_scale)
+            throw InputError("Rigid plate/Point",
+                             "the plate starts inside the body (it is " + format(-initial_gap) +
+                               " m deep in it); place it outside");
+        }
+
+      distribute_and_build();
+      build_elements(nullptr, {});
+      compute_mass();
+      build_node_sets();
+      set_temperatures();
+
+      // Initial velocity (SPEC §7); v^{1/2} = v^0 since f^0 = 0.
+      for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
+        velocity.local_element(i) = bc.initial_velocity[i % 3];
+      apply_prescribed_velocities(1., 0.);
+      velocity.update_ghost_values();
+      accumulated.initial_kinetic = local_kinetic_energy();
+
+      const double stable = estimate_stable_time_step();
+      if (time.fixed_time_step > 0)
+        {
+          if (time.fixed_time_step > stable)
+            throw InputError("Time/Fixed time step",
+                             "exceeds the stable time step of the mesh times the safety "
+                             "factor (" +
+                               format(stable) + " s)");
+          dt = time.fixed_time_step;
+        }
+      else
+        dt = stable;
+    }
+
+
+    void
+    ExplicitSolver::distribute_and_build()
+    {
+      dof_handler.distribute_dofs(fe);
+      DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant);
+      const IndexSet owned = dof_handler.locally_owned_dofs();
+      for (VectorType *v : {&reference_position, &displacement, &velocity, &force, &mass,
+                            &contact_force, &reaction})
+        v->reinit(owned, locally_relevant, communicator);
+
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+          {
+            cell->get_dof_indices(dofs);
+            for (unsigned int k = 0; k < dofs.size(); ++k)
+              reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
+          }
+    }
+
+
+    void
+    ExplicitSolver::build_elements(const ElementArrays *     previous,
+                                   const std::vector<int> &previous_index)
+    {
+      std::vector<typename DoFHandler<3>::active_cell_iterator> cells;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
+          cells.push_back(cell);
+
+      ElementArrays                        next;
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      const auto &                         partitioner = *displacement.get_partitioner();
+      next.resize(cells.size());
+      for (unsigned int e = 0; e < cells.size(); ++e)
+        {
+          cells[e]->get_dof_indices(dofs);
+          for (unsigned int I = 0; I < 8; ++I)
+            {
+              const unsigned int first = partitioner.global_to_local(dofs[3 * I]);
+              // The kernel relies on a node's 3 components being adjacent.
+              AssertThrow(partitioner.global_to_local(dofs[3 * I + 1]) == first + 1 &&
+                            partitioner.global_to_local(dofs[3 * I + 2]) == first + 2,
+                          ExcMessage("node components are not stored contiguously"));
+              next.nodes[e][I] = first;
+            }
+          const int old = previous ? previous_index[cells[e]->active_cell_index()] : -1;
+          if (old >= 0)
+            {
+              next.states[e]           = previous->states[old];
+              next.hourglass[e]        = previous->hourglass[old];
+              next.reference_volume[e] = previous->reference_volume[old];
+              next.density[e]          = previous->density[old];
+              next.internal_energy[e]  = previous->internal_energy[old];
+              next.hourglass_energy[e] = previous->hourglass_energy[old];
+            }
+          else
+            {
+              double X[8][3], a[8][3], g[8][3];
+              for (unsigned int I = 0; I < 8; ++I)
+                for (unsigned int c = 0; c < 3; ++c)
+                  X[I][c] = cells[e]->vertex(I)[c];
+              Hexahedron::to_modes(X, a);
+              next.reference_volume[e] = Hexahedron::volume_gradient(a, g);
+              next.density[e]          = body.material->density();
+              next.hourglass[e].fill(0.);
+              next.internal_energy[e] = next.hourglass_energy[e] = 0;
+              AssertThrow(next.reference_volume[e] > 0,
+                          ExcMessage("the mesh has an inverted or degenerate cell at " +
+                                     format(cells[e]->center()[0]) + ", " +
+                                     format(cells[e]->center()[1]) + ", " +
+                                     format(cells[e]->center()[2])));
+            }
+          next.cell_index[e] = cells[e]->active_cell_index();
+        }
+      elements      = std::move(next);
+      element_cells = std::move(cells);
+    }
+
+
+    void
+    ExplicitSolver::compute_mass()
+    {
+      mass = 0;
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        {
+          const double m = elements.density[e] * elements.reference_volume[e] / 8.;
+          for (unsigned int I = 0; I < 8; ++I)
+            for (unsigned int c = 0; c < 3; ++c)
+              mass.local_element(elements.nodes[e][I] + c) += m;
+        }
+      mass.compress(VectorOperation::add);
+    }
+
+
+    void
+    ExplicitSolver::build_node_sets()
+    {
+      // Boundary ids of the faces touching each vertex, from every cell this
+      // rank sees (an owned node's cells are all owned or ghost).
+      std::vector<std::set<types::boundary_id>> vertex_ids(triangulation.n_vertices());
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (!cell->is_artificial())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              for (const unsigned int k : cell->face(f)->vertex_indices())
+                vertex_ids[cell->face(f)->vertex_index(k)].insert(cell->face(f)->boundary_id());
+
+      prescribed.clear();
+      contact_candidates.clear();
+      std::vector<bool>                    seen(triangulation.n_vertices(), false);
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      const auto &                         partitioner = *displacement.get_partitioner();
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+          {
+            cell->get_dof_indices(dofs);
+            for (const unsigned int v : cell->vertex_indices())
+              {
+                const unsigned int vertex = cell->vertex_index(v);
+                if (seen[vertex] || !partitioner.in_local_range(dofs[3 * v]))
+                  continue;
+                seen[vertex]            = true;
+                const unsigned int node = partitioner.global_to_local(dofs[3 * v]);
+                const Point<3> &   x    = cell->vertex(v);
+                contact_candidates.push_back(node);
+
+                const bool fixed  = bc.fixed.selects(x, vertex_ids[vertex], length_scale);
+                const bool driven = bc.driven.selects(x, vertex_ids[vertex], length_scale);
+                if (fixed && driven)
+                  throw InputError("Boundary conditions/Driven nodes",
+                                   "selects nodes that 'Fixed nodes' also selects (e.g. at " +
+                                     format(x[0]) + ", " + format(x[1]) + ", " + format(x[2]) +
+                                     ")");
+                for (unsigned int c = 0; c < 3; ++c)
+                  {
+                    if (fixed)
+                      prescribed.emplace_back(node + c, 0.);
+                    else if (driven)
+                      prescribed.emplace_back(node + c, bc.driven_velocity[c]);
+                    else
+                      for (const auto &[axis, value] : bc.symmetry_planes)
+                        if (axis == c && std::abs(x[axis] - value) <= 1e-6 * length_scale)
+                          {
+                            prescribed.emplace_back(node + c, 0.);
+                            break;
+                          }
+                  }
+              }
+          }
+    }
+
+
+    void
+    ExplicitSolver::set_temperatures()
+    {
+      const Geometry::SurfaceDistance distance(*body.mesh, body.held_boundary_ids);
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        {
+          Material::PointState &state = elements.states[e];
+          const Point<3>        center = element_cells[e]->center();
+          state.depth = distance.n_exposed_faces() > 0 ? distance(center) : 0.;
+          state.temperature =
+            body.temperature_profile ? body.temperature_profile->temperature(state.depth) : 0.;
+          body.material->initialize_point(state);
+        }
+    }
+
+
+    double
+    ExplicitSolver::estimate_stable_time_step() const
+    {
+      const NodalView view{reference_position.begin(), displacement.begin(), velocity.begin(),
+                           nullptr};
+      double local = stable_time_step(*body.material, view, elements, 0, elements.size(),
+                                      element_settings.finite_deformation);
+      double stable = Utilities::MPI::min(local, communicator) * time.safety_factor;
+      if (element_settings.bulk_viscosity)
+        {
+          // LS-DYNA: Δt = l / (Q + sqrt(Q² + c²)) with Q = C_l c from the
+          // linear bulk viscosity term.
+          const double q = element_settings.bulk_viscosity_linear;
+          stable /= q + std::sqrt(1 + q * q);
+        }
+      if (!(std::isfinite(stable) && stable > 0))
+        throw InstabilityError("no finite stable time step: the body has no deformable "
+                               "elements left or an element is inverted");
+      return stable;
+    }
+
+
+    double
+    ExplicitSolver::local_kinetic_energy() const
+    {
+      double ke = 0;
+      for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
+        ke += 0.5 * mass.local_element(i) * velocity.local_element(i) * velocity.local_element(i);
+      return ke;
+    }
+
+
+    double
+    ExplicitSolver::apply_prescribed_velocities(const double dt_mean, const double previous_step)
+    {
+      // Reaction R^{n+1} = m (v_prescribed - v^{n+½}) / Δt_mean - f^{n+1};
+      // its work over the step is ½ (R^n + R^{n+1}) · Δu^{n+½}.
+      double work = 0;
+      for (const auto &[i, value] : prescribed)
+        {
+          const double v_old = velocity.local_element(i);
+          const double R     = previous_step > 0 ?
+                                 mass.local_element(i) * (value - v_old) / dt_mean -
+                                   force.local_element(i) :
+                                 0.;
+          work += 0.5 * (reaction.local_element(i) + R) * v_old * previous_step;
+          reaction.local_element(i) = R;
+          velocity.local_element(i) = value;
+        }
+      return work;
+    }
+
+
+    void
+    ExplicitSolver::advance()
+    {
+      const double t_new = current_time + dt;
+
+      // u^{n+1} = u^n + Δt v^{n+½} on owned and ghost entries alike (the
+      // ghost velocities are current), so u needs no communication.
+      {
+        const auto   start = Clock::now();
+        const auto   n     = displacement.locally_owned_size() + displacement.get_partitioner()->n_ghost_indices();
+        double *     u     = displacement.begin();
+        const double *v    = velocity.begin();
+        for (unsigned int i = 0; i < n; ++i)
+          u[i] += dt * v[i];
+        timings.update += seconds_since(start);
+      }
+
+      // Internal forces, then contact forces on owned nodes.
+      KernelTotals totals;
+      {
+        const auto start = Clock::now();
+        std::fill(force.begin(), force.begin() + force.locally_owned_size() + force.get_partitioner()->n_ghost_indices(),
+                  0.);
+        const NodalView view{reference_position.begin(), displacement.begin(), velocity.begin(),
+                             force.begin()};
+        totals = compute_internal_forces(*body.material, element_settings, dt, view, elements, 0,
+                                         elements.size());
+        force.compress(VectorOperation::add);
+        local_element_cycles += elements.size();
+        timings.internal_force += seconds_since(start);
+      }
+      if (Utilities::MPI::max(totals.inverted_element, communicator) >= 0)
+        {
+          std::ostringstream message;
+          message << "element inverted at step " << step_number + 1 << ", t = " << t_new << " s";
+          if (totals.inverted_element >= 0)
+            {
+              const Point<3> c = element_cells[totals.inverted_element]->center();
+              message << ", cell at reference position (" << c << ")";
+            }
+          message << "; reduce the time step safety factor or raise the hourglass coefficient";
+          throw InstabilityError(message.str());
+        }
+
+      Contact::ContactTotals contact;
+      if (plate.enabled)
+        {
+          const auto start = Clock::now();
+          contact = Contact::compute_plate_contact(plate, contact_settings, t_new, dt,
+                                                   contact_candidates, reference_position.begin(),
+                                                   displacement.begin(), velocity.begin(),
+                                                   mass.begin(), contact_force.begin(),
+                                                   force.begin());
+          timings.contact += seconds_since(start);
+        }
+
+      // Next step size, then v^{n+3/2} = v^{n+½} + Δt_mean M⁻¹ f^{n+1}.
+      double dt_new = dt;
+      if (time.fixed_time_step <= 0 && ++steps_since_dt_update >= time.update_interval)
+        {
+          dt_new                = std::min(estimate_stable_time_step(), 1.05 * dt);
+          steps_since_dt_update = 0;
+        }
+      const double dt_mean = 0.5 * (dt + dt_new);
+      {
+        const auto start = Clock::now();
+        // The reaction work uses v^{n+½} before it is overwritten.
+        const double reaction_work = apply_prescribed_velocities(dt_mean, dt);
+        double *          v = velocity.begin();
+        const double *    f = force.begin();
+        const double *    m = mass.begin();
+        bool              finite = true;
+        for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
+          {
+            v[i] += dt_mean * f[i] / m[i];
+            finite = finite && std::isfinite(v[i]);
+          }
+        for (const auto &[i, value] : prescribed)
+          v[i] = value;
+        if (Utilities::MPI::min(finite ? 1 : 0, communicator) == 0)
+          throw InstabilityError("velocity became NaN or infinite at step " +
+                                 std::to_string(step_number + 1) + ", t = " + format(t_new) +
+                                 " s; the run is unstable");
+        velocity.update_ghost_values();
+        accumulated.external_work += reaction_work + contact.plate_work;
+        timings.update += seconds_since(start);
+      }
+
+      accumulated.contact += contact.contact_work;
+      accumulated.hourglass += totals.hourglass_work;
+      accumulated.bulk_viscosity += totals.bulk_viscosity_work;
+      accumulated.eroded_internal += totals.eroded_internal;
+      mass_eroded += totals.eroded_mass;
+      failed_not_removed += totals.newly_failed;
+
+      current_time = t_new;
+      dt           = dt_new;
+      ++step_number;
+
+      if (++steps_since_removal >= time.erosion_interval)
+        {
+          steps_since_removal = 0;
+          if (Utilities::MPI::sum(failed_not_removed, communicator) > 0)
+            {
+              const auto start = Clock::now();
+              remove_failed_elements();
+              timings.erosion += seconds_since(start);
+            }
+        }
+    }
+
+
+    void
+    ExplicitSolver::remove_failed_elements()
+    {
+      // Nodal values by vertex, for every node this rank stores.
+      constexpr unsigned int     n_fields = 4;
+      VectorType *               fields[n_fields] = {&displacement, &velocity, &contact_force,
+                                       &reaction};
+      std::vector<std::array<double, 3 * n_fields>> saved(triangulation.n_vertices());
+      std::vector<types::global_dof_index>           dofs(fe[active_fe].n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+          {
+            cell->get_dof_indices(dofs);
+            for (const unsigned int v : cell->vertex_indices())
+              for (unsigned int k = 0; k < n_fields; ++k)
+                for (unsigned int c = 0; c < 3; ++c)
+                  saved[cell->vertex_index(v)][3 * k + c] = (*fields[k])(dofs[3 * v + c]);
+          }
+      const double kinetic_before = local_kinetic_energy();
+
+      std::vector<int> previous_index(triangulation.n_active_cells(), -1);
+      unsigned int     removed = 0;
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        {
+          previous_index[element_cells[e]->active_cell_index()] = e;
+          if (elements.states[e].failed)
+            {
+              element_cells[e]->set_active_fe_index(eroded_fe);
+              ++removed;
+            }
+        }
+      const ElementArrays previous = std::move(elements);
+      element_cells.clear();
+
+      distribute_and_build();
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+          {
+            cell->get_dof_indices(dofs);
+            for (const unsigned int v : cell->vertex_indices())
+              for (unsigned int k = 0; k < n_fields; ++k)
+                for (unsigned int c = 0; c < 3; ++c)
+                  (*fields[k])(dofs[3 * v + c]) = saved[cell->vertex_index(v)][3 * k + c];
+          }
+      build_elements(&previous, previous_index);
+      compute_mass();
+      build_node_sets();
+
+      // Nodes left without elements are gone, and nodes keep their velocity
+      // but lose the mass of their eroded neighbours: the difference is the
+      // eroded kinetic energy.
+      accumulated.eroded_kinetic += kinetic_before - local_kinetic_energy();
+      total_eroded += Utilities::MPI::sum(removed, communicator);
+      failed_not_removed = 0;
+    }
+
+
+    EnergyBalance
+    ExplicitSolver::energies() const
+    {
+      double elastic = 0, internal = 0;
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        {
+          if (elements.states[e].failed)
+            continue;
+          double x[8][3], a[8][3], g[8][3];
+          for (unsigned int I = 0; I < 8; ++I)
+            for (unsigned int c = 0; c < 3; ++c)
+              x[I][c] = reference_position.local_element(elements.nodes[e][I] + c) +
+                        (element_settings.finite_deformation ?
+                           displacement.local_element(elements.nodes[e][I] + c) :
+                           0.);
+          Hexahedron::to_modes(x, a);
+          elastic += body.material->strain_energy_density(elements.states[e].stress) *
+                     Hexahedron::volume_gradient(a, g);
+          internal += elements.internal_energy[e];
+        }
+      EnergyBalance result;
+      result.kinetic         = sum(local_kinetic_energy(), communicator);
+      result.elastic         = sum(elastic, communicator);
+      result.plastic         = sum(internal, communicator) - result.elastic;
+      result.contact         = sum(accumulated.contact, communicator);
+      result.hourglass       = sum(accumulated.hourglass, communicator);
+      result.bulk_viscosity  = sum(accumulated.bulk_viscosity, communicator);
+      result.external_work   = sum(accumulated.external_work, communicator);
+      result.eroded_kinetic  = sum(accumulated.eroded_kinetic, communicator);
+      result.eroded_internal = sum(accumulated.eroded_internal, communicator);
+      result.initial_kinetic = sum(accumulated.initial_kinetic, communicator);
+      return result;
+    }
+
+
+    unsigned int
+    ExplicitSolver::n_active_elements() const
+    {
+      unsigned int active = 0;
+      for (const auto &state : elements.states)
+        active += !state.failed;
+      return Utilities::MPI::sum(active, communicator);
+    }
+
+
+    double
+    ExplicitSolver::total_mass() const
+    {
+      double m = 0;
+      for (unsigned int i = 0; i < mass.locally_owned_size(); i += 3)
+        m += mass.local_element(i);
+      return sum(m, communicator);
+    }
+
+
+    double
+    ExplicitSolver::eroded_mass() const
+    {
+      return sum(mass_eroded, communicator);
+    }
+  } // namespace Solver
+} // namespace IceImpact

@@ -1,0 +1,92 @@
+#include <ice_impact/solver/element_kernel.h>
+#include <ice_impact/solver/explicit_solver.h>
+#include <ice_impact/utilities/input_error.h>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    void
+    ElementSettings::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Element");
+      prm.declare_entry("Kinematics", "finite deformation",
+                        dealii::Patterns::Selection("finite deformation|small strain"),
+                        "'finite deformation': strain increments and Hughes-Winget "
+                        "rotations on the mid-step configuration, forces on the current "
+                        "one (SPEC §4). 'small strain': everything on the reference "
+                        "configuration, for verification only.");
+      prm.declare_entry("Hourglass coefficient", "0.05", dealii::Patterns::Double(0, 1),
+                        "kappa of the Flanagan-Belytschko stiffness hourglass control of "
+                        "the one-point hexahedron: mode stiffness kappa (lambda + 2 G) V "
+                        "sum_I b_I.b_I / 8. kappa about 0.14 reproduces the mode stiffness "
+                        "of a fully integrated cube; 0.05 (our default, LS-DYNA recommends "
+                        "0.03-0.05 for stiffness forms) keeps bending soft.");
+      prm.declare_entry("Bulk viscosity", "true", dealii::Patterns::Bool(),
+                        "Linear + quadratic bulk viscosity to damp shock noise; its work is "
+                        "reported as an energy term.");
+      prm.declare_entry("Bulk viscosity quadratic", "1.5", dealii::Patterns::Double(0),
+                        "Quadratic coefficient (LS-DYNA default Q1 = 1.5).");
+      prm.declare_entry("Bulk viscosity linear", "0.06", dealii::Patterns::Double(0),
+                        "Linear coefficient (LS-DYNA default Q2 = 0.06).");
+    }
+
+
+    void
+    ElementSettings::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Element");
+      finite_deformation       = prm.get("Kinematics") == "finite deformation";
+      hourglass_coefficient    = prm.get_double("Hourglass coefficient");
+      bulk_viscosity           = prm.get_bool("Bulk viscosity");
+      bulk_viscosity_quadratic = prm.get_double("Bulk viscosity quadratic");
+      bulk_viscosity_linear    = prm.get_double("Bulk viscosity linear");
+    }
+
+
+    void
+    TimeSettings::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      {
+        const ScopedSubsection scope(prm, "Time");
+        prm.declare_entry("End time", "0.1", dealii::Patterns::Double(),
+                          "Simulated duration [s]; must be positive.");
+        prm.declare_entry("Safety factor", "0.9", dealii::Patterns::Double(),
+                          "Fraction of the stable time step min(l/c) that is used "
+                          "(LS-DYNA TSSFAC default 0.9); in (0, 1].");
+        prm.declare_entry("Fixed time step", "0", dealii::Patterns::Double(0),
+                          "If positive, this time step [s] is used throughout; it must not "
+                          "exceed the stable one. 0: the stable step, re-estimated.");
+        prm.declare_entry("Time step update interval", "10", dealii::Patterns::Integer(1),
+                          "Steps between estimates of the stable time step (elements "
+                          "distort, so it changes during the run).");
+      }
+      const ScopedSubsection scope(prm, "Erosion");
+      prm.declare_entry("Removal interval", "10", dealii::Patterns::Integer(1),
+                        "Failed elements carry no stress at once; every this many steps "
+                        "they are removed from the mesh (switched to FE_Nothing, DoFs "
+                        "redistributed) in one batch.");
+      prm.declare_entry("Repartition", "true", dealii::Patterns::Bool(),
+                        "Rebalance the MPI ranks after a removal (p4est with cell "
+                        "weights); element history travels with its cell.");
+    }
+
+
+    void
+    TimeSettings::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      {
+        const ScopedSubsection scope(prm, "Time");
+        end_time        = prm.get_double("End time");
+        safety_factor   = prm.get_double("Safety factor");
+        fixed_time_step = prm.get_double("Fixed time step");
+        update_interval = prm.get_integer("Time step update interval");
+        require(end_time > 0, "End time", "must be positive");
+        require(safety_factor > 0 && safety_factor <= 1, "Safety factor", "must lie in (0, 1]");
+      }
+      const ScopedSubsection scope(prm, "Erosion");
+      erosion_interval = prm.get_integer("Removal interval");
+      repartition      = prm.get_bool("Repartition");
+    }
+  } // namespace Solver
+} // namespace IceImpact

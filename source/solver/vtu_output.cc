@@ -1,0 +1,84 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/lac/vector.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <ice_impact/solver/explicit_solver.h>
+
+#include <cmath>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    using namespace dealii;
+
+    std::string
+    ExplicitSolver::write_vtu(const std::string &directory,
+                              const std::string &basename,
+                              const unsigned int counter) const
+    {
+      // Cell data, indexed by active cell index; eroded cells are not written.
+      const unsigned int n_cells = triangulation.n_active_cells();
+      const char *names[] = {"sigma_xx", "sigma_yy", "sigma_zz", "sigma_yz", "sigma_xz", "sigma_xy",
+                             "von_mises", "pressure", "J2", "eps_eq", "temperature", "depth",
+                             "material_id", "mpi_rank"};
+      constexpr unsigned int n_fields = 14;
+      std::vector<Vector<float>> cell_data(n_fields, Vector<float>(n_cells));
+      std::vector<bool>          shown(n_cells, false);
+      const unsigned int         rank = Utilities::MPI::this_mpi_process(communicator);
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        {
+          const Material::PointState &s = elements.states[e];
+          if (s.failed)
+            continue;
+          const unsigned int c = element_cells[e]->active_cell_index();
+          shown[c]             = true;
+          const unsigned int ij[6][2] = {{0, 0}, {1, 1}, {2, 2}, {1, 2}, {0, 2}, {0, 1}};
+          for (unsigned int k = 0; k < 6; ++k)
+            cell_data[k][c] = s.stress[ij[k][0]][ij[k][1]];
+          const double J2  = Material::second_deviatoric_invariant(s.stress);
+          cell_data[6][c]  = std::sqrt(3. * J2);
+          cell_data[7][c]  = Material::pressure(s.stress);
+          cell_data[8][c]  = J2;
+          cell_data[9][c]  = s.equivalent_plastic_strain;
+          cell_data[10][c] = s.temperature;
+          cell_data[11][c] = s.depth;
+          cell_data[12][c] = element_cells[e]->material_id();
+          cell_data[13][c] = rank;
+        }
+
+      DataOut<3> data_out;
+      data_out.attach_dof_handler(dof_handler);
+      const auto next_shown = [&shown](const Triangulation<3> &tria, auto cell) {
+        for (++cell; cell != tria.end(); ++cell)
+          if (cell->is_active() && cell->is_locally_owned() && shown[cell->active_cell_index()])
+            return cell;
+        return typename Triangulation<3>::cell_iterator(tria.end());
+      };
+      data_out.set_cell_selection(
+        [next_shown, &shown](const Triangulation<3> &tria) {
+          const auto cell = tria.begin();
+          if (cell != tria.end() && cell->is_active() && cell->is_locally_owned() &&
+              shown[cell->active_cell_index()])
+            return cell;
+          return next_shown(tria, cell);
+        },
+        next_shown);
+
+      const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
+        3, DataComponentInterpretation::component_is_part_of_vector);
+      // DataOut reads ghost entries: give it ghosted copies.
+      VectorType u(displacement), v(velocity);
+      u.update_ghost_values();
+      v.update_ghost_values();
+      data_out.add_data_vector(u, std::vector<std::string>(3, "displacement"),
+                               DataOut<3>::type_dof_data, vector_field);
+      data_out.add_data_vector(v, std::vector<std::string>(3, "velocity"),
+                               DataOut<3>::type_dof_data, vector_field);
+      for (unsigned int k = 0; k < n_fields; ++k)
+        data_out.add_data_vector(cell_data[k], names[k], DataOut<3>::type_cell_data);
+      data_out.build_patches();
+      return data_out.write_vtu_with_pvtu_record(directory + "/", basename, counter, communicator, 5);
+    }
+  } // namespace Solver
+} // namespace IceImpact
