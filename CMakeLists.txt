@@ -49,6 +49,8 @@ target_include_directories(ice_impact PUBLIC
 if(ICE_IMPACT_NATIVE)
   target_compile_options(ice_impact PRIVATE -march=native)
 endif()
+# The explicit loop lives in the library: optimise it fully in Release.
+target_compile_options(ice_impact PRIVATE $<$<CONFIG:Release>:-O3>)
 deal_ii_setup_target(ice_impact)
 
 foreach(_app ice-impact ice-impact-material)

@@ -7,4 +7,9 @@ if(ICE_IMPACT_NATIVE)
   target_compile_options(material-point-benchmark PRIVATE -march=native)
 endif()
 
-add_custom_target(benchmarks DEPENDS material-point-benchmark)
+
+add_executable(collision-benchmark EXCLUDE_FROM_ALL collision_benchmark.cc)
+target_link_libraries(collision-benchmark ice_impact)
+deal_ii_setup_target(collision-benchmark)
+
+add_custom_target(benchmarks DEPENDS material-point-benchmark collision-benchmark)

@@ -65,6 +65,20 @@ main()
       const Tensor<2, 3> Rhw = hughes_winget_rotation(L);
       check((Rhw - Q).norm() < 1e-13 && strain_increment(L).norm() < 1e-13,
             "Hughes-Winget is exact for a rigid step of " + fmt(step_angle) + " rad, no strain");
+      // The kernel's closed-form Cayley transform is the same rotation.
+      double La[3][3], Rc[3][3];
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          La[i][j] = L[i][j];
+      cayley_rotation(La, Rc);
+      double difference = 0;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          difference = std::max(difference, std::abs(Rc[i][j] - Q[i][j]));
+      check(difference < 1e-13, "closed-form Cayley rotation equals it too");
+      SymmetricTensor<2, 3> s1 = sigma;
+      rotate_in_place(s1, Rc);
+      check((s1 - rotate(sigma, Q)).norm() < 1e-8, "rotate_in_place equals R sigma R^T");
     }
 
   // 90° about x in 9 increments: the pre-stress ends at R σ Rᵀ.

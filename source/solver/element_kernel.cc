@@ -3,6 +3,7 @@
 #include <ice_impact/solver/hexahedron.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace IceImpact
@@ -30,7 +31,7 @@ namespace IceImpact
       {
         SymmetricTensor<2, 3> strain_increment;
         SymmetricTensor<2, 3> rotated_old_stress;
-        Tensor<2, 3>          rotation;
+        double                rotation[3][3];
         double                end_modes[8][3];
         double                hourglass_increment[4][3];
         double                mid_volume;
@@ -108,22 +109,29 @@ namespace IceImpact
                 }
 
               // L = ∂Δu/∂x_mid = (1/V) Σ_p Δũ_p ⊗ g_p.
-              Tensor<2, 3> L;
+              double L[3][3] = {};
               for (const unsigned int p : Hexahedron::gradient_modes)
                 for (unsigned int i = 0; i < 3; ++i)
                   for (unsigned int j = 0; j < 3; ++j)
                     L[i][j] += du_modes[p][i] * g[p][j];
-              L /= V_mid;
+              const double inverse_volume = 1. / V_mid;
+              for (unsigned int i = 0; i < 3; ++i)
+                for (unsigned int j = 0; j < 3; ++j)
+                  L[i][j] *= inverse_volume;
 
-              s.strain_increment = Kinematics::strain_increment(L);
+              for (unsigned int i = 0; i < 3; ++i)
+                for (unsigned int j = i; j < 3; ++j)
+                  s.strain_increment[i][j] = 0.5 * (L[i][j] + L[j][i]);
               if (finite)
                 {
-                  s.rotation           = Kinematics::hughes_winget_rotation(L);
-                  state.stress         = Kinematics::rotate(state.stress, s.rotation);
-                  state.plastic_strain = Kinematics::rotate(state.plastic_strain, s.rotation);
+                  Kinematics::cayley_rotation(L, s.rotation);
+                  Kinematics::rotate_in_place(state.stress, s.rotation);
+                  Kinematics::rotate_in_place(state.plastic_strain, s.rotation);
                 }
               else
-                s.rotation = dealii::unit_symmetric_tensor<3>();
+                for (unsigned int i = 0; i < 3; ++i)
+                  for (unsigned int j = 0; j < 3; ++j)
+                    s.rotation[i][j] = (i == j);
               s.rotated_old_stress = state.stress;
               increments[b]        = s.strain_increment;
 
@@ -132,17 +140,14 @@ namespace IceImpact
               double gg = 0;
               for (const unsigned int p : Hexahedron::gradient_modes)
                 gg += g[p][0] * g[p][0] + g[p][1] * g[p][1] + g[p][2] * g[p][2];
-              s.hourglass_stiffness = settings.hourglass_coefficient * wave_modulus * gg / (64. * V_mid);
+              s.hourglass_stiffness = settings.hourglass_coefficient * wave_modulus * gg * inverse_volume / 64.;
               for (unsigned int m = 0; m < 4; ++m)
                 {
                   const unsigned int p = Hexahedron::hourglass_modes[m];
                   for (unsigned int i = 0; i < 3; ++i)
-                    {
-                      double La = 0;
-                      for (unsigned int j = 0; j < 3; ++j)
-                        La += L[i][j] * a_mid[p][j];
-                      s.hourglass_increment[m][i] = 8. * (du_modes[p][i] - La);
-                    }
+                    s.hourglass_increment[m][i] =
+                      8. * (du_modes[p][i] -
+                            (L[i][0] * a_mid[p][0] + L[i][1] * a_mid[p][1] + L[i][2] * a_mid[p][2]));
                 }
 
               // End-of-step geometry: modes are linear, a_end = a_mid + ½ Δũ.
@@ -165,9 +170,12 @@ namespace IceImpact
             }
 
           // Stage 2: the material update, one call for the batch.
+          const auto start = std::chrono::steady_clock::now();
           model.update_stresses(dealii::make_array_view(increments, increments + n),
                                 dealii::make_array_view(&elements.states[first],
                                                         &elements.states[first] + n));
+          totals.material_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
           // Stage 3: failure, hourglass forces, nodal forces, energies.
           for (unsigned int b = 0; b < n; ++b)
@@ -228,15 +236,17 @@ namespace IceImpact
                 }
               // Stress used for the forces: σ - q I; hourglass part enters as
               // T = Σ_α Q_α ⊗ a_α (F_p = (σ - 8T/V) g_p) plus 8 Q_α on mode α.
-              Tensor<2, 3> S = static_cast<Tensor<2, 3>>(state.stress);
-              for (unsigned int d = 0; d < 3; ++d)
-                S[d][d] -= s.bulk_viscosity;
+              double S[3][3];
+              for (unsigned int i = 0; i < 3; ++i)
+                for (unsigned int j = 0; j < 3; ++j)
+                  S[i][j] = state.stress[i][j] - (i == j ? s.bulk_viscosity : 0.);
+              const double hourglass_factor = 8. / V;
               for (unsigned int m = 0; m < 4; ++m)
                 {
                   const unsigned int p = Hexahedron::hourglass_modes[m];
                   for (unsigned int i = 0; i < 3; ++i)
                     for (unsigned int j = 0; j < 3; ++j)
-                      S[i][j] -= 8. / V * Q[m][i] * s.end_modes[p][j];
+                      S[i][j] -= hourglass_factor * Q[m][i] * s.end_modes[p][j];
                 }
               double F[8][3] = {};
               for (const unsigned int p : Hexahedron::gradient_modes)

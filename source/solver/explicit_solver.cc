@@ -378,6 +378,7 @@ namespace IceImpact
         force.compress(VectorOperation::add);
         local_element_cycles += elements.size();
         timings.internal_force += seconds_since(start);
+        timings.material += totals.material_seconds;
       }
       if (Utilities::MPI::max(totals.inverted_element, communicator) >= 0)
         {

@@ -199,7 +199,8 @@ namespace IceImpact
       /** Wall-clock seconds spent in each part of the loop on this rank. */
       struct Timings
       {
-        double internal_force = 0, contact = 0, erosion = 0, update = 0;
+        /** internal_force includes material (the constitutive update). */
+        double internal_force = 0, material = 0, contact = 0, erosion = 0, update = 0;
       };
       const Timings &
       get_timings() const

@@ -33,58 +33,54 @@ namespace IceImpact
       /** The linear modes ξ, η, ζ and the bilinear ones that enter V. */
       constexpr unsigned int gradient_modes[6] = {1, 2, 3, 4, 5, 6};
 
-      /** a_p = (1/8) Σ_I Λ_pI x_I for each of the 3 components. */
+      /**
+       * a_p = (1/8) Σ_I Λ_pI x_I for each of the 3 components: a butterfly
+       * along ξ, η, ζ, kept in registers (storing and re-reading partial
+       * results stalls store forwarding).
+       */
       inline void
       to_modes(const double (&x)[8][3], double (&a)[8][3])
       {
-        double t[8][3];
         for (unsigned int c = 0; c < 3; ++c)
           {
-            // Axis ξ (stride 1), then η (stride 2), then ζ (stride 4).
-            for (unsigned int I = 0; I < 8; I += 2)
-              {
-                t[I][c]     = x[I][c] + x[I + 1][c];
-                t[I + 1][c] = x[I + 1][c] - x[I][c];
-              }
-            for (unsigned int I : {0u, 1u, 4u, 5u})
-              {
-                a[I][c]     = t[I][c] + t[I + 2][c];
-                a[I + 2][c] = t[I + 2][c] - t[I][c];
-              }
-            for (unsigned int I = 0; I < 4; ++I)
-              {
-                t[I][c]     = 0.125 * (a[I][c] + a[I + 4][c]);
-                t[I + 4][c] = 0.125 * (a[I + 4][c] - a[I][c]);
-              }
-            for (unsigned int I = 0; I < 8; ++I)
-              a[I][c] = t[I][c];
+            const double s01 = x[0][c] + x[1][c], d01 = x[1][c] - x[0][c];
+            const double s23 = x[2][c] + x[3][c], d23 = x[3][c] - x[2][c];
+            const double s45 = x[4][c] + x[5][c], d45 = x[5][c] - x[4][c];
+            const double s67 = x[6][c] + x[7][c], d67 = x[7][c] - x[6][c];
+            const double p0 = s01 + s23, p2 = s23 - s01, p1 = d01 + d23, p3 = d23 - d01;
+            const double p4 = s45 + s67, p6 = s67 - s45, p5 = d45 + d67, p7 = d67 - d45;
+            a[0][c] = 0.125 * (p0 + p4);
+            a[4][c] = 0.125 * (p4 - p0);
+            a[1][c] = 0.125 * (p1 + p5);
+            a[5][c] = 0.125 * (p5 - p1);
+            a[2][c] = 0.125 * (p2 + p6);
+            a[6][c] = 0.125 * (p6 - p2);
+            a[3][c] = 0.125 * (p3 + p7);
+            a[7][c] = 0.125 * (p7 - p3);
           }
       }
 
-      /** f_I = (1/8) Σ_p Λ_pI F_p (the transpose transform, scaled). */
+      /** f_I = (1/8) Σ_p Λ_pI F_p (the transpose butterfly, scaled). */
       inline void
       from_modes(const double (&F)[8][3], double (&f)[8][3])
       {
-        double t[8][3];
         for (unsigned int c = 0; c < 3; ++c)
           {
-            for (unsigned int I = 0; I < 4; ++I)
-              {
-                t[I][c]     = F[I][c] - F[I + 4][c];
-                t[I + 4][c] = F[I][c] + F[I + 4][c];
-              }
-            for (unsigned int I : {0u, 1u, 4u, 5u})
-              {
-                f[I][c]     = t[I][c] - t[I + 2][c];
-                f[I + 2][c] = t[I][c] + t[I + 2][c];
-              }
-            for (unsigned int I = 0; I < 8; I += 2)
-              {
-                t[I][c]     = 0.125 * (f[I][c] - f[I + 1][c]);
-                t[I + 1][c] = 0.125 * (f[I][c] + f[I + 1][c]);
-              }
-            for (unsigned int I = 0; I < 8; ++I)
-              f[I][c] = t[I][c];
+            // ζ, then η, then ξ (transposes of the forward stages).
+            const double q0 = F[0][c] - F[4][c], q4 = F[0][c] + F[4][c];
+            const double q1 = F[1][c] - F[5][c], q5 = F[1][c] + F[5][c];
+            const double q2 = F[2][c] - F[6][c], q6 = F[2][c] + F[6][c];
+            const double q3 = F[3][c] - F[7][c], q7 = F[3][c] + F[7][c];
+            const double r0 = q0 - q2, r2 = q0 + q2, r1 = q1 - q3, r3 = q1 + q3;
+            const double r4 = q4 - q6, r6 = q4 + q6, r5 = q5 - q7, r7 = q5 + q7;
+            f[0][c] = 0.125 * (r0 - r1);
+            f[1][c] = 0.125 * (r0 + r1);
+            f[2][c] = 0.125 * (r2 - r3);
+            f[3][c] = 0.125 * (r2 + r3);
+            f[4][c] = 0.125 * (r4 - r5);
+            f[5][c] = 0.125 * (r4 + r5);
+            f[6][c] = 0.125 * (r6 - r7);
+            f[7][c] = 0.125 * (r6 + r7);
           }
       }
 
@@ -98,33 +94,47 @@ namespace IceImpact
 
       /**
        * The exact volume and its modal gradient g_p = ∂V/∂a_p (g_0 = g_7 = 0)
-       * of the hexahedron with modal coordinates @p a.
+       * of the hexahedron with modal coordinates @p a. Written out on local
+       * variables so that the compiler keeps everything in registers.
        */
       inline double
       volume_gradient(const double (&a)[8][3], double (&g)[8][3])
       {
         constexpr double e = 8. / 3.;
-        for (unsigned int p = 0; p < 8; ++p)
-          g[p][0] = g[p][1] = g[p][2] = 0.;
-        // p labels: A = a1 (ξ), B = a2 (η), C = a4 (ζ), F = a3 (ξη),
-        // E = a5 (ξζ), D = a6 (ηζ).
-        cross(a[2], a[4], 8., g[1]);
-        cross(a[5], a[3], -e, g[1]);
-        cross(a[4], a[1], 8., g[2]);
-        cross(a[6], a[3], e, g[2]);
-        cross(a[1], a[2], 8., g[4]);
-        cross(a[6], a[5], -e, g[4]);
-        cross(a[3], a[2], e, g[6]);
-        cross(a[5], a[4], -e, g[6]);
-        cross(a[3], a[1], -e, g[5]);
-        cross(a[4], a[6], -e, g[5]);
-        cross(a[2], a[6], e, g[3]);
-        cross(a[1], a[5], -e, g[3]);
-        // Euler: V is homogeneous of degree 3 in the a_p, so 3V = Σ_p a_p·g_p.
-        double V = 0;
-        for (unsigned int p = 1; p < 7; ++p)
-          V += a[p][0] * g[p][0] + a[p][1] * g[p][1] + a[p][2] * g[p][2];
-        return V / 3.;
+        // A = a1 (ξ), B = a2 (η), C = a4 (ζ), F = a3 (ξη), E = a5 (ξζ), D = a6 (ηζ).
+        const double A0 = a[1][0], A1 = a[1][1], A2 = a[1][2];
+        const double B0 = a[2][0], B1 = a[2][1], B2 = a[2][2];
+        const double C0 = a[4][0], C1 = a[4][1], C2 = a[4][2];
+        const double F0 = a[3][0], F1 = a[3][1], F2 = a[3][2];
+        const double E0 = a[5][0], E1 = a[5][1], E2 = a[5][2];
+        const double D0 = a[6][0], D1 = a[6][1], D2 = a[6][2];
+#define ICE_IMPACT_CROSS(X, Y, n)                                               \
+  const double n##0 = X##1 * Y##2 - X##2 * Y##1, n##1 = X##2 * Y##0 - X##0 * Y##2, \
+               n##2 = X##0 * Y##1 - X##1 * Y##0
+        ICE_IMPACT_CROSS(B, C, BC);
+        ICE_IMPACT_CROSS(E, F, EF);
+        ICE_IMPACT_CROSS(C, A, CA);
+        ICE_IMPACT_CROSS(D, F, DF);
+        ICE_IMPACT_CROSS(A, B, AB);
+        ICE_IMPACT_CROSS(D, E, DE);
+        ICE_IMPACT_CROSS(F, B, FB);
+        ICE_IMPACT_CROSS(E, C, EC);
+        ICE_IMPACT_CROSS(F, A, FA);
+        ICE_IMPACT_CROSS(C, D, CD);
+        ICE_IMPACT_CROSS(B, D, BD);
+        ICE_IMPACT_CROSS(A, E, AE);
+#undef ICE_IMPACT_CROSS
+        g[0][0] = g[0][1] = g[0][2] = g[7][0] = g[7][1] = g[7][2] = 0.;
+        g[1][0] = 8. * BC0 - e * EF0, g[1][1] = 8. * BC1 - e * EF1, g[1][2] = 8. * BC2 - e * EF2;
+        g[2][0] = 8. * CA0 + e * DF0, g[2][1] = 8. * CA1 + e * DF1, g[2][2] = 8. * CA2 + e * DF2;
+        g[4][0] = 8. * AB0 - e * DE0, g[4][1] = 8. * AB1 - e * DE1, g[4][2] = 8. * AB2 - e * DE2;
+        g[6][0] = e * (FB0 - EC0), g[6][1] = e * (FB1 - EC1), g[6][2] = e * (FB2 - EC2);
+        g[5][0] = -e * (FA0 + CD0), g[5][1] = -e * (FA1 + CD1), g[5][2] = -e * (FA2 + CD2);
+        g[3][0] = e * (BD0 - AE0), g[3][1] = e * (BD1 - AE1), g[3][2] = e * (BD2 - AE2);
+        // V = 8 [A,B,C] + 8/3 ([B,D,F] - [A,E,F] - [C,D,E]).
+        return 8. * (A0 * BC0 + A1 * BC1 + A2 * BC2) +
+               e * ((F0 * BD0 + F1 * BD1 + F2 * BD2) - (A0 * EF0 + A1 * EF1 + A2 * EF2) -
+                    (C0 * DE0 + C1 * DE1 + C2 * DE2));
       }
     } // namespace Hexahedron
   }   // namespace Solver
