@@ -132,10 +132,11 @@ main(int argc, char **argv)
   const double erosion = per(t.erosion), contact = per(t.contact), update = per(t.update),
                material = per(t.material), internal = per(t.internal_force) - material;
   const double total = 1e9 * loop_max * ranks / cycles;
-  const auto   energy = solver->energies();
+  const auto         energy   = solver->energies();
+  const unsigned int n_active = solver->n_active_elements();
   if (root)
     {
-      std::cout << "Case '" << name << "': " << solver->n_active_elements() << " active elements, "
+      std::cout << "Case '" << name << "': " << n_active << " active elements, "
                 << solver->get_step() << " steps to t = " << solver->get_time() << " s, " << ranks
                 << " rank(s), " << solver->n_eroded() << " eroded\n"
                 << std::fixed << std::setprecision(1)

@@ -10,8 +10,7 @@
 #include <ice_impact/solver/hexahedron.h>
 
 #include <cmath>
-#include <random>
-
+#include "patch_mesh.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -22,43 +21,16 @@ using testing::fmt;
 int
 main()
 {
-  // 27 nodes on a 3x3x3 lattice of spacing 0.5, all perturbed.
-  std::mt19937                           rng(7);
-  std::uniform_real_distribution<double> jitter(-0.08, 0.08);
-  std::vector<double>                    X(27 * 3);
-  for (unsigned int k = 0; k < 3; ++k)
-    for (unsigned int j = 0; j < 3; ++j)
-      for (unsigned int i = 0; i < 3; ++i)
-        {
-          const unsigned int n = i + 3 * j + 9 * k;
-          X[3 * n + 0]         = 0.5 * i + jitter(rng);
-          X[3 * n + 1]         = 0.5 * j + jitter(rng);
-          X[3 * n + 2]         = 0.5 * k + jitter(rng);
-        }
-  const unsigned int centre = 13;
+  // Every vertex perturbed, and the centre node far off-centre.
+  testing::PatchMesh patch(0.08);
+  std::vector<double> &X        = patch.X;
+  ElementArrays &      elements = patch.elements;
+  const unsigned int   centre   = testing::PatchMesh::centre;
   X[3 * centre + 0] += 0.12;
   X[3 * centre + 1] -= 0.1;
   X[3 * centre + 2] += 0.09;
 
-  ElementArrays elements;
-  elements.resize(8);
-  for (unsigned int k = 0; k < 2; ++k)
-    for (unsigned int j = 0; j < 2; ++j)
-      for (unsigned int i = 0; i < 2; ++i)
-        {
-          const unsigned int e = i + 2 * j + 4 * k;
-          for (unsigned int c = 0; c < 8; ++c)
-            {
-              const unsigned int n =
-                (i + (c & 1)) + 3 * (j + ((c >> 1) & 1)) + 9 * (k + ((c >> 2) & 1));
-              elements.nodes[e][c] = 3 * n;
-            }
-          elements.density[e] = 900;
-          elements.hourglass[e].fill(0.);
-        }
-
-  // Exact volume: the patch volume from the element volumes equals the
-  // volume of the polyhedron... checked against 2x2x2 Gauss quadrature.
+  // The exact volume formula against 2x2x2 Gauss quadrature of det J.
   double total_volume = 0, gauss_volume = 0;
   for (unsigned int e = 0; e < 8; ++e)
     {
@@ -92,14 +64,7 @@ main()
   check(std::abs(total_volume - gauss_volume) < 1e-13, "exact volume formula equals 2x2x2 Gauss (" +
                                                          fmt(total_volume, 10) + " m^3)");
   for (unsigned int e = 0; e < 8; ++e)
-    {
-      double x[8][3], a[8][3], g[8][3];
-      for (unsigned int I = 0; I < 8; ++I)
-        for (unsigned int c = 0; c < 3; ++c)
-          x[I][c] = X[elements.nodes[e][I] + c];
-      Hexahedron::to_modes(x, a);
-      elements.reference_volume[e] = Hexahedron::volume_gradient(a, g);
-    }
+    elements.reference_volume[e] = patch.volume(e, X);
 
   dealii::ParameterHandler prm;
   Material::LinearElastic::declare_parameters(prm);

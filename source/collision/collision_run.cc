@@ -285,7 +285,8 @@ namespace IceImpact
       const Solver::EnergyBalance final_energy = record();
       write_snapshot();
 
-      const double cycles = Utilities::MPI::sum(solver->element_cycles(), communicator);
+      const double       cycles  = Utilities::MPI::sum(solver->element_cycles(), communicator);
+      const unsigned int tension = solver->n_failed_in_tension();
       if (root)
         {
           std::ofstream curves(output.directory + "/design_curves.csv");
@@ -303,7 +304,8 @@ namespace IceImpact
               << 1e9 * seconds / cycles << " ns per element-cycle, all ranks)\n"
               << "  peak contact force   " << peak_force / 1e6 << " MN\n"
               << "  max penetration      " << max_penetration << " m\n"
-              << "  eroded elements      " << solver->n_eroded() << '\n'
+              << "  eroded elements      " << solver->n_eroded() << " (" << tension
+              << " by the tensile cut-off)\n"
               << "  energy balance error " << 100 * final_energy.relative_error() << " %\n"
               << "Results in " << output.directory << "/ (time_history.csv, solution.pvd)\n";
           if (output.plots &&

@@ -22,6 +22,10 @@ namespace IceImpact
       prm.declare_entry("Driven velocity", "0, 0, 0",
                         dealii::Patterns::List(dealii::Patterns::Double(), 3, 3),
                         "Velocity of the driven nodes [m/s] (paper §3.2: 2 m/s).");
+      prm.declare_entry("Driven components", "x, y, z",
+                        dealii::Patterns::MultipleSelection("x|y|z"),
+                        "Velocity components that the driven layer prescribes; the others "
+                        "are free (e.g. 'z' for a frictionless platen in a crushing test).");
       prm.declare_entry("Symmetry planes", "", dealii::Patterns::Anything(),
                         "Planes 'x|y|z VALUE' separated by ';' on which nodes keep zero "
                         "normal velocity (symmetry of the model about the plane).");
@@ -39,6 +43,9 @@ namespace IceImpact
       driven = NodeSelector(prm.get("Driven nodes"), "Driven nodes");
       const auto v = parse_number_list(prm.get("Driven velocity"), "Driven velocity");
       driven_velocity = dealii::Tensor<1, 3>({v[0], v[1], v[2]});
+      const std::string components = prm.get("Driven components");
+      for (unsigned int c = 0; c < 3; ++c)
+        driven_components[c] = components.find(static_cast<char>('x' + c)) != std::string::npos;
       const auto w = parse_number_list(prm.get("Initial velocity"), "Initial velocity");
       initial_velocity = dealii::Tensor<1, 3>({w[0], w[1], w[2]});
 

@@ -11,7 +11,7 @@ namespace IceImpact
     using namespace dealii;
 
     ContactReport
-    ExplicitSolver::contact_report() const
+    ExplicitSolver::contact_report(const bool with_areas) const
     {
       ContactReport report;
       if (!plate.enabled)
@@ -32,6 +32,14 @@ namespace IceImpact
         std::max(0., current_time * (plate.velocity * plate.normal) - body_shift * plate.normal -
                        initial_gap);
 
+      unsigned int n_contact = 0;
+      for (const unsigned int i : contact_candidates)
+        n_contact += (contact_force.local_element(i) != 0 || contact_force.local_element(i + 1) != 0 ||
+                      contact_force.local_element(i + 2) != 0);
+      report.n_contact_nodes = Utilities::MPI::sum(n_contact, communicator);
+      if (!with_areas)
+        return report;
+
       // Nominal area: section of the undeformed body (eroded cells
       // included) by the plate plane, both in the body's frame.
       const Point<3> plane_point = plate.point(current_time) - body_shift;
@@ -51,8 +59,7 @@ namespace IceImpact
       // nodes that is in contact.
       VectorType status(contact_force);
       status.update_ghost_values();
-      double       actual = 0;
-      unsigned int n_contact = 0;
+      double actual = 0;
       for (unsigned int e = 0; e < elements.size(); ++e)
         {
           if (elements.states[e].failed)
@@ -87,11 +94,7 @@ namespace IceImpact
               actual += 0.25 * area * n_touching;
             }
         }
-      for (const unsigned int i : contact_candidates)
-        n_contact += (contact_force.local_element(i) != 0 || contact_force.local_element(i + 1) != 0 ||
-                      contact_force.local_element(i + 2) != 0);
-      report.actual_area     = Utilities::MPI::sum(actual, communicator);
-      report.n_contact_nodes = Utilities::MPI::sum(n_contact, communicator);
+      report.actual_area = Utilities::MPI::sum(actual, communicator);
       return report;
     }
   } // namespace Solver

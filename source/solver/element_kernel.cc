@@ -194,6 +194,7 @@ namespace IceImpact
                                    model.failure_strain_measure(state));
               if (failure != Material::FailureMode::none)
                 {
+                  totals.failed_in_tension += failure == Material::FailureMode::tension;
                   // A failed element carries no stress from now on; its
                   // energy leaves the active balance for the eroded term.
                   state.failed  = true;

@@ -110,6 +110,7 @@ namespace IceImpact
       apply_prescribed_velocities(1., 0.);
       velocity.update_ghost_values();
       accumulated.initial_kinetic = local_kinetic_energy();
+      kinetic_product             = accumulated.initial_kinetic;
 
       const double stable = estimate_stable_time_step();
       if (time.fixed_time_step > 0)
@@ -235,6 +236,7 @@ namespace IceImpact
                 vertex_ids[cell->face(f)->vertex_index(k)].insert(cell->face(f)->boundary_id());
 
       prescribed.clear();
+      prescribed_is_driven.clear();
       contact_candidates.clear();
       std::vector<bool>                    seen(triangulation.n_vertices(), false);
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
@@ -262,9 +264,10 @@ namespace IceImpact
                                      ")");
                 for (unsigned int c = 0; c < 3; ++c)
                   {
+                    const std::size_t before = prescribed.size();
                     if (fixed)
                       prescribed.emplace_back(node + c, 0.);
-                    else if (driven)
+                    else if (driven && bc.driven_components[c])
                       prescribed.emplace_back(node + c, bc.driven_velocity[c]);
                     else
                       for (const auto &[axis, value] : bc.symmetry_planes)
@@ -273,6 +276,8 @@ namespace IceImpact
                             prescribed.emplace_back(node + c, 0.);
                             break;
                           }
+                    if (prescribed.size() > before)
+                      prescribed_is_driven.push_back(driven && !fixed && bc.driven_components[c]);
                   }
               }
           }
@@ -330,18 +335,24 @@ namespace IceImpact
     double
     ExplicitSolver::apply_prescribed_velocities(const double dt_mean, const double previous_step)
     {
-      // Reaction R^{n+1} = m (v_prescribed - v^{n+½}) / Δt_mean - f^{n+1};
-      // its work over the step is ½ (R^n + R^{n+1}) · Δu^{n+½}.
+      // Called after the free update v = v^{n+½} + Δt_mean f/m. The reaction
+      // R^{n+1} = m (v_prescribed - v^{n+½}) / Δt_mean - f^{n+1}
+      //         = m (v_prescribed - v_free) / Δt_mean
+      // does the work ½ (R^n + R^{n+1}) · Δu^{n+½} over the step, and the
+      // kinetic energy product (see advance()) is corrected for the override.
       double work = 0;
       for (const auto &[i, value] : prescribed)
         {
-          const double v_old = velocity.local_element(i);
-          const double R     = previous_step > 0 ?
-                                 mass.local_element(i) * (value - v_old) / dt_mean -
-                                   force.local_element(i) :
-                                 0.;
-          work += 0.5 * (reaction.local_element(i) + R) * v_old * previous_step;
-          reaction.local_element(i) = R;
+          const double m      = mass.local_element(i);
+          const double v_free = velocity.local_element(i);
+          if (previous_step > 0)
+            {
+              const double v_old = v_free - dt_mean * force.local_element(i) / m;
+              const double R     = m * (value - v_free) / dt_mean;
+              work += 0.5 * (reaction.local_element(i) + R) * v_old * previous_step;
+              kinetic_product += 0.5 * m * v_old * (value - v_free);
+              reaction.local_element(i) = R;
+            }
           velocity.local_element(i) = value;
         }
       return work;
@@ -415,19 +426,22 @@ namespace IceImpact
       const double dt_mean = 0.5 * (dt + dt_new);
       {
         const auto start = Clock::now();
-        // The reaction work uses v^{n+½} before it is overwritten.
-        const double reaction_work = apply_prescribed_velocities(dt_mean, dt);
-        double *          v = velocity.begin();
-        const double *    f = force.begin();
-        const double *    m = mass.begin();
-        bool              finite = true;
+        // Kinetic energy at the integer step, ½ m v^{n+½}·v^{n+3/2}: with
+        // the trapezoidal work terms it makes the discrete energy of the
+        // central-difference scheme exactly conserved for linear forces.
+        double *      v      = velocity.begin();
+        const double *f      = force.begin();
+        const double *m      = mass.begin();
+        bool          finite = true;
+        kinetic_product      = 0;
         for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
           {
+            const double v_old = v[i];
             v[i] += dt_mean * f[i] / m[i];
+            kinetic_product += 0.5 * m[i] * v_old * v[i];
             finite = finite && std::isfinite(v[i]);
           }
-        for (const auto &[i, value] : prescribed)
-          v[i] = value;
+        const double reaction_work = apply_prescribed_velocities(dt_mean, dt);
         if (Utilities::MPI::min(finite ? 1 : 0, communicator) == 0)
           throw InstabilityError("velocity became NaN or infinite at step " +
                                  std::to_string(step_number + 1) + ", t = " + format(t_new) +
@@ -443,6 +457,7 @@ namespace IceImpact
       accumulated.eroded_internal += totals.eroded_internal;
       mass_eroded += totals.eroded_mass;
       failed_not_removed += totals.newly_failed;
+      failed_in_tension += totals.failed_in_tension;
 
       current_time = t_new;
       dt           = dt_new;
@@ -512,7 +527,9 @@ namespace IceImpact
       // Nodes left without elements are gone, and nodes keep their velocity
       // but lose the mass of their eroded neighbours: the difference is the
       // eroded kinetic energy.
-      accumulated.eroded_kinetic += kinetic_before - local_kinetic_energy();
+      const double kinetic_loss = kinetic_before - local_kinetic_energy();
+      accumulated.eroded_kinetic += kinetic_loss;
+      kinetic_product -= kinetic_loss;
       total_eroded += Utilities::MPI::sum(removed, communicator);
       failed_not_removed = 0;
     }
@@ -539,7 +556,7 @@ namespace IceImpact
           internal += elements.internal_energy[e];
         }
       EnergyBalance result;
-      result.kinetic         = sum(local_kinetic_energy(), communicator);
+      result.kinetic         = sum(kinetic_product, communicator);
       result.elastic         = sum(elastic, communicator);
       result.plastic         = sum(internal, communicator) - result.elastic;
       result.contact         = sum(accumulated.contact, communicator);
@@ -570,6 +587,27 @@ namespace IceImpact
       for (unsigned int i = 0; i < mass.locally_owned_size(); i += 3)
         m += mass.local_element(i);
       return sum(m, communicator);
+    }
+
+
+    Tensor<1, 3>
+    ExplicitSolver::driven_reaction() const
+    {
+      Tensor<1, 3> local;
+      for (unsigned int k = 0; k < prescribed.size(); ++k)
+        if (prescribed_is_driven[k])
+          local[prescribed[k].first % 3] += reaction.local_element(prescribed[k].first);
+      Tensor<1, 3> total;
+      for (unsigned int c = 0; c < 3; ++c)
+        total[c] = Utilities::MPI::sum(local[c], communicator);
+      return total;
+    }
+
+
+    unsigned int
+    ExplicitSolver::n_failed_in_tension() const
+    {
+      return Utilities::MPI::sum(failed_in_tension, communicator);
     }
 
 

@@ -5,6 +5,7 @@
 
 #include <ice_impact/solver/node_selector.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,8 @@ namespace IceImpact
       NodeSelector         fixed;
       NodeSelector         driven;
       dealii::Tensor<1, 3> driven_velocity;
+      /** Which velocity components the driven layer prescribes. */
+      std::array<bool, 3> driven_components{{true, true, true}};
       /** Symmetry planes: (axis, coordinate). */
       std::vector<std::pair<unsigned int, double>> symmetry_planes;
       dealii::Tensor<1, 3>                         initial_velocity;

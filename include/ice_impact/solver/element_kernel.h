@@ -48,6 +48,7 @@ namespace IceImpact
       double       eroded_internal       = 0; ///< energy of elements that failed now
       double       eroded_mass           = 0; ///< their mass
       unsigned int newly_failed          = 0;
+      unsigned int failed_in_tension     = 0; ///< of which by the tensile cut-off
       double       material_seconds      = 0; ///< wall time in the material update
       int          inverted_element      = -1; ///< first element with V <= 0, or -1
     };

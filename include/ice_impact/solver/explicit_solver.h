@@ -128,9 +128,16 @@ namespace IceImpact
       EnergyBalance
       energies() const;
 
-      /** Contact force, penetration and areas (collective). */
+      /** Reaction force of the driven layer on the body [N] (collective). */
+      dealii::Tensor<1, 3>
+      driven_reaction() const;
+
+      /**
+       * Contact force, penetration and (if @p with_areas) the nominal and
+       * actual contact areas (collective).
+       */
       ContactReport
-      contact_report() const;
+      contact_report(const bool with_areas = true) const;
 
       /** Number of eroded elements so far (global). */
       unsigned int
@@ -138,6 +145,10 @@ namespace IceImpact
       {
         return total_eroded;
       }
+
+      /** Elements failed so far by the tensile cut-off (collective). */
+      unsigned int
+      n_failed_in_tension() const;
 
       /** Global counts (collective). */
       unsigned int
@@ -168,6 +179,11 @@ namespace IceImpact
       get_velocity() const
       {
         return velocity;
+      }
+      const VectorType &
+      get_mass() const
+      {
+        return mass;
       }
       const VectorType &
       get_reference_position() const
@@ -257,6 +273,8 @@ namespace IceImpact
       std::vector<unsigned int> contact_candidates;
       /** Owned DoF indices (local) with a prescribed velocity, and its value. */
       std::vector<std::pair<unsigned int, double>> prescribed;
+      /** Whether each prescribed entry belongs to the driven layer. */
+      std::vector<bool> prescribed_is_driven;
 
       double       length_scale = 1; ///< body size, for tolerances
       double       initial_gap  = 0; ///< plate to body at t = 0
@@ -266,10 +284,12 @@ namespace IceImpact
       unsigned int steps_since_dt_update = 0;
       unsigned int steps_since_removal   = 0;
       unsigned int failed_not_removed    = 0; ///< local
+      unsigned int failed_in_tension     = 0; ///< local, all time
       unsigned int total_eroded          = 0; ///< global
       double       mass_eroded           = 0; ///< local
 
       EnergyBalance accumulated; ///< local sums of the incremental terms
+      double        kinetic_product = 0; ///< local ½ Σ m v^{n-½}·v^{n+½}
       double        local_element_cycles = 0;
       Timings       timings;
     };
