@@ -179,6 +179,13 @@ namespace IceImpact
     Run::execute(std::ostream &out, const MPI_Comm communicator) const
     {
       const bool root = Utilities::MPI::this_mpi_process(communicator) == 0;
+      const auto wall_start = std::chrono::steady_clock::now();
+      const auto wall       = [&]() {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      };
+      // Set up first: a scenario that cannot start leaves no output behind.
+      auto solver = make_solver(communicator);
+
       // Rank 0 checks and creates the folder; everybody learns the verdict.
       std::string error;
       if (root)
@@ -194,12 +201,6 @@ namespace IceImpact
       if (!error.empty())
         throw InputError("Output/Directory", error.substr(error.find(": ") + 2));
 
-      const auto wall_start = std::chrono::steady_clock::now();
-      const auto wall       = [&]() {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-      };
-
-      auto solver = make_solver(communicator);
       const unsigned int n_elements = solver->n_active_elements();
       if (root)
         out << "Collision: " << shape_name << " iceberg, " << n_elements << " elements on "

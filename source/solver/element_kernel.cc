@@ -186,46 +186,57 @@ namespace IceImpact
               if (!s.active)
                 continue;
 
-              elements.internal_energy[e] +=
-                s.mid_volume * 0.5 * ((s.rotated_old_stress + state.stress) * s.strain_increment);
-
               const Material::FailureMode failure =
                 model.failure_mode(Material::pressure(state.stress),
                                    model.failure_strain_measure(state));
-              if (failure != Material::FailureMode::none)
-                {
-                  totals.failed_in_tension += failure == Material::FailureMode::tension;
-                  // A failed element carries no stress from now on; its
-                  // energy leaves the active balance for the eroded term.
-                  state.failed  = true;
-                  state.stress  = SymmetricTensor<2, 3>();
-                  totals.eroded_internal += elements.internal_energy[e] + elements.hourglass_energy[e];
-                  totals.eroded_mass += elements.density[e] * elements.reference_volume[e];
-                  elements.internal_energy[e]  = 0;
-                  elements.hourglass_energy[e] = 0;
-                  elements.hourglass[e].fill(0.);
-                  ++totals.newly_failed;
-                  continue;
-                }
-
+              const bool fails = failure != Material::FailureMode::none;
+              // Trapezoidal work over the step of the stress, the hourglass
+              // forces Q_α and the bulk viscosity q: each acted with its old
+              // value in the forces at the start of the step and acts with its
+              // new value at the end -- except in an element failing now,
+              // which exerts no end-of-step force (so only the old values work,
+              // consistent with the nodal forces actually applied).
+              elements.internal_energy[e] +=
+                s.mid_volume * 0.5 *
+                (s.rotated_old_stress + (fails ? SymmetricTensor<2, 3>() : state.stress)) *
+                s.strain_increment;
               // Q_α ← R Q_α + k Δq_α (rotated with the material, Hughes-Winget).
               double Q[4][3];
               auto & stored = elements.hourglass[e];
-              double work   = 0;
+              double hourglass_work = 0;
               for (unsigned int m = 0; m < 4; ++m)
                 for (unsigned int i = 0; i < 3; ++i)
                   {
                     double rotated = 0;
                     for (unsigned int j = 0; j < 3; ++j)
                       rotated += s.rotation[i][j] * stored[3 * m + j];
-                    Q[m][i] = rotated + s.hourglass_stiffness * s.hourglass_increment[m][i];
-                    work += 0.5 * (rotated + Q[m][i]) * s.hourglass_increment[m][i];
+                    Q[m][i] = fails ? 0. : rotated + s.hourglass_stiffness * s.hourglass_increment[m][i];
+                    hourglass_work += 0.5 * (rotated + Q[m][i]) * s.hourglass_increment[m][i];
                     stored[3 * m + i] = Q[m][i];
                   }
-              elements.hourglass_energy[e] += work;
-              totals.hourglass_work += work;
-              totals.bulk_viscosity_work +=
-                -s.bulk_viscosity * dealii::trace(s.strain_increment) * s.mid_volume;
+              const double q_new = fails ? 0. : s.bulk_viscosity;
+              const double bulk_work = -0.5 * (elements.bulk_viscosity[e] + q_new) *
+                                       dealii::trace(s.strain_increment) * s.mid_volume;
+              elements.bulk_viscosity[e] = q_new;
+              elements.hourglass_energy[e] += hourglass_work;
+              totals.hourglass_work += hourglass_work;
+              totals.bulk_viscosity_work += bulk_work;
+
+              if (fails)
+                {
+                  totals.failed_in_tension += failure == Material::FailureMode::tension;
+                  // A failed element carries no stress from now on; its
+                  // internal and hourglass energy leave the active balance for
+                  // the eroded term.
+                  state.failed = true;
+                  state.stress = SymmetricTensor<2, 3>();
+                  totals.eroded_internal += elements.internal_energy[e] + elements.hourglass_energy[e];
+                  totals.hourglass_work -= elements.hourglass_energy[e];
+                  elements.internal_energy[e]  = 0;
+                  elements.hourglass_energy[e] = 0;
+                  ++totals.newly_failed;
+                  continue;
+                }
 
               double g[8][3];
               const double V = Hexahedron::volume_gradient(s.end_modes, g);

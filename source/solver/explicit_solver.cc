@@ -182,6 +182,7 @@ namespace IceImpact
               next.density[e]          = previous->density[old];
               next.internal_energy[e]  = previous->internal_energy[old];
               next.hourglass_energy[e] = previous->hourglass_energy[old];
+              next.bulk_viscosity[e]   = previous->bulk_viscosity[old];
             }
           else
             {
@@ -193,7 +194,7 @@ namespace IceImpact
               next.reference_volume[e] = Hexahedron::volume_gradient(a, g);
               next.density[e]          = body.material->density();
               next.hourglass[e].fill(0.);
-              next.internal_energy[e] = next.hourglass_energy[e] = 0;
+              next.internal_energy[e] = next.hourglass_energy[e] = next.bulk_viscosity[e] = 0;
               AssertThrow(next.reference_volume[e] > 0,
                           ExcMessage("the mesh has an inverted or degenerate cell at " +
                                      format(cells[e]->center()[0]) + ", " +
@@ -308,6 +309,9 @@ namespace IceImpact
       double local = stable_time_step(*body.material, view, elements, 0, elements.size(),
                                       element_settings.finite_deformation);
       double stable = Utilities::MPI::min(local, communicator) * time.safety_factor;
+      // Every element eroded: nothing limits the step any more.
+      if (std::isinf(stable) && dt > 0 && n_active_elements() == 0)
+        return dt;
       if (element_settings.bulk_viscosity)
         {
           // LS-DYNA: Δt = l / (Q + sqrt(Q² + c²)) with Q = C_l c from the
@@ -455,7 +459,6 @@ namespace IceImpact
       accumulated.hourglass += totals.hourglass_work;
       accumulated.bulk_viscosity += totals.bulk_viscosity_work;
       accumulated.eroded_internal += totals.eroded_internal;
-      mass_eroded += totals.eroded_mass;
       failed_not_removed += totals.newly_failed;
       failed_in_tension += totals.failed_in_tension;
 
@@ -504,6 +507,7 @@ namespace IceImpact
           if (elements.states[e].failed)
             {
               element_cells[e]->set_active_fe_index(eroded_fe);
+              mass_eroded += elements.density[e] * elements.reference_volume[e];
               ++removed;
             }
         }

@@ -48,13 +48,16 @@ namespace IceImpact
         return trial;
       }
 
-      /** Elastic strain energy per volume, ½ σ : C⁻¹ : σ. */
+      /**
+       * Elastic strain energy per volume, ½ σ : C⁻¹ : σ
+       * = ½ (σ_m² / K + s:s / (2G)) with σ_m = tr σ / 3.
+       */
       double
       strain_energy_density(const dealii::SymmetricTensor<2, 3> &stress) const
       {
-        const double                        p = dealii::trace(stress) / 3.;
-        const dealii::SymmetricTensor<2, 3> s = dealii::deviator(stress);
-        return 0.5 * (9. * p * p / (3. * bulk_modulus) + (s * s) / (2. * shear_modulus));
+        const double                        mean = dealii::trace(stress) / 3.;
+        const dealii::SymmetricTensor<2, 3> s    = dealii::deviator(stress);
+        return 0.5 * (mean * mean / bulk_modulus + (s * s) / (2. * shear_modulus));
       }
 
       /** Dilatational wave speed sqrt((λ + 2G) / ρ). */

@@ -29,6 +29,8 @@ namespace IceImpact
       /** Work done on the element by its stress and by hourglass forces. */
       std::vector<double> internal_energy;
       std::vector<double> hourglass_energy;
+      /** Bulk viscosity pressure q of the last step (for its trapezoidal work). */
+      std::vector<double> bulk_viscosity;
       /** Index of the element's cell in the rank's list of owned cells. */
       std::vector<unsigned int> cell_index;
 
@@ -48,6 +50,7 @@ namespace IceImpact
         density.resize(n);
         internal_energy.resize(n);
         hourglass_energy.resize(n);
+        bulk_viscosity.resize(n);
         cell_index.resize(n);
       }
     };

@@ -46,7 +46,6 @@ namespace IceImpact
       double       hourglass_work        = 0; ///< this step
       double       bulk_viscosity_work   = 0; ///< this step
       double       eroded_internal       = 0; ///< energy of elements that failed now
-      double       eroded_mass           = 0; ///< their mass
       unsigned int newly_failed          = 0;
       unsigned int failed_in_tension     = 0; ///< of which by the tensile cut-off
       double       material_seconds      = 0; ///< wall time in the material update
