@@ -1,0 +1,112 @@
+// Rank-count independence (SPEC §11): the spherical iceberg struck by the
+// rigid plate, with elements eroding near the contact, run on all ranks of
+// MPI_COMM_WORLD and again on one rank alone. Reference: the serial run --
+// the contact-force histories must agree within 1e-6 (relative to the peak
+// force) and the eroded-element counts exactly. Run on 1 and 2 ranks.
+
+#include <deal.II/base/mpi.h>
+
+#include <ice_impact/application.h>
+#include <ice_impact/collision/collision_run.h>
+
+#include <cmath>
+
+#include "tests.h"
+
+using namespace IceImpact;
+using testing::check;
+using testing::fmt;
+
+namespace
+{
+  struct History
+  {
+    std::vector<double>       force;
+    std::vector<unsigned int> eroded;
+  };
+
+  History
+  run(const MPI_Comm communicator)
+  {
+    dealii::ParameterHandler prm;
+    declare_parameters(prm);
+    prm.parse_input_from_string(R"(
+      set Mode = collision
+      subsection Iceberg
+        set Shape = sphere
+        subsection Shapes
+          subsection sphere
+            set Radius = 1
+            set Element size = 0.2
+          end
+        end
+      end
+      subsection Temperature profile
+        set Model = linear
+        set Surface temperature = -1
+        set Core temperature = -16
+      end
+      subsection Material models
+        subsection tsai-wu ice
+          subsection Failure
+            set Initial failure strain = 0.005
+          end
+        end
+      end
+      subsection Rigid plate
+        set Point = 0, 0, -1
+        set Velocity = 0, 0, 4
+      end
+      subsection Boundary conditions
+        set Fixed nodes = boundary 1
+      end
+      subsection Time
+        set End time = 1
+      end
+    )");
+    Collision::Run run;
+    run.parse_parameters(prm);
+    auto    solver = run.make_solver(communicator);
+    History h;
+    while (solver->get_step() < 600)
+      {
+        solver->advance();
+        if (solver->get_step() % 5 == 0)
+          {
+            h.force.push_back(solver->contact_report(false).normal_force);
+            h.eroded.push_back(solver->n_eroded());
+          }
+      }
+    return h;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  const History parallel = run(MPI_COMM_WORLD);
+  // The serial reference, on rank 0 only (its own communicator).
+  MPI_Comm self;
+  MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &self);
+  if (rank == 0)
+    {
+      const History serial = run(self);
+      double        peak = 0, worst = 0;
+      for (unsigned int k = 0; k < serial.force.size(); ++k)
+        peak = std::max(peak, std::abs(serial.force[k]));
+      for (unsigned int k = 0; k < serial.force.size(); ++k)
+        worst = std::max(worst, std::abs(parallel.force[k] - serial.force[k]) / peak);
+      check(peak > 0 && serial.eroded.back() > 0,
+            "the reference run has contact (peak " + fmt(peak / 1e6, 3) + " MN) and erosion (" +
+              std::to_string(serial.eroded.back()) + " elements)");
+      check(worst <= 1e-6, "contact force history on " +
+                             std::to_string(dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)) +
+                             " rank(s) equals the serial one within 1e-6 of the peak");
+      check(parallel.eroded == serial.eroded, "eroded-element counts identical at every sample");
+      MPI_Comm_free(&self);
+      return testing::finish();
+    }
+  return 0;
+}
