@@ -2,7 +2,9 @@
 // rigid plate, with elements eroding near the contact, run on all ranks of
 // MPI_COMM_WORLD and again on one rank alone. Reference: the serial run --
 // the contact-force histories must agree within 1e-6 (relative to the peak
-// force) and the eroded-element counts exactly. Run on 1 and 2 ranks.
+// force) and the eroded-element counts exactly. On several ranks the
+// erosion also rebalances the partition (p4est with cell weights), so the
+// element history must survive moving between ranks. Run on 1 and 2 ranks.
 
 #include <deal.II/base/mpi.h>
 
@@ -23,6 +25,7 @@ namespace
   {
     std::vector<double>       force;
     std::vector<unsigned int> eroded;
+    unsigned int              moved_cells = 0; ///< change of this rank's cell count
   };
 
   History
@@ -66,8 +69,15 @@ namespace
     )");
     Collision::Run run;
     run.parse_parameters(prm);
-    auto    solver = run.make_solver(communicator);
-    History h;
+    auto               solver = run.make_solver(communicator);
+    History            h;
+    const auto owned = [&]() {
+      unsigned int n = 0;
+      for (const auto &cell : solver->get_dof_handler().active_cell_iterators())
+        n += cell->is_locally_owned();
+      return n;
+    };
+    const unsigned int owned_before = owned();
     while (solver->get_step() < 600)
       {
         solver->advance();
@@ -77,6 +87,10 @@ namespace
             h.eroded.push_back(solver->n_eroded());
           }
       }
+    const unsigned int owned_after = owned();
+    h.moved_cells = dealii::Utilities::MPI::max(
+      owned_after > owned_before ? owned_after - owned_before : owned_before - owned_after,
+      communicator);
     return h;
   }
 } // namespace
@@ -105,6 +119,9 @@ main(int argc, char **argv)
                              std::to_string(dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD)) +
                              " rank(s) equals the serial one within 1e-6 of the peak");
       check(parallel.eroded == serial.eroded, "eroded-element counts identical at every sample");
+      const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+      check(n_ranks == 1 || parallel.moved_cells > 0,
+            "after erosion p4est rebalanced the ranks (element history moved with its cells)");
       MPI_Comm_free(&self);
       return testing::finish();
     }

@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace IceImpact
@@ -479,25 +480,41 @@ namespace IceImpact
     }
 
 
+    namespace
+    {
+      constexpr unsigned int n_nodal_fields = 4; // u, v, contact force, reaction
+
+      /** What travels with a cell when p4est moves it to another rank. */
+      struct CellRecord
+      {
+        bool                   active = false;
+        Material::PointState   state;
+        std::array<double, 12> hourglass{};
+        double                 reference_volume = 0, density = 0, internal_energy = 0,
+                               hourglass_energy = 0, bulk_viscosity = 0;
+        double                 nodal[8][3 * n_nodal_fields] = {};
+      };
+    } // namespace
+
+
     void
     ExplicitSolver::remove_failed_elements()
     {
       // Nodal values by vertex, for every node this rank stores.
-      constexpr unsigned int     n_fields = 4;
-      VectorType *               fields[n_fields] = {&displacement, &velocity, &contact_force,
-                                       &reaction};
-      std::vector<std::array<double, 3 * n_fields>> saved(triangulation.n_vertices());
-      std::vector<types::global_dof_index>           dofs(fe[active_fe].n_dofs_per_cell());
+      VectorType *fields[n_nodal_fields] = {&displacement, &velocity, &contact_force, &reaction};
+      std::vector<std::array<double, 3 * n_nodal_fields>> saved(triangulation.n_vertices());
+      std::vector<types::global_dof_index>                 dofs(fe[active_fe].n_dofs_per_cell());
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
           {
             cell->get_dof_indices(dofs);
             for (const unsigned int v : cell->vertex_indices())
-              for (unsigned int k = 0; k < n_fields; ++k)
+              for (unsigned int k = 0; k < n_nodal_fields; ++k)
                 for (unsigned int c = 0; c < 3; ++c)
                   saved[cell->vertex_index(v)][3 * k + c] = (*fields[k])(dofs[3 * v + c]);
           }
-      const double kinetic_before = local_kinetic_energy();
+      const double kinetic_half_before    = sum(local_kinetic_energy(), communicator);
+      const double kinetic_product_before = sum(kinetic_product, communicator);
 
       std::vector<int> previous_index(triangulation.n_active_cells(), -1);
       unsigned int     removed = 0;
@@ -511,29 +528,113 @@ namespace IceImpact
               ++removed;
             }
         }
-      const ElementArrays previous = std::move(elements);
+      ElementArrays previous = std::move(elements);
       element_cells.clear();
 
-      distribute_and_build();
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
-          {
-            cell->get_dof_indices(dofs);
-            for (const unsigned int v : cell->vertex_indices())
-              for (unsigned int k = 0; k < n_fields; ++k)
-                for (unsigned int c = 0; c < 3; ++c)
-                  (*fields[k])(dofs[3 * v + c]) = saved[cell->vertex_index(v)][3 * k + c];
-          }
+      if (time.repartition && Utilities::MPI::n_mpi_processes(communicator) > 1)
+        {
+          // Rebalance: cells with elements weigh 1000, eroded ones 1. Each
+          // cell carries its element history and its nodes' values.
+          const auto is_element = [&](const unsigned int c) {
+            return previous_index[c] >= 0 && !previous.states[previous_index[c]].failed;
+          };
+          const auto weight = triangulation.signals.weight.connect(
+            [&](const typename Triangulation<3>::cell_iterator &cell,
+                const typename Triangulation<3>::CellStatus) -> unsigned int {
+              return is_element(cell->active_cell_index()) ? 1000 : 1;
+            });
+          const unsigned int handle = triangulation.register_data_attach(
+            [&](const typename Triangulation<3>::cell_iterator &cell,
+                const typename Triangulation<3>::CellStatus) {
+              CellRecord r;
+              const unsigned int c = cell->active_cell_index();
+              if (is_element(c))
+                {
+                  const int e        = previous_index[c];
+                  r.active           = true;
+                  r.state            = previous.states[e];
+                  r.hourglass        = previous.hourglass[e];
+                  r.reference_volume = previous.reference_volume[e];
+                  r.density          = previous.density[e];
+                  r.internal_energy  = previous.internal_energy[e];
+                  r.hourglass_energy = previous.hourglass_energy[e];
+                  r.bulk_viscosity   = previous.bulk_viscosity[e];
+                  for (unsigned int v = 0; v < 8; ++v)
+                    std::copy(saved[cell->vertex_index(v)].begin(), saved[cell->vertex_index(v)].end(),
+                              r.nodal[v]);
+                }
+              std::vector<char> bytes(sizeof(CellRecord));
+              std::memcpy(bytes.data(), &r, sizeof(CellRecord));
+              return bytes;
+            },
+            /*returns_variable_size_data=*/false);
+          triangulation.repartition();
+          weight.disconnect();
+
+          std::vector<CellRecord> records(triangulation.n_active_cells());
+          triangulation.notify_ready_to_unpack(
+            handle,
+            [&](const typename Triangulation<3>::cell_iterator &cell,
+                const typename Triangulation<3>::CellStatus,
+                const boost::iterator_range<std::vector<char>::const_iterator> &data) {
+              std::memcpy(&records[cell->active_cell_index()], &*data.begin(), sizeof(CellRecord));
+            });
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned())
+              cell->set_active_fe_index(records[cell->active_cell_index()].active ? active_fe :
+                                                                                    eroded_fe);
+          distribute_and_build();
+          previous.resize(0);
+          previous_index.assign(triangulation.n_active_cells(), -1);
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
+              {
+                const CellRecord &r = records[cell->active_cell_index()];
+                cell->get_dof_indices(dofs);
+                for (const unsigned int v : cell->vertex_indices())
+                  for (unsigned int k = 0; k < n_nodal_fields; ++k)
+                    for (unsigned int c = 0; c < 3; ++c)
+                      (*fields[k])(dofs[3 * v + c]) = r.nodal[v][3 * k + c];
+                const unsigned int e = previous.size();
+                previous.resize(e + 1);
+                previous.states[e]           = r.state;
+                previous.hourglass[e]        = r.hourglass;
+                previous.reference_volume[e] = r.reference_volume;
+                previous.density[e]          = r.density;
+                previous.internal_energy[e]  = r.internal_energy;
+                previous.hourglass_energy[e] = r.hourglass_energy;
+                previous.bulk_viscosity[e]   = r.bulk_viscosity;
+                previous_index[cell->active_cell_index()] = e;
+              }
+          // Ghost nodes of ghost cells come from their owners.
+          displacement.update_ghost_values();
+          velocity.update_ghost_values();
+        }
+      else
+        {
+          distribute_and_build();
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+              {
+                cell->get_dof_indices(dofs);
+                for (const unsigned int v : cell->vertex_indices())
+                  for (unsigned int k = 0; k < n_nodal_fields; ++k)
+                    for (unsigned int c = 0; c < 3; ++c)
+                      (*fields[k])(dofs[3 * v + c]) = saved[cell->vertex_index(v)][3 * k + c];
+              }
+        }
       build_elements(&previous, previous_index);
       compute_mass();
       build_node_sets();
 
       // Nodes left without elements are gone, and nodes keep their velocity
       // but lose the mass of their eroded neighbours: the difference is the
-      // eroded kinetic energy.
-      const double kinetic_loss = kinetic_before - local_kinetic_energy();
-      accumulated.eroded_kinetic += kinetic_loss;
-      kinetic_product -= kinetic_loss;
+      // eroded kinetic energy. The kinetic energy product (recomputed next
+      // step) is carried over globally, as ownership may have moved.
+      const double kinetic_loss = kinetic_half_before - sum(local_kinetic_energy(), communicator);
+      const bool   root         = Utilities::MPI::this_mpi_process(communicator) == 0;
+      accumulated.eroded_kinetic += root ? kinetic_loss : 0.;
+      kinetic_product = root ? kinetic_product_before - kinetic_loss : 0.;
       total_eroded += Utilities::MPI::sum(removed, communicator);
       failed_not_removed = 0;
     }
