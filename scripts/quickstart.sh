@@ -2,7 +2,7 @@
 # IceImpact quick start: install what is missing, configure and build
 # (Release), then either run the default scenario or the test suite.
 #
-#   bash scripts/quickstart.sh run     # default scenario, writes output/
+#   bash scripts/quickstart.sh run     # default scenario, writes output/sphere_rigid_plate_quick/
 #   bash scripts/quickstart.sh test    # the whole ctest suite
 #
 # Idempotent: with everything installed and built it only re-runs.
@@ -51,8 +51,9 @@ cmake --build "$build" -j "$jobs"
 
 cd "$root"
 if [ "$action" = run ]; then
-  echo "== running the default scenario"
-  "$build/ice-impact" prm/material_point_ice.prm
+  ranks=$(( jobs < 2 ? jobs : 2 ))
+  echo "== running the default scenario on $ranks MPI rank(s)"
+  mpirun -n "$ranks" "$build/ice-impact" prm/sphere_rigid_plate_quick.prm
 else
   echo "== running the test suite"
   cd "$build"

@@ -2,11 +2,11 @@
 // cap of radius R = 4 m is pressed slowly onto the rigid, frictionless plane.
 // Reference: Hertz, F = (4/3) E* sqrt(R) δ^{3/2} with E* = E / (1 - ν²)
 // (rigid plane), within 5 % over a range of δ. Quarter model (symmetry
-// planes x = 0, y = 0) of a 1 m block with a fixed base, meshed with
+// planes x = 0, y = 0) of a 4 x 4 x 2 m block with a fixed base, meshed with
 // hexahedra graded from 7.5 mm at the contact (8 cells across the largest
-// contact radius, 0.06 m) to 0.2 m far away, so that the contact is small
-// against the body (a/H <= 0.06). δ is the approach of the pole of the cap,
-// so that the compliance of the penalty contact does not enter.
+// contact radius, 0.06 m), growing by 1.25 per cell away from it, so that the contact is small
+// against the body (a/H <= 0.03). Kinematic (constraint) contact; δ is the
+// approach of the pole of the cap.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
@@ -47,7 +47,7 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const double H = 1., W = 1., R = 4., a_max = 0.06, h0 = a_max / 8;
+  const double H = 2., W = 2., R = 4., a_max = 0.06, h0 = a_max / 8;
   const double E = 9.5e9, nu = 0.3, E_star = E / (1 - nu * nu);
   const double delta_max = a_max * a_max / R;
 
@@ -57,11 +57,16 @@ main(int argc, char **argv)
     std::reverse(z.begin(), z.end()); // fine at the top
     dealii::GridGenerator::subdivided_hyper_rectangle(*mesh, {x, x, z}, dealii::Point<3>(),
                                                       dealii::Point<3>(W, W, H), true);
-    // Paraboloidal cap z_top = H - r² / (2R), fading to the flat base.
+    // Paraboloidal cap z_top = H - r² / (2R) out to r_cap = 5 a_max, then
+    // continued by its tangent cone so that the far cells stay undistorted;
+    // the drop fades linearly to the flat base.
+    const double r_cap = 5 * a_max;
     dealii::GridTools::transform(
       [&](const dealii::Point<3> &p) {
-        return dealii::Point<3>(p[0], p[1],
-                                p[2] - (p[2] / H) * (p[0] * p[0] + p[1] * p[1]) / (2 * R));
+        const double r    = std::hypot(p[0], p[1]);
+        const double drop = r <= r_cap ? r * r / (2 * R) :
+                                         r_cap * r_cap / (2 * R) + r_cap * (r - r_cap) / R;
+        return dealii::Point<3>(p[0], p[1], p[2] - (p[2] / H) * drop);
       },
       *mesh);
   }
@@ -79,9 +84,12 @@ main(int argc, char **argv)
   plate.enabled       = true;
   plate.initial_point = dealii::Point<3>(0, 0, H);
   plate.normal        = dealii::Tensor<1, 3>({0., 0., -1.});
-  const double load_time = 0.01; // ten periods of the block's lowest mode
+  const double load_time = 0.02; // five periods of the lowest mode, 4 H / c_s
   plate.velocity = dealii::Tensor<1, 3>({0., 0., -1.05 * delta_max / load_time});
+  // Kinematic contact: no penalty compliance between plane and body, which
+  // at this resolution would be comparable with the Hertz approach itself.
   Contact::ContactSettings contact;
+  contact.kinematic            = true;
   contact.friction_coefficient = 0;
   Solver::ElementSettings element;
   Solver::TimeSettings    time;

@@ -81,6 +81,13 @@ namespace IceImpact
     ContactSettings::declare_parameters(dealii::ParameterHandler &prm)
     {
       const ScopedSubsection scope(prm, "Contact");
+      prm.declare_entry("Method", "penalty", dealii::Patterns::Selection("penalty|kinematic"),
+                        "'penalty': node-to-plate penalty springs k = s m / dt^2 (SPEC §6). "
+                        "'kinematic': the constraint method of LS-DYNA's rigid walls -- "
+                        "penetrating nodes are put back on the plate through their "
+                        "velocity; no penetration, no penalty compliance (accurate "
+                        "contact stiffness, e.g. for Hertz), but impacts are perfectly "
+                        "plastic.");
       prm.declare_entry("Penalty scale", "0.1", dealii::Patterns::Double(),
                         "s in the penalty stiffness k = s m / dt^2 of a node of mass m "
                         "(LS-DYNA SOFT=1 style; its default SOFSCL is 0.1). Contact then "
@@ -95,12 +102,76 @@ namespace IceImpact
     ContactSettings::parse_parameters(dealii::ParameterHandler &prm)
     {
       const ScopedSubsection scope(prm, "Contact");
+      kinematic            = prm.get("Method") == "kinematic";
       penalty_scale        = prm.get_double("Penalty scale");
       friction_coefficient = prm.get_double("Friction coefficient");
       require(penalty_scale > 0 && penalty_scale <= 0.5, "Penalty scale",
               "must lie in (0, 0.5]; larger values make the contact spring unstable "
               "at the stable time step");
       require(friction_coefficient >= 0, "Friction coefficient", "must not be negative");
+    }
+
+
+    ContactTotals
+    apply_kinematic_plate_contact(const RigidPlate &               plate,
+                                  const ContactSettings &          settings,
+                                  const double                     next_time,
+                                  const double                     next_step,
+                                  const double                     step_mean,
+                                  const double                     previous_step,
+                                  const std::vector<unsigned int> &nodes,
+                                  const double *                   X,
+                                  const double *                   u,
+                                  const double *                   mass,
+                                  const double *                   force,
+                                  double *                         v,
+                                  double *                         contact_force,
+                                  double &                         kinetic_correction)
+    {
+      ContactTotals               totals;
+      const dealii::Tensor<1, 3> &n = plate.normal;
+      const dealii::Point<3>      p = plate.point(next_time + next_step);
+      kinetic_correction          = 0;
+      for (const unsigned int i : nodes)
+        {
+          dealii::Tensor<1, 3> old_force, velocity, old_velocity;
+          dealii::Point<3>     x_next;
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              old_force[c]    = contact_force[i + c];
+              velocity[c]     = v[i + c];
+              old_velocity[c] = v[i + c] - step_mean * force[i + c] / mass[i];
+              x_next[c]       = X[i + c] + u[i + c] + next_step * v[i + c];
+            }
+          const double         g = (x_next - p) * n;
+          dealii::Tensor<1, 3> new_force;
+          if (g < 0 && plate.covers(x_next, next_time + next_step))
+            {
+              const double         dv_n     = -g / next_step;
+              dealii::Tensor<1, 3> relative = velocity - plate.velocity;
+              dealii::Tensor<1, 3> tangent  = relative - (relative * n) * n;
+              const double         slip     = tangent.norm();
+              dealii::Tensor<1, 3> dv       = dv_n * n;
+              if (slip > 0)
+                dv -= std::min(1., settings.friction_coefficient * dv_n / slip) * tangent;
+              for (unsigned int c = 0; c < 3; ++c)
+                v[i + c] += dv[c];
+              kinetic_correction += 0.5 * mass[i] * (old_velocity * dv);
+              new_force = (mass[i] / step_mean) * dv;
+              ++totals.n_contact_nodes;
+            }
+          if (old_force.norm_square() == 0 && new_force.norm_square() == 0)
+            continue;
+          // The step that led to this state moved the node by Δt v_old.
+          const dealii::Tensor<1, 3> slip_step = previous_step * (old_velocity - plate.velocity);
+          const dealii::Tensor<1, 3> mean      = 0.5 * (old_force + new_force);
+          totals.contact_work -= mean * slip_step;
+          totals.plate_work += mean * (plate.velocity * previous_step);
+          totals.force += new_force;
+          for (unsigned int c = 0; c < 3; ++c)
+            contact_force[i + c] = new_force[c];
+        }
+      return totals;
     }
 
 

@@ -161,7 +161,18 @@ namespace IceImpact
               if (settings.bulk_viscosity && rate < 0)
                 {
                   const double rho = elements.density[e] * elements.reference_volume[e] / V_mid;
-                  const double l   = std::cbrt(V_mid);
+                  // Length across the thinnest direction, V / (largest face
+                  // area), the length of the stable time step: with V^(1/3)
+                  // a thin element would be damped beyond the limit that
+                  // the time step allows for (LS-DYNA's Q = C_l c term).
+                  // For the linear modes p = ξ, η, ζ, |∂V/∂a_p| is twice the
+                  // area of the mid-section normal to p (exact for a
+                  // parallelepiped).
+                  double largest_section = 0;
+                  for (const unsigned int p : {1u, 2u, 4u})
+                    largest_section = std::max(largest_section,
+                                               g[p][0] * g[p][0] + g[p][1] * g[p][1] + g[p][2] * g[p][2]);
+                  const double l   = 2 * V_mid / std::sqrt(largest_section);
                   const double c   = std::sqrt(wave_modulus / rho);
                   s.bulk_viscosity = rho * l *
                                      (settings.bulk_viscosity_quadratic * l * rate * rate -

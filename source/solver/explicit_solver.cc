@@ -410,7 +410,7 @@ namespace IceImpact
         }
 
       Contact::ContactTotals contact;
-      if (plate.enabled)
+      if (plate.enabled && !contact_settings.kinematic)
         {
           const auto start = Clock::now();
           contact = Contact::compute_plate_contact(plate, contact_settings, t_new, dt,
@@ -445,6 +445,17 @@ namespace IceImpact
             v[i] += dt_mean * f[i] / m[i];
             kinetic_product += 0.5 * m[i] * v_old * v[i];
             finite = finite && std::isfinite(v[i]);
+          }
+        if (plate.enabled && contact_settings.kinematic)
+          {
+            const auto start_contact = Clock::now();
+            double     correction    = 0;
+            contact = Contact::apply_kinematic_plate_contact(
+              plate, contact_settings, t_new, dt_new, dt_mean, dt, contact_candidates,
+              reference_position.begin(), displacement.begin(), mass.begin(), force.begin(),
+              velocity.begin(), contact_force.begin(), correction);
+            kinetic_product += correction;
+            timings.contact += seconds_since(start_contact);
           }
         const double reaction_work = apply_prescribed_velocities(dt_mean, dt);
         if (Utilities::MPI::min(finite ? 1 : 0, communicator) == 0)

@@ -53,6 +53,13 @@ namespace IceImpact
     /** Penalty and friction settings (subsection "Contact"). */
     struct ContactSettings
     {
+      /**
+       * 'penalty' (SPEC §6, default) or 'kinematic': the constraint method
+       * of LS-DYNA's *RIGIDWALL, which puts penetrating nodes back on the
+       * plane through their velocity -- no penetration and no penalty
+       * compliance, but a perfectly plastic (dissipative) impact.
+       */
+      bool   kinematic            = false;
       /** s in k = s m / Δt² (LS-DYNA SOFT=1 style), 0 < s <= 0.5. */
       double penalty_scale        = 0.1;
       double friction_coefficient = 0.15;
@@ -71,6 +78,32 @@ namespace IceImpact
       double               plate_work   = 0; ///< external work of the plate on the body, this step
       unsigned int         n_contact_nodes = 0;
     };
+
+    /**
+     * Kinematic (constraint) contact with the rigid plate, applied after the
+     * free velocity update v = v_old + Δt_mean f/m: a node whose predicted
+     * position at the next step, x + Δt_next v, lies behind the plate gets
+     * the normal velocity change that puts it on the plate, and Coulomb
+     * friction limits its tangential velocity change to μ times the normal
+     * one. The equivalent force m Δv / Δt_mean is stored in @p contact_force;
+     * energies are booked like the penalty forces'. @p kinetic_correction
+     * receives Σ ½ m v_old · Δv for the integer-step kinetic energy.
+     */
+    ContactTotals
+    apply_kinematic_plate_contact(const RigidPlate &               plate,
+                                  const ContactSettings &          settings,
+                                  const double                    next_time,
+                                  const double                    next_step,
+                                  const double                    step_mean,
+                                  const double                    previous_step,
+                                  const std::vector<unsigned int> &candidate_nodes,
+                                  const double *                   reference_position,
+                                  const double *                   displacement,
+                                  const double *                   mass,
+                                  const double *                   force,
+                                  double *                         velocity,
+                                  double *                         contact_force,
+                                  double &                         kinetic_correction);
 
     /**
      * Node-to-plate penalty contact with regularised Coulomb friction.
