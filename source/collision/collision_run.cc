@@ -147,6 +147,10 @@ namespace IceImpact
       time.parse_parameters(prm);
       output.parse_parameters(prm);
       history.parse_parameters(prm);
+
+      std::ostringstream text;
+      prm.print_parameters(text, ParameterHandler::PRM);
+      used_parameters = text.str();
     }
 
 
@@ -210,6 +214,9 @@ namespace IceImpact
       std::ofstream csv;
       if (root)
         {
+          // Every parameter the run used, defaults included: the run can be
+          // repeated from its output folder alone.
+          write_file_atomically(output.directory + "/parameters.prm", used_parameters);
           csv.open(output.directory + "/time_history.csv");
           csv << history_header << '\n' << std::setprecision(9);
         }

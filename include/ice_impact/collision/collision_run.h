@@ -75,6 +75,8 @@ namespace IceImpact
       std::shared_ptr<Material::Interface>                 material;
       std::shared_ptr<TemperatureProfile::Interface>       profile;
       std::string                                          held_ids_text;
+      /** The parsed parameters, written to the output folder. */
+      std::string                                          used_parameters;
       Solver::BoundaryConditions                           boundary_conditions;
       Contact::RigidPlate                                  plate;
       Contact::ContactSettings                             contact;
