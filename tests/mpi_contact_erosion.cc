@@ -66,6 +66,10 @@ namespace
       subsection Time
         set End time = 1
       end
+      subsection Erosion
+        # Rebalance after every removal, so that history moves between ranks.
+        set Repartition imbalance = 0
+      end
     )");
     Collision::Run run;
     run.parse_parameters(prm);

@@ -539,10 +539,16 @@ namespace IceImpact
               ++removed;
             }
         }
+      const unsigned int n_ranks   = Utilities::MPI::n_mpi_processes(communicator);
+      const unsigned int remaining = elements.size() - removed;
+      const bool rebalance =
+        time.repartition && n_ranks > 1 &&
+        Utilities::MPI::max(remaining, communicator) >
+          (1 + time.repartition_imbalance) * Utilities::MPI::sum(remaining, communicator) / n_ranks;
       ElementArrays previous = std::move(elements);
       element_cells.clear();
 
-      if (time.repartition && Utilities::MPI::n_mpi_processes(communicator) > 1)
+      if (rebalance)
         {
           // Rebalance: cells with elements weigh 1000, eroded ones 1. Each
           // cell carries its element history and its nodes' values.

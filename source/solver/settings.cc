@@ -69,6 +69,11 @@ namespace IceImpact
       prm.declare_entry("Repartition", "true", dealii::Patterns::Bool(),
                         "Rebalance the MPI ranks after a removal (p4est with cell "
                         "weights); element history travels with its cell.");
+      prm.declare_entry("Repartition imbalance", "0.1", dealii::Patterns::Double(0),
+                        "Rebalance only when the busiest rank holds more than (1 + this) "
+                        "times the mean number of elements: a repartition costs about as "
+                        "much as a few hundred steps of its elements, so small "
+                        "imbalances are cheaper to keep. 0: after every removal.");
     }
 
 
@@ -87,6 +92,7 @@ namespace IceImpact
       const ScopedSubsection scope(prm, "Erosion");
       erosion_interval = prm.get_integer("Removal interval");
       repartition      = prm.get_bool("Repartition");
+      repartition_imbalance = prm.get_double("Repartition imbalance");
     }
   } // namespace Solver
 } // namespace IceImpact

@@ -33,6 +33,7 @@ namespace IceImpact
       unsigned int update_interval  = 10; ///< steps between stable-step estimates
       unsigned int erosion_interval = 10; ///< steps between removals of failed elements
       bool         repartition      = true; ///< rebalance ranks when elements are removed
+      double       repartition_imbalance = 0.1; ///< ... if max/mean elements per rank exceeds 1 + this
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
