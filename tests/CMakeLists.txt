@@ -13,4 +13,15 @@ else()
   set(DEAL_II_MPIEXEC_PREFLAGS --oversubscribe)
 endif()
 
+# Tests that read scenario files from prm/.
+add_compile_definitions(ICE_IMPACT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
 deal_ii_pickup_tests()
+
+# Reproductions of the paper that take minutes: 'ctest -L long' runs them,
+# the quick-start test command leaves them out.
+foreach(_test tests/validation_sphere_constant.mpirun=2.release)
+  if(TEST ${_test})
+    set_tests_properties(${_test} PROPERTIES LABELS long)
+  endif()
+endforeach()
