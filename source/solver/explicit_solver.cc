@@ -446,6 +446,7 @@ namespace IceImpact
             kinetic_product += 0.5 * m[i] * v_old * v[i];
             finite = finite && std::isfinite(v[i]);
           }
+        double contact_seconds = 0;
         if (plate.enabled && contact_settings.kinematic)
           {
             const auto start_contact = Clock::now();
@@ -455,7 +456,8 @@ namespace IceImpact
               reference_position.begin(), displacement.begin(), mass.begin(), force.begin(),
               velocity.begin(), contact_force.begin(), correction);
             kinetic_product += correction;
-            timings.contact += seconds_since(start_contact);
+            contact_seconds = seconds_since(start_contact);
+            timings.contact += contact_seconds;
           }
         const double reaction_work = apply_prescribed_velocities(dt_mean, dt);
         if (Utilities::MPI::min(finite ? 1 : 0, communicator) == 0)
@@ -464,7 +466,7 @@ namespace IceImpact
                                  " s; the run is unstable");
         velocity.update_ghost_values();
         accumulated.external_work += reaction_work + contact.plate_work;
-        timings.update += seconds_since(start);
+        timings.update += seconds_since(start) - contact_seconds;
       }
 
       accumulated.contact += contact.contact_work;
