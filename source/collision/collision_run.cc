@@ -292,6 +292,9 @@ namespace IceImpact
         }
       const Solver::EnergyBalance final_energy = record();
       write_snapshot();
+      if (root && solver->whole_body_eroded())
+        out << "Every element of the iceberg has eroded at t = " << solver->get_time()
+            << " s: the run ends before its end time.\n";
 
       const double       cycles  = Utilities::MPI::sum(solver->element_cycles(), communicator);
       const unsigned int tension = solver->n_failed_in_tension();

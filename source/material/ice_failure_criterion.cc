@@ -24,6 +24,15 @@ namespace IceImpact
                         "p_cutoff of paper Eq. (2) [Pa], compression positive: an "
                         "element with p below it (tension) fails. Not stated in the "
                         "paper; -2 MPa is the literature value.");
+      prm.declare_entry("Tensile failure", "erode",
+                        dealii::Patterns::Selection("erode|pressure only"),
+                        "What meeting the cut-off pressure does. 'erode': the element "
+                        "is deleted (paper §2.3). 'pressure only': the ice cracks -- "
+                        "its stress drops to zero and from then on it carries "
+                        "hydrostatic compression only (p = max(0, p - K tr(de))), "
+                        "like crushed ice that stays in the load path; all its "
+                        "deviatoric strain counts as plastic, and it erodes by the "
+                        "strain criterion eps_eq > eps_f(p).");
       prm.declare_entry("Equivalent plastic strain", "accumulated",
                         dealii::Patterns::Selection("accumulated|total"),
                         "Strain compared with eps_f. 'accumulated': sum over steps of "
@@ -42,6 +51,7 @@ namespace IceImpact
       reference_pressure     = prm.get_double("Reference pressure");
       pressure_shift         = prm.get_double("Pressure shift");
       cutoff_pressure        = prm.get_double("Cut-off pressure");
+      erode_in_tension       = prm.get("Tensile failure") == "erode";
       strain_measure         = prm.get("Equivalent plastic strain") == "total" ?
                                  StrainMeasure::total :
                                  StrainMeasure::accumulated;

@@ -65,6 +65,11 @@ namespace IceImpact
               state.stress = SymmetricTensor<2, 3>();
               continue;
             }
+          if (state.cracked)
+            {
+              update_cracked(increments[q], state);
+              continue;
+            }
           const SymmetricTensor<2, 3> trial =
             elastic.elastic_predictor(state.stress, increments[q]);
           const TsaiWuReturn r = tsai_wu_return_mapping(trial,
@@ -78,7 +83,27 @@ namespace IceImpact
               state.equivalent_plastic_strain +=
                 std::sqrt(2. / 3. * (r.plastic_strain_increment * r.plastic_strain_increment));
             }
+          if (failure.enabled && !failure.erode_in_tension &&
+              pressure(state.stress) < failure.cutoff_pressure)
+            {
+              // The tensile stress is released at once; the crack can close.
+              state.cracked = true;
+              state.stress  = SymmetricTensor<2, 3>();
+            }
         }
+    }
+
+
+    void
+    TsaiWuIce::update_cracked(const SymmetricTensor<2, 3> &increment, PointState &state) const
+    {
+      // Hydrostatic compression only: p = max(0, p - K tr(Δε)); the whole
+      // deviatoric increment is inelastic flow (no shear stress).
+      const double p = std::max(0., pressure(state.stress) - elastic.bulk_modulus * dealii::trace(increment));
+      state.stress   = -p * dealii::unit_symmetric_tensor<3>();
+      const SymmetricTensor<2, 3> flow = dealii::deviator(increment);
+      state.plastic_strain += flow;
+      state.equivalent_plastic_strain += std::sqrt(2. / 3. * (flow * flow));
     }
 
 

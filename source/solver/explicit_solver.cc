@@ -513,6 +513,20 @@ namespace IceImpact
     void
     ExplicitSolver::remove_failed_elements()
     {
+      // Nothing left to compute with (and no DoFs to distribute): the
+      // failed elements stay, stress-free, and the run ends.
+      unsigned int failed_here = 0;
+      for (const auto &state : elements.states)
+        failed_here += state.failed;
+      if (Utilities::MPI::sum(static_cast<unsigned int>(elements.size()) - failed_here,
+                              communicator) == 0)
+        {
+          body_eroded = true;
+          total_eroded += Utilities::MPI::sum(failed_here, communicator);
+          failed_not_removed = 0;
+          return;
+        }
+
       // Nodal values by vertex, for every node this rank stores.
       VectorType *fields[n_nodal_fields] = {&displacement, &velocity, &contact_force, &reaction};
       std::vector<std::array<double, 3 * n_nodal_fields>> saved(triangulation.n_vertices());

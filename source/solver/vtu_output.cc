@@ -21,8 +21,8 @@ namespace IceImpact
       const unsigned int n_cells = triangulation.n_active_cells();
       const char *names[] = {"sigma_xx", "sigma_yy", "sigma_zz", "sigma_yz", "sigma_xz", "sigma_xy",
                              "von_mises", "pressure", "J2", "eps_eq", "temperature", "depth",
-                             "material_id", "mpi_rank"};
-      constexpr unsigned int n_fields = 14;
+                             "material_id", "mpi_rank", "cracked"};
+      constexpr unsigned int n_fields = 15;
       std::vector<Vector<float>> cell_data(n_fields, Vector<float>(n_cells));
       std::vector<bool>          shown(n_cells, false);
       const unsigned int         rank = Utilities::MPI::this_mpi_process(communicator);
@@ -45,6 +45,7 @@ namespace IceImpact
           cell_data[11][c] = s.depth;
           cell_data[12][c] = element_cells[e]->material_id();
           cell_data[13][c] = rank;
+          cell_data[14][c] = s.cracked;
         }
 
       DataOut<3> data_out;

@@ -35,6 +35,13 @@ namespace IceImpact
       double        pressure_shift         = 0.6;
       double        cutoff_pressure        = -2e6; ///< p_cutoff [Pa]
       StrainMeasure strain_measure         = StrainMeasure::accumulated;
+      /**
+       * What the tensile cut-off does: erode the element (paper §2.3,
+       * default), or -- 'pressure only' -- crack it: from then on it carries
+       * hydrostatic compression only, like crushed ice, and erodes by the
+       * strain criterion once its deviatoric (flow) strain reaches ε_f.
+       */
+      bool erode_in_tension = true;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -59,7 +66,7 @@ namespace IceImpact
       {
         if (!enabled)
           return FailureMode::none;
-        if (p < cutoff_pressure)
+        if (p < cutoff_pressure && erode_in_tension)
           return FailureMode::tension;
         if (eps_eq > failure_strain(p))
           return FailureMode::plastic_strain;

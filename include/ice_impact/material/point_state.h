@@ -35,13 +35,18 @@ namespace IceImpact
       std::array<double, 3> point_constants{{0., 0., 0.}};
       /** Set when the point's element has failed: it carries no stress. */
       bool failed = false;
+      /**
+       * Set when ice met the tensile cut-off under 'Tensile failure =
+       * pressure only': the point then carries hydrostatic compression only.
+       */
+      bool cracked = false;
 
       template <class Archive>
       void
       serialize(Archive &archive, const unsigned int /*version*/)
       {
         archive &stress &plastic_strain &equivalent_plastic_strain &temperature &depth
-          &point_constants &failed;
+          &point_constants &failed &cracked;
       }
     };
 

@@ -73,6 +73,10 @@ namespace IceImpact
       }
 
     private:
+      /** Stress update of a point cracked in tension ('pressure only'). */
+      void
+      update_cracked(const SymmetricTensor<2, 3> &increment, PointState &state) const;
+
       std::unique_ptr<YieldCoefficientTable> table;
       IceFailureCriterion                    failure;
       bool                                   failure_at_mean = true;

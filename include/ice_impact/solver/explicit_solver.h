@@ -106,7 +106,14 @@ namespace IceImpact
       bool
       finished() const
       {
-        return current_time >= time.end_time * (1 - 1e-12);
+        return current_time >= time.end_time * (1 - 1e-12) || body_eroded;
+      }
+
+      /** Whether every element has failed: the run then ends early. */
+      bool
+      whole_body_eroded() const
+      {
+        return body_eroded;
       }
 
       double
@@ -287,6 +294,7 @@ namespace IceImpact
       unsigned int failed_not_removed    = 0; ///< local
       unsigned int failed_in_tension     = 0; ///< local, all time
       unsigned int total_eroded          = 0; ///< global
+      bool         body_eroded           = false; ///< every element has failed
       double       mass_eroded           = 0; ///< local
 
       EnergyBalance accumulated; ///< local sums of the incremental terms
