@@ -10,7 +10,9 @@
 // (fewer active cells; nodes left without cells lose their DoFs), the
 // failure must be of the expected kind, and the books must close: nodal
 // mass + eroded mass = initial mass (to round-off) and the energy balance,
-// eroded kinetic and internal energy included, within 1 %.
+// eroded kinetic and internal energy included, within 1 %. Run on 1 and 2
+// ranks; in (b) every element erodes, which leaves no DoFs at all (the run
+// must then end cleanly rather than fail in deal.II's partitioner).
 
 #include <deal.II/base/mpi.h>
 

@@ -136,7 +136,10 @@ namespace IceImpact
       const IndexSet owned = dof_handler.locally_owned_dofs();
       for (VectorType *v : {&reference_position, &displacement, &velocity, &force, &mass,
                             &contact_force, &reaction})
-        v->reinit(owned, locally_relevant, communicator);
+        if (dof_handler.n_dofs() > 0)
+          v->reinit(owned, locally_relevant, communicator);
+        else // every element eroded; deal.II cannot partition an empty index space
+          v->reinit(owned, communicator);
 
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -513,20 +516,6 @@ namespace IceImpact
     void
     ExplicitSolver::remove_failed_elements()
     {
-      // Nothing left to compute with (and no DoFs to distribute): the
-      // failed elements stay, stress-free, and the run ends.
-      unsigned int failed_here = 0;
-      for (const auto &state : elements.states)
-        failed_here += state.failed;
-      if (Utilities::MPI::sum(static_cast<unsigned int>(elements.size()) - failed_here,
-                              communicator) == 0)
-        {
-          body_eroded = true;
-          total_eroded += Utilities::MPI::sum(failed_here, communicator);
-          failed_not_removed = 0;
-          return;
-        }
-
       // Nodal values by vertex, for every node this rank stores.
       VectorType *fields[n_nodal_fields] = {&displacement, &velocity, &contact_force, &reaction};
       std::vector<std::array<double, 3 * n_nodal_fields>> saved(triangulation.n_vertices());
@@ -670,6 +659,7 @@ namespace IceImpact
       kinetic_product = root ? kinetic_product_before - kinetic_loss : 0.;
       total_eroded += Utilities::MPI::sum(removed, communicator);
       failed_not_removed = 0;
+      body_eroded        = dof_handler.n_dofs() == 0;
     }
 
 

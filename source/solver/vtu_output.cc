@@ -72,10 +72,15 @@ namespace IceImpact
       VectorType u(displacement), v(velocity);
       u.update_ghost_values();
       v.update_ghost_values();
-      data_out.add_data_vector(u, std::vector<std::string>(3, "displacement"),
-                               DataOut<3>::type_dof_data, vector_field);
-      data_out.add_data_vector(v, std::vector<std::string>(3, "velocity"),
-                               DataOut<3>::type_dof_data, vector_field);
+      // With every element eroded there are no DoFs (and no cells to show);
+      // deal.II cannot ghost an empty vector, so the snapshot is cells only.
+      if (dof_handler.n_dofs() > 0)
+        {
+          data_out.add_data_vector(u, std::vector<std::string>(3, "displacement"),
+                                   DataOut<3>::type_dof_data, vector_field);
+          data_out.add_data_vector(v, std::vector<std::string>(3, "velocity"),
+                                   DataOut<3>::type_dof_data, vector_field);
+        }
       for (unsigned int k = 0; k < n_fields; ++k)
         data_out.add_data_vector(cell_data[k], names[k], DataOut<3>::type_cell_data);
       data_out.build_patches();
