@@ -15,6 +15,29 @@ namespace IceImpact
         const auto v = parse_number_list(prm.get(entry), entry);
         return dealii::Tensor<1, 3>({v[0], v[1], v[2]});
       }
+
+      /**
+       * Book a node's contact force change from @p old_force to @p new_force
+       * over a step in which it slid @p slip relative to the plate and the
+       * plate advanced @p plate_step: trapezoidal work of the mean force
+       * (contact/friction energy, plate work), total force, and the stored
+       * force for the next step. Shared by penalty and kinematic contact.
+       */
+      void
+      book_node_force(const dealii::Tensor<1, 3> &old_force,
+                      const dealii::Tensor<1, 3> &new_force,
+                      const dealii::Tensor<1, 3> &slip,
+                      const dealii::Tensor<1, 3> &plate_step,
+                      double *                    stored_force,
+                      ContactTotals &             totals)
+      {
+        const dealii::Tensor<1, 3> mean = 0.5 * (old_force + new_force);
+        totals.contact_work -= mean * slip;
+        totals.plate_work += mean * plate_step;
+        totals.force += new_force;
+        for (unsigned int c = 0; c < 3; ++c)
+          stored_force[c] = new_force[c];
+      }
     } // namespace
 
 
@@ -163,13 +186,8 @@ namespace IceImpact
           if (old_force.norm_square() == 0 && new_force.norm_square() == 0)
             continue;
           // The step that led to this state moved the node by Δt v_old.
-          const dealii::Tensor<1, 3> slip_step = previous_step * (old_velocity - plate.velocity);
-          const dealii::Tensor<1, 3> mean      = 0.5 * (old_force + new_force);
-          totals.contact_work -= mean * slip_step;
-          totals.plate_work += mean * (plate.velocity * previous_step);
-          totals.force += new_force;
-          for (unsigned int c = 0; c < 3; ++c)
-            contact_force[i + c] = new_force[c];
+          book_node_force(old_force, new_force, previous_step * (old_velocity - plate.velocity),
+                          previous_step * plate.velocity, contact_force + i, totals);
         }
       return totals;
     }
@@ -220,15 +238,10 @@ namespace IceImpact
             }
           if (old_force.norm_square() == 0 && new_force.norm_square() == 0)
             continue;
-          const dealii::Tensor<1, 3> mean = 0.5 * (old_force + new_force);
-          totals.contact_work -= mean * slip;
-          totals.plate_work += mean * (plate.velocity * dt);
-          totals.force += new_force;
+          book_node_force(old_force, new_force, slip, dt * plate.velocity, contact_force + i,
+                          totals);
           for (unsigned int c = 0; c < 3; ++c)
-            {
-              contact_force[i + c] = new_force[c];
-              force[i + c] += new_force[c];
-            }
+            force[i + c] += new_force[c];
         }
       return totals;
     }
