@@ -30,26 +30,31 @@ namespace
 {
   const char *block_case = R"(
     set Mode = collision
-    subsection Iceberg
-      set Shape = block
-      subsection Shapes
-        subsection block
-          set Size = 1.6, 1.6, 1.6
-          set Element size = 0.05
+    subsection Bodies
+      subsection iceberg
+        set Shape = block
+        subsection Shapes
+          subsection block
+            set Size = 1.6, 1.6, 1.6
+            set Element size = 0.05
+          end
+        end
+
+        subsection Temperature profile
+          set Model = constant
+          set Surface temperature = -1
+        end
+
+        subsection Boundary conditions
+          set Fixed nodes = plane z 0
+          set Driven nodes = plane z 1.6
+          set Driven velocity = 0, 0, -2
         end
       end
     end
-    subsection Temperature profile
-      set Model = constant
-      set Surface temperature = -1
-    end
+
     subsection Contact
       set Interfaces = none
-    end
-    subsection Boundary conditions
-      set Fixed nodes = plane z 0
-      set Driven nodes = plane z 1.6
-      set Driven velocity = 0, 0, -2
     end
     subsection Time
       set End time = 0.024
@@ -58,28 +63,33 @@ namespace
 
   const char *sphere_case = R"(
     set Mode = collision
-    subsection Iceberg
-      set Shape = sphere
-      subsection Shapes
-        subsection sphere
-          set Radius = 1
-          set Element size = 0.05
+    subsection Bodies
+      subsection iceberg
+        set Shape = sphere
+        subsection Shapes
+          subsection sphere
+            set Radius = 1
+            set Element size = 0.05
+          end
+        end
+
+        subsection Temperature profile
+          set Model = linear
+          set Surface temperature = -8
+          set Core temperature = -16
+        end
+
+        subsection Boundary conditions
+          set Fixed nodes = boundary 1
         end
       end
     end
-    subsection Temperature profile
-      set Model = linear
-      set Surface temperature = -8
-      set Core temperature = -16
-    end
+
     subsection Contact
       subsection rigid plate
         set Point = 0, 0, -1
         set Velocity = 0, 0, 2
       end
-    end
-    subsection Boundary conditions
-      set Fixed nodes = boundary 1
     end
     subsection Time
       set End time = 1

@@ -53,12 +53,14 @@ main(int argc, char **argv)
         for (unsigned int k = 0; k < sections.size(); ++k)
           prm.leave_subsection();
       }
-  prm.enter_subsection("Iceberg");
+  prm.enter_subsection("Bodies");
+  prm.enter_subsection("iceberg");
   prm.enter_subsection("Shapes");
   prm.enter_subsection("block");
   height  = dealii::Utilities::string_to_double(
     dealii::Utilities::split_string_list(prm.get("Size"))[2]);
   element = prm.get_double("Element size");
+  prm.leave_subsection();
   prm.leave_subsection();
   prm.leave_subsection();
   prm.leave_subsection();

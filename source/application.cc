@@ -67,18 +67,28 @@ namespace IceImpact
 
 
   void
-  declare_parameters(dealii::ParameterHandler &prm)
+  declare_parameters(dealii::ParameterHandler &prm, const std::vector<std::string> &body_names)
   {
     prm.declare_entry("Mode", "collision", dealii::Patterns::Selection("collision|material point"),
-                      "What to run. 'collision': an iceberg struck by a rigid plate, "
-                      "explicit dynamics (subsections 'Iceberg', 'Rigid plate', ...). "
+                      "What to run. 'collision': bodies in contact (an iceberg struck by "
+                      "a rigid plate or a hull), explicit dynamics (subsections 'Bodies', "
+                      "'Contact', ...). "
                       "'material point': one material point along prescribed "
                       "stress/strain paths (subsection 'Material point').");
     OutputSettings::declare_parameters(prm, "output");
-    TemperatureProfile::declare_parameters(prm);
-    Material::declare_parameters(prm);
     MaterialPoint::Run::declare_parameters(prm);
-    Collision::Run::declare_parameters(prm);
+    Collision::Run::declare_parameters(prm, body_names);
+  }
+
+
+  void
+  read_parameters(dealii::ParameterHandler &prm, const std::string &input, const bool is_file)
+  {
+    declare_parameters(prm, Collision::body_names(input, is_file));
+    if (is_file)
+      prm.parse_input(input, "", /*skip_undefined=*/false, /*assert_mandatory=*/true);
+    else
+      prm.parse_input_from_string(input, "", /*skip_undefined=*/false);
   }
 
 
@@ -144,8 +154,7 @@ namespace IceImpact
           throw std::runtime_error("cannot open the file (it does not exist or is not a "
                                    "regular file)");
         dealii::ParameterHandler prm;
-        declare_parameters(prm);
-        prm.parse_input(input_file, "", /*skip_undefined=*/false, /*assert_mandatory=*/true);
+        read_parameters(prm, input_file, /*is_file=*/true);
         const std::string mode = forced_mode.empty() ? prm.get("Mode") : forced_mode;
 
         if (mode == "material point")

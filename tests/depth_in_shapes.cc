@@ -7,6 +7,8 @@
 //     the sphere, 3.6 mm for facets of 1.2 h (the cubed-sphere cells near
 //     the cube corners are larger than h); the linear profile
 //     -1 -> -16 °C over D = 1.3 m then gives T = -1 - 15 min(d/D, 1).
+//     The same with 'Portion = full sphere': depth R - |c| from the whole
+//     surface, and the mesh volume 4/3 π R³ within 1 %.
 // (b) a box meshed in a hand-written Gmsh 2.2 file (the 'mesh file' shape),
 //     1.0 x 0.6 x 0.4 m in 10 x 6 x 4 hexahedra, its base (physical tag 7)
 //     held: the depth is exactly min(x, 1-x, y, 0.6-y, 0.4-z). The import
@@ -34,12 +36,17 @@ namespace
     dealii::ParameterHandler prm;
     declare_parameters(prm);
     prm.parse_input_from_string(iceberg + R"(
-      subsection Temperature profile
-        set Model = linear
-        set Surface temperature = -1
-        set Core temperature = -16
-        set Profile depth = 1.3
+      subsection Bodies
+        subsection iceberg
+          subsection Temperature profile
+            set Model = linear
+            set Surface temperature = -1
+            set Core temperature = -16
+            set Profile depth = 1.3
+          end
+        end
       end
+
       subsection Contact
         subsection rigid plate
           set Point = 0, 0, -5
@@ -114,15 +121,18 @@ main(int argc, char **argv)
 
   {
     auto solver = make_solver(R"(
-      subsection Iceberg
-        set Shape = sphere
-        subsection Shapes
-          subsection sphere
-            set Radius = 1
-            set Element size = 0.1
+      subsection Bodies
+        subsection iceberg
+          set Shape = sphere
+          subsection Shapes
+            subsection sphere
+              set Radius = 1
+              set Element size = 0.1
+            end
           end
         end
-      end)");
+      end
+)");
     const auto [depth, temperature] =
       worst_errors(*solver, [](const dealii::Point<3> &c) { return 1. - c.norm(); });
     check(depth <= 3.6e-3, "sphere: depth = R - |c| within 3.6 mm (worst " +
@@ -131,19 +141,48 @@ main(int argc, char **argv)
   }
 
   {
+    auto solver = make_solver(R"(
+      subsection Bodies
+        subsection iceberg
+          set Shape = sphere
+          subsection Shapes
+            subsection sphere
+              set Radius       = 1
+              set Element size = 0.1
+              set Portion      = full sphere
+            end
+          end
+        end
+      end
+)");
+    const auto [depth, temperature] =
+      worst_errors(*solver, [](const dealii::Point<3> &c) { return 1. - c.norm(); });
+    check(depth <= 3.6e-3, "full sphere: depth = R - |c| within 3.6 mm, no face held (worst " +
+                             fmt(depth * 1e3, 2) + " mm)");
+    // The faceted volume lies inside the sphere by about the facets'
+    // sagitta h²/(8R) over the surface, 0.3 % here.
+    const double volume = solver->total_mass() / 900.;
+    check(testing::relatively_close(volume, 4. / 3. * M_PI, 0.01),
+          "full sphere: volume " + fmt(volume, 5) + " m^3 = 4/3 pi R^3 within 1 %");
+  }
+
+  {
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
       write_box_mesh("box.msh", 10, 6, 4);
     MPI_Barrier(MPI_COMM_WORLD);
     auto solver = make_solver(R"(
-      subsection Iceberg
-        set Shape = mesh file
-        set Held boundary ids = 7
-        subsection Shapes
-          subsection mesh file
-            set File = box.msh
+      subsection Bodies
+        subsection iceberg
+          set Shape = mesh file
+          set Held boundary ids = 7
+          subsection Shapes
+            subsection mesh file
+              set File = box.msh
+            end
           end
         end
-      end)");
+      end
+)");
     check(solver->n_active_elements() == 240, "mesh file: 240 hexahedra imported");
     check(testing::relatively_close(solver->total_mass(), 900. * 0.24, 1e-12),
           "mesh file: mass = rho V = " + fmt(900. * 0.24, 4) + " kg");

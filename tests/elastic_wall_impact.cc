@@ -28,17 +28,24 @@ main(int argc, char **argv)
   declare_parameters(prm);
   prm.parse_input_from_string(R"(
     set Mode = collision
-    subsection Iceberg
-      set Shape = block
-      set Material model = linear elastic
-      subsection Shapes
-        subsection block
-          set Size = 0.4, 0.2, 0.2
-          set Origin = 0.001, 0, 0
-          set Element size = 0.025
+    subsection Bodies
+      subsection iceberg
+        set Shape = block
+        set Material model = linear elastic
+        subsection Shapes
+          subsection block
+            set Size = 0.4, 0.2, 0.2
+            set Origin = 0.001, 0, 0
+            set Element size = 0.025
+          end
+        end
+
+        subsection Boundary conditions
+          set Initial velocity = -5, 0, 0
         end
       end
     end
+
     subsection Contact
       subsection rigid plate
         set Point = 0, 0, 0
@@ -48,9 +55,6 @@ main(int argc, char **argv)
     end
     subsection Contact
       set Friction coefficient = 0
-    end
-    subsection Boundary conditions
-      set Initial velocity = -5, 0, 0
     end
     subsection Element
       set Bulk viscosity = false

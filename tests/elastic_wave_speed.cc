@@ -27,23 +27,27 @@ main(int argc, char **argv)
   declare_parameters(prm);
   prm.parse_input_from_string(R"(
     set Mode = collision
-    subsection Iceberg
-      set Shape = block
-      set Material model = linear elastic
-      subsection Shapes
-        subsection block
-          set Size = 2.0, 0.1, 0.1
-          set Element size = 0.02
+    subsection Bodies
+      subsection iceberg
+        set Shape = block
+        set Material model = linear elastic
+        subsection Shapes
+          subsection block
+            set Size = 2.0, 0.1, 0.1
+            set Element size = 0.02
+          end
+        end
+
+        subsection Boundary conditions
+          set Driven nodes = plane x 0
+          set Driven velocity = 1, 0, 0
+          set Symmetry planes = y 0; y 0.1; z 0; z 0.1
         end
       end
     end
+
     subsection Contact
       set Interfaces = none
-    end
-    subsection Boundary conditions
-      set Driven nodes = plane x 0
-      set Driven velocity = 1, 0, 0
-      set Symmetry planes = y 0; y 0.1; z 0; z 0.1
     end
     subsection Element
       set Bulk viscosity = false

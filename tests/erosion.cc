@@ -36,18 +36,22 @@ namespace
     declare_parameters(prm);
     prm.parse_input_from_string(R"(
       set Mode = collision
-      subsection Iceberg
-        set Shape = block
-        subsection Shapes
-          subsection block
-            set Element size = 0.05
+      subsection Bodies
+        subsection iceberg
+          set Shape = block
+          subsection Shapes
+            subsection block
+              set Element size = 0.05
+            end
+          end
+
+          subsection Temperature profile
+            set Model = constant
+            set Surface temperature = -1
           end
         end
       end
-      subsection Temperature profile
-        set Model = constant
-        set Surface temperature = -1
-      end
+
       subsection Contact
         set Interfaces = none
       end
@@ -113,46 +117,55 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   run_case("tension", R"(
-    subsection Iceberg
-      subsection Shapes
-        subsection block
-          set Size = 0.6, 0.1, 0.1
+    subsection Bodies
+      subsection iceberg
+        subsection Shapes
+          subsection block
+            set Size = 0.6, 0.1, 0.1
+          end
+        end
+
+        subsection Boundary conditions
+          set Fixed nodes = plane x 0
+          set Driven nodes = plane x 0.6
+          set Driven velocity = 1, 0, 0
         end
       end
     end
-    subsection Boundary conditions
-      set Fixed nodes = plane x 0
-      set Driven nodes = plane x 0.6
-      set Driven velocity = 1, 0, 0
-    end
+
     subsection Time
       set End time = 1.5e-3
     end
   )",
            true);
   run_case("plastic strain", R"(
-    subsection Iceberg
-      subsection Shapes
-        subsection block
-          set Size = 0.2, 0.2, 0.3
+    subsection Bodies
+      subsection iceberg
+        subsection Shapes
+          subsection block
+            set Size = 0.2, 0.2, 0.3
+          end
+        end
+
+        subsection Material models
+          subsection tsai-wu ice
+            subsection Failure
+              # eps_f = 0.002 + (p/1e8 - 0.05)^2: about 0.002-0.003 at the
+              # 3-8 MPa of this test, so failure comes after a few % strain.
+              set Initial failure strain = 0.002
+              set Pressure shift = 0.05
+            end
+          end
+        end
+
+        subsection Boundary conditions
+          set Fixed nodes = plane z 0
+          set Driven nodes = plane z 0.3
+          set Driven velocity = 0, 0, -0.5
         end
       end
     end
-    subsection Material models
-      subsection tsai-wu ice
-        subsection Failure
-          # eps_f = 0.002 + (p/1e8 - 0.05)^2: about 0.002-0.003 at the
-          # 3-8 MPa of this test, so failure comes after a few % strain.
-          set Initial failure strain = 0.002
-          set Pressure shift = 0.05
-        end
-      end
-    end
-    subsection Boundary conditions
-      set Fixed nodes = plane z 0
-      set Driven nodes = plane z 0.3
-      set Driven velocity = 0, 0, -0.5
-    end
+
     subsection Time
       set End time = 2e-2
     end

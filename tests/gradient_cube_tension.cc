@@ -73,16 +73,23 @@ namespace
     declare_parameters(prm);
     prm.parse_input_from_string(R"(
       set Mode = collision
-      subsection Iceberg
-        set Shape = block
-        set Held boundary ids = 0, 1, 2, 3, 4
-        subsection Shapes
-          subsection block
-            set Size = 0.1, 0.1, 0.2
-            set Element size = 0.02
+      subsection Bodies
+        subsection iceberg
+          set Shape = block
+          set Held boundary ids = 0, 1, 2, 3, 4
+          subsection Shapes
+            subsection block
+              set Size = 0.1, 0.1, 0.2
+              set Element size = 0.02
+            end
+          end
+
+          subsection Boundary conditions
+            set Symmetry planes = x 0; y 0; z 0
           end
         end
       end
+
       subsection Contact
         set Friction coefficient = 0
         subsection rigid plate
@@ -91,13 +98,14 @@ namespace
           set Velocity = 0, 0, -0.2
         end
       end
-      subsection Boundary conditions
-        set Symmetry planes = x 0; y 0; z 0
-      end
     )" + temperature);
+    prm.enter_subsection("Bodies");
+    prm.enter_subsection("iceberg");
     prm.enter_subsection("Material models");
     prm.enter_subsection("tsai-wu ice");
     prm.set("Flow rule", flow_rule);
+    prm.leave_subsection();
+    prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();
     prm.enter_subsection("Time");
@@ -190,11 +198,15 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const std::string gradient = R"(
-    subsection Temperature profile
-      set Model = linear
-      set Surface temperature = -1
-      set Core temperature = -16
-      set Profile depth = 0.2
+    subsection Bodies
+      subsection iceberg
+        subsection Temperature profile
+          set Model = linear
+          set Surface temperature = -1
+          set Core temperature = -16
+          set Profile depth = 0.2
+        end
+      end
     end
   )";
   const Result g = run(gradient, "associated", 0.03);
@@ -220,9 +232,13 @@ main(int argc, char **argv)
           fmt(g.cold_lateral / 1e6, 3) + " MPa in the cold bottom half");
 
   const Result u = run(R"(
-    subsection Temperature profile
-      set Model = constant
-      set Surface temperature = -16
+    subsection Bodies
+      subsection iceberg
+        subsection Temperature profile
+          set Model = constant
+          set Surface temperature = -16
+        end
+      end
     end
   )", "associated", 0.03);
   check(u.n_tension == 0 && u.worst_elastic_lateral < 0.05,

@@ -58,6 +58,9 @@ main(int argc, char **argv)
     std::reverse(z.begin(), z.end()); // fine at the top
     dealii::GridGenerator::subdivided_hyper_rectangle(*mesh, {x, x, z}, dealii::Point<3>(),
                                                       dealii::Point<3>(W, W, H), true);
+    // colorize also numbers the cells by octant: one component here.
+    for (const auto &cell : mesh->active_cell_iterators())
+      cell->set_material_id(0);
     // Paraboloidal cap z_top = H - r² / (2R) out to r_cap = 5 a_max, then
     // continued by its tangent cone so that the far cells stay undistorted;
     // the drop fades linearly to the flat base.
@@ -94,7 +97,8 @@ main(int argc, char **argv)
   Solver::TimeSettings    time;
   time.end_time = load_time;
 
-  Solver::ExplicitSolver solver(MPI_COMM_WORLD, body, bc,
+  body.boundary_conditions = bc;
+  Solver::ExplicitSolver solver(MPI_COMM_WORLD, {body},
                                 {std::make_shared<Contact::RigidPlateContact>(plate, true, contact)},
                                 element, time);
   solver.setup();

@@ -35,35 +35,41 @@ namespace
     declare_parameters(prm);
     prm.parse_input_from_string(R"(
       set Mode = collision
-      subsection Iceberg
-        set Shape = sphere
-        subsection Shapes
-          subsection sphere
-            set Radius = 1
-            set Element size = 0.2
+      subsection Bodies
+        subsection iceberg
+          set Shape = sphere
+          subsection Shapes
+            subsection sphere
+              set Radius = 1
+              set Element size = 0.2
+            end
+          end
+
+          subsection Material models
+            subsection tsai-wu ice
+              subsection Failure
+                set Initial failure strain = 0.005
+              end
+            end
+          end
+
+          subsection Temperature profile
+            set Model = linear
+            set Surface temperature = -1
+            set Core temperature = -16
+          end
+
+          subsection Boundary conditions
+            set Fixed nodes = boundary 1
           end
         end
       end
-      subsection Temperature profile
-        set Model = linear
-        set Surface temperature = -1
-        set Core temperature = -16
-      end
-      subsection Material models
-        subsection tsai-wu ice
-          subsection Failure
-            set Initial failure strain = 0.005
-          end
-        end
-      end
+
       subsection Contact
         subsection rigid plate
           set Point = 0, 0, -1
           set Velocity = 0, 0, 4
         end
-      end
-      subsection Boundary conditions
-        set Fixed nodes = boundary 1
       end
       subsection Time
         set End time = 1

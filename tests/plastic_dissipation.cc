@@ -50,17 +50,24 @@ main(int argc, char **argv)
   {
     auto solver = make(R"(
       set Mode = collision
-      subsection Iceberg
-        set Shape = block
-        set Material model = linear elastic
-        subsection Shapes
-          subsection block
-            set Size = 0.4, 0.2, 0.2
-            set Origin = 0.001, 0, 0
-            set Element size = 0.025
+      subsection Bodies
+        subsection iceberg
+          set Shape = block
+          set Material model = linear elastic
+          subsection Shapes
+            subsection block
+              set Size = 0.4, 0.2, 0.2
+              set Origin = 0.001, 0, 0
+              set Element size = 0.025
+            end
+          end
+
+          subsection Boundary conditions
+            set Initial velocity = -5, 0, 0
           end
         end
       end
+
       subsection Contact
         set Friction coefficient = 0
         subsection rigid plate
@@ -68,9 +75,6 @@ main(int argc, char **argv)
           set Normal = 1, 0, 0
           set Velocity = 0, 0, 0
         end
-      end
-      subsection Boundary conditions
-        set Initial velocity = -5, 0, 0
       end
       subsection Time
         set End time = 4e-4
@@ -109,24 +113,28 @@ main(int argc, char **argv)
     const double L = 0.1, sigma0 = 285e6, H = 1e9, E = 2.1e11, speed = 0.1, strain = 0.02;
     auto         solver = make(R"(
       set Mode = collision
-      subsection Iceberg
-        set Shape = block
-        set Material model = j2 steel
-        subsection Shapes
-          subsection block
-            set Size = 0.1, 0.1, 0.1
-            set Element size = 0.025
+      subsection Bodies
+        subsection iceberg
+          set Shape = block
+          set Material model = j2 steel
+          subsection Shapes
+            subsection block
+              set Size = 0.1, 0.1, 0.1
+              set Element size = 0.025
+            end
+          end
+
+          subsection Boundary conditions
+            set Symmetry planes = x 0; y 0; z 0
+            set Driven nodes = plane z 0.1
+            set Driven components = z
+            set Driven velocity = 0, 0, 0.1
           end
         end
       end
+
       subsection Contact
         set Interfaces = none
-      end
-      subsection Boundary conditions
-        set Symmetry planes = x 0; y 0; z 0
-        set Driven nodes = plane z 0.1
-        set Driven components = z
-        set Driven velocity = 0, 0, 0.1
       end
       subsection Element
         set Kinematics = small strain

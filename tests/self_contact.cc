@@ -42,17 +42,29 @@ namespace
     declare_parameters(prm);
     prm.parse_input_from_string(R"(
       set Mode = collision
-      subsection Iceberg
-        set Shape          = block
-        set Material model = linear elastic
-        subsection Shapes
-          subsection block
-            set Size         = 0.2, 0.2, 0.4
-            set Origin       = -0.1, -0.1, 0
-            set Element size = 0.02
+      subsection Bodies
+        subsection iceberg
+          set Shape          = block
+          set Material model = linear elastic
+          subsection Shapes
+            subsection block
+              set Size         = 0.2, 0.2, 0.4
+              set Origin       = -0.1, -0.1, 0
+              set Element size = 0.02
+            end
+          end
+
+          subsection Boundary conditions
+            # Held top face: a driven layer at rest, so that its reaction is reported.
+            set Driven nodes      = plane z 0.4
+            set Driven velocity   = 0, 0, 0
+            # The lower piece starts with the plate.
+            set Initial velocity        = 0, 0, 0.5
+            set Initial velocity region = box -1 -1 -1 1 1 0.1801
           end
         end
       end
+
       subsection Contact
         set Friction coefficient = 0
         subsection rigid plate
@@ -64,14 +76,6 @@ namespace
       subsection Erosion
         # The cut: the layer of cells between z = 0.18 and 0.20 m.
         set Initially eroded = box -1 -1 0.181 1 1 0.199
-      end
-      subsection Boundary conditions
-        # Held top face: a driven layer at rest, so that its reaction is reported.
-        set Driven nodes      = plane z 0.4
-        set Driven velocity   = 0, 0, 0
-        # The lower piece starts with the plate.
-        set Initial velocity        = 0, 0, 0.5
-        set Initial velocity region = box -1 -1 -1 1 1 0.1801
       end
     )");
     prm.enter_subsection("Contact");

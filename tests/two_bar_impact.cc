@@ -40,19 +40,14 @@ namespace
     double              balance_error = 0, contact_energy_end = 0, kinetic0 = 0, kinetic_end = 0;
   };
 
+  /** Bar @p k (0 or 1) of n elements along x, the second one beyond the gap. */
   std::shared_ptr<dealii::Triangulation<3>>
-  bars()
+  bar(const unsigned int k)
   {
-    dealii::Triangulation<3> first, second;
-    dealii::GridGenerator::subdivided_hyper_rectangle(first, {n, 1, 1}, dealii::Point<3>(0, 0, 0),
-                                                      dealii::Point<3>(L, a, a));
-    dealii::GridGenerator::subdivided_hyper_rectangle(second, {n, 1, 1},
-                                                      dealii::Point<3>(L + gap, 0, 0),
-                                                      dealii::Point<3>(2 * L + gap, a, a));
-    for (const auto &cell : second.active_cell_iterators())
-      cell->set_material_id(1);
-    auto mesh = std::make_shared<dealii::Triangulation<3>>();
-    dealii::GridGenerator::merge_triangulations(first, second, *mesh);
+    auto         mesh = std::make_shared<dealii::Triangulation<3>>();
+    const double x0   = k * (L + gap);
+    dealii::GridGenerator::subdivided_hyper_rectangle(*mesh, {n, 1, 1}, dealii::Point<3>(x0, 0, 0),
+                                                      dealii::Point<3>(x0 + L, a, a));
     return mesh;
   }
 
@@ -73,14 +68,20 @@ namespace
       subsection Contact
         set Interfaces = two surface
         set Friction coefficient = 0
+        subsection two surface
+          set Bodies = bar 1, bar 2
+        end
       end
     )");
-    Solver::Body body;
-    body.mesh     = bars();
-    body.material = Material::create("linear elastic", prm);
-    Solver::BoundaryConditions bc;
-    bc.initial_velocity        = dealii::Tensor<1, 3>({v0, 0., 0.});
-    bc.initial_velocity_region = Solver::NodeSelector("box -1 -1 -1 1.00001 1 1", "region");
+    std::vector<Solver::Body> bodies(2);
+    for (unsigned int k = 0; k < 2; ++k)
+      {
+        bodies[k].name     = "bar " + std::to_string(k + 1);
+        bodies[k].mesh     = bar(k);
+        bodies[k].material = Material::create("linear elastic", prm);
+      }
+    // Bar 1 strikes bar 2, which is at rest.
+    bodies[0].boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({v0, 0., 0.});
     std::vector<std::shared_ptr<Contact::Interface>> interfaces;
     for (auto &i : Contact::create_interfaces(prm))
       interfaces.push_back(std::move(i));
@@ -88,7 +89,7 @@ namespace
     Solver::TimeSettings    time;
     const double            c = std::sqrt(E / rho);
     time.end_time             = gap / v0 + 2.6 * L / c;
-    Solver::ExplicitSolver solver(communicator, body, bc, interfaces, element, time);
+    Solver::ExplicitSolver solver(communicator, bodies, interfaces, element, time);
     solver.setup();
 
     History    h;

@@ -29,31 +29,39 @@ main(int argc, char **argv)
       declare_parameters(prm);
       prm.parse_input_from_string(R"(
         set Mode = collision
-        subsection Iceberg
-          set Shape = block
-          subsection Shapes
-            subsection block
-              set Size = 0.4, 0.4, 0.4
-              set Element size = 0.05
+        subsection Bodies
+          subsection iceberg
+            set Shape = block
+            subsection Shapes
+              subsection block
+                set Size = 0.4, 0.4, 0.4
+                set Element size = 0.05
+              end
+            end
+
+            subsection Boundary conditions
+              set Symmetry planes = x 0; y 0; z 0
+              set Driven nodes = plane z 0.4
+              set Driven components = z
+              set Driven velocity = 0, 0, -0.2
             end
           end
         end
+
         subsection Contact
           set Interfaces = none
-        end
-        subsection Boundary conditions
-          set Symmetry planes = x 0; y 0; z 0
-          set Driven nodes = plane z 0.4
-          set Driven components = z
-          set Driven velocity = 0, 0, -0.2
         end
         subsection Time
           set End time = 0.02
         end
       )");
+      prm.enter_subsection("Bodies");
+      prm.enter_subsection("iceberg");
       prm.enter_subsection("Temperature profile");
       prm.set("Model", "constant");
       prm.set("Surface temperature", T);
+      prm.leave_subsection();
+      prm.leave_subsection();
       prm.leave_subsection();
       Collision::Run run;
       run.parse_parameters(prm);

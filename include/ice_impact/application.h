@@ -3,16 +3,26 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <string>
+#include <vector>
 
 namespace IceImpact
 {
   /**
    * Declare every parameter of ice-impact: the run mode, the output
-   * settings, the temperature profile, every material model and every
-   * mode's own subsection.
+   * settings and every mode's own subsection, with a subsection
+   * 'Bodies/<name>' for each of @p body_names.
    */
   void
-  declare_parameters(dealii::ParameterHandler &prm);
+  declare_parameters(dealii::ParameterHandler &       prm,
+                     const std::vector<std::string> &body_names = {"iceberg"});
+
+  /**
+   * Declare every parameter, with the bodies that @p input names in
+   * 'Bodies/Names', and read @p input: a parameter file (@p is_file) or
+   * the text of one.
+   */
+  void
+  read_parameters(dealii::ParameterHandler &prm, const std::string &input, const bool is_file);
 
   /**
    * The command line of the ice-impact executables: --help,

@@ -36,16 +36,31 @@ namespace IceImpact
         "bulk_viscosity,external_work,eroded_kinetic,eroded_internal,energy_error,"
         "eroded_elements,contact_nodes";
 
-      /** CSV columns of the contact interfaces: energy and contact nodes of each. */
+      /** A name as a CSV column suffix: blanks become underscores. */
       std::string
-      interface_columns(const Solver::ExplicitSolver &solver)
+      column_name(std::string name)
+      {
+        std::replace(name.begin(), name.end(), ' ', '_');
+        return name;
+      }
+
+      /**
+       * CSV columns of the contact interfaces (energy and contact nodes of
+       * each) and of the components (internal, plastic, eroded energy).
+       */
+      std::string
+      extra_columns(const Solver::ExplicitSolver &solver)
       {
         std::string columns;
         for (const auto &interface : solver.get_contact_interfaces())
           {
-            std::string name = interface->name();
-            std::replace(name.begin(), name.end(), ' ', '_');
+            const std::string name = column_name(interface->name());
             columns += ",contact_energy:" + name + ",contact_nodes:" + name;
+          }
+        for (const auto &part : solver.get_parts())
+          {
+            const std::string name = column_name(part.name);
+            columns += ",internal:" + name + ",plastic:" + name + ",eroded:" + name;
           }
         return columns;
       }
@@ -100,30 +115,10 @@ namespace IceImpact
 
 
     void
-    Run::declare_parameters(ParameterHandler &prm)
+    Run::declare_parameters(ParameterHandler &prm, const std::vector<std::string> &body_names)
     {
-      {
-        const ScopedSubsection scope(prm, "Iceberg");
-        prm.declare_entry("Shape", "sphere",
-                          Patterns::Selection(Geometry::ShapeRegistry::selection_pattern()),
-                          "Geometry and mesh of the iceberg, configured in "
-                          "'Iceberg/Shapes/<name>'. Choices:" +
-                            Geometry::ShapeRegistry::documentation());
-        prm.declare_entry("Material model", "tsai-wu ice",
-                          Patterns::Selection(Material::Registry::selection_pattern()),
-                          "Material of the iceberg (parameters in 'Material models/<name>'); "
-                          "must be deformable.");
-        prm.declare_entry("Held boundary ids", "shape default", Patterns::Anything(),
-                          "Boundary ids of faces held by a support or driving layer, which "
-                          "do not count as exposed surface for the depth and temperature "
-                          "of the ice (doc/temperature_profiles.md): comma-separated ids, 'none', or 'shape "
-                          "default' (sphere: its flat back face, id 1; block and mesh "
-                          "file: none).");
-        const ScopedSubsection shapes(prm, "Shapes");
-        Geometry::ShapeRegistry::declare_plugin_parameters(prm);
-      }
+      declare_bodies(prm, body_names);
       Contact::declare_parameters(prm);
-      Solver::BoundaryConditions::declare_parameters(prm);
       Solver::ElementSettings::declare_parameters(prm);
       Solver::TimeSettings::declare_parameters(prm);
       HistorySettings::declare_parameters(prm);
@@ -133,28 +128,21 @@ namespace IceImpact
     void
     Run::parse_parameters(ParameterHandler &prm)
     {
-      std::string material_name;
+      std::vector<std::string> names;
       {
-        const ScopedSubsection scope(prm, "Iceberg");
-        shape_name    = prm.get("Shape");
-        material_name = prm.get("Material model");
-        held_ids_text = prm.get("Held boundary ids");
-        {
-          const ScopedSubsection shapes(prm, "Shapes");
-          shape = Geometry::ShapeRegistry::create(shape_name, prm);
-        }
-        if (held_ids_text != "shape default" && held_ids_text != "none")
-          for (const double id : parse_number_list(held_ids_text, "Held boundary ids"))
-            require(id >= 0 && id < 255 && id == std::floor(id), "Held boundary ids",
-                    "must be 'shape default', 'none' or boundary ids 0-254");
+        const ScopedSubsection scope(prm, "Bodies");
+        names = Utilities::split_string_list(prm.get("Names"));
+        bodies.clear();
+        for (const std::string &name : names)
+          {
+            const ScopedSubsection body(prm, name);
+            bodies.emplace_back();
+            bodies.back().parse_parameters(prm, name);
+          }
       }
-      material = Material::create(material_name, prm);
-      if (material->is_rigid())
-        throw InputError("Iceberg/Material model",
-                         "'" + material_name + "' is rigid: the scenario has no deformable "
-                                               "ice body");
-      profile = TemperatureProfile::create(prm);
-      boundary_conditions.parse_parameters(prm);
+      if (std::all_of(bodies.begin(), bodies.end(), [](const auto &b) { return b.is_rigid(); }))
+        throw InputError("Bodies/" + names[0] + "/Material model",
+                         "every body is rigid: the scenario needs a deformable body");
       contact_interfaces = Contact::create_interfaces(prm);
       element.parse_parameters(prm);
       time.parse_parameters(prm);
@@ -170,31 +158,24 @@ namespace IceImpact
     std::unique_ptr<Solver::ExplicitSolver>
     Run::make_solver(const MPI_Comm communicator) const
     {
-      auto mesh = std::make_shared<Triangulation<3>>();
-      shape->create_mesh(*mesh);
-      if (mesh->n_active_cells() == 0)
-        throw InputError("Iceberg/Shape", "the shape produced no elements: there is no ice body");
-
-      Solver::Body body;
-      body.mesh                = mesh;
-      body.material            = material;
-      body.temperature_profile = profile;
-      if (held_ids_text == "shape default")
-        body.held_boundary_ids = shape->default_held_boundary_ids();
-      else if (held_ids_text != "none")
-        for (const double id : parse_number_list(held_ids_text, "Iceberg/Held boundary ids"))
-          body.held_boundary_ids.insert(static_cast<types::boundary_id>(id));
+      std::vector<Solver::Body> solver_bodies;
+      std::vector<std::string>  names;
+      for (const BodyDescription &b : bodies)
+        {
+          solver_bodies.push_back(b.make_body());
+          names.push_back(b.name());
+        }
 
       // Each solver gets interfaces of its own (they keep state); parsing
       // them again from the stored parameters keeps make_solver() const.
       ParameterHandler prm;
-      declare_parameters(prm);
+      declare_parameters(prm, names);
       prm.parse_input_from_string(used_parameters, "", /*skip_undefined=*/true);
       std::vector<std::shared_ptr<Contact::Interface>> interfaces;
       for (auto &interface : Contact::create_interfaces(prm))
         interfaces.push_back(std::move(interface));
       auto solver = std::make_unique<Solver::ExplicitSolver>(
-        communicator, body, boundary_conditions, std::move(interfaces), element, time);
+        communicator, std::move(solver_bodies), std::move(interfaces), element, time);
       solver->setup();
       return solver;
     }
@@ -228,9 +209,13 @@ namespace IceImpact
 
       const unsigned int n_elements = solver->n_active_elements();
       if (root)
-        out << "Collision: " << shape_name << " iceberg, " << n_elements << " elements on "
-            << Utilities::MPI::n_mpi_processes(communicator) << " rank(s), time step "
-            << solver->get_time_step() << " s, end time " << time.end_time << " s\n";
+        {
+          out << "Collision: " << n_elements << " elements on "
+              << Utilities::MPI::n_mpi_processes(communicator) << " rank(s), time step "
+              << solver->get_time_step() << " s, end time " << time.end_time << " s\n";
+          for (const BodyDescription &b : bodies)
+            out << "  body '" << b.name() << "': " << b.summary() << '\n';
+        }
 
       std::ofstream csv;
       if (root)
@@ -239,7 +224,7 @@ namespace IceImpact
           // repeated from its output folder alone.
           write_file_atomically(output.directory + "/parameters.prm", used_parameters);
           csv.open(output.directory + "/time_history.csv");
-          csv << history_header << interface_columns(*solver) << '\n' << std::setprecision(9);
+          csv << history_header << extra_columns(*solver) << '\n' << std::setprecision(9);
         }
       std::vector<std::pair<double, std::string>> snapshots;
       unsigned int                                 vtu_counter = 0;
@@ -258,6 +243,7 @@ namespace IceImpact
         const Solver::EnergyBalance e = solver->energies();
         const Solver::ContactReport c = solver->contact_report();
         const std::vector<double>   interface_energy = solver->interface_energies();
+        const auto                  part_energy = solver->part_energies();
         std::vector<unsigned int>   interface_nodes;
         for (unsigned int k = 0; k < interface_energy.size(); ++k)
           interface_nodes.push_back(solver->interface_report(k).n_contact_nodes);
@@ -275,6 +261,8 @@ namespace IceImpact
                 << e.relative_error() << ',' << solver->n_eroded() << ',' << c.n_contact_nodes;
             for (unsigned int k = 0; k < interface_energy.size(); ++k)
               csv << ',' << interface_energy[k] << ',' << interface_nodes[k];
+            for (const auto &p : part_energy)
+              csv << ',' << p.internal << ',' << p.plastic << ',' << p.eroded;
             csv << std::endl; // flushed: a killed run keeps every finished row
           }
         return e;
@@ -320,7 +308,7 @@ namespace IceImpact
       const Solver::EnergyBalance final_energy = record();
       write_snapshot();
       if (root && solver->whole_body_eroded())
-        out << "Every element of the iceberg has eroded at t = " << solver->get_time()
+        out << "Every deformable element has eroded at t = " << solver->get_time()
             << " s: the run ends before its end time.\n";
 
       const double       cycles  = Utilities::MPI::sum(solver->element_cycles(), communicator);

@@ -9,9 +9,10 @@ namespace IceImpact
     using namespace dealii;
 
     ExteriorSurface
-    extract_exterior_surface(const DoFHandler<3> &               dof_handler,
-                             const unsigned int                  active_fe_index,
-                             const Utilities::MPI::Partitioner &partitioner)
+    extract_exterior_surface(const DoFHandler<3> &              dof_handler,
+                             const unsigned int                 active_fe_index,
+                             const Utilities::MPI::Partitioner &partitioner,
+                             const std::vector<unsigned int> &  body_of_part)
     {
       ExteriorSurface                      surface;
       std::vector<bool>                    listed(partitioner.locally_owned_size() / 3, false);
@@ -50,7 +51,7 @@ namespace IceImpact
                       {
                         listed[local / 3] = true;
                         surface.owned_nodes.push_back(local);
-                        surface.owned_node_bodies.push_back(cell->material_id());
+                        surface.owned_node_bodies.push_back(body_of_part[cell->material_id()]);
                       }
                   }
               if (!cell->is_locally_owned())
@@ -69,7 +70,7 @@ namespace IceImpact
               face.nodes = nodes;
               for (unsigned int I = 0; I < 8; ++I)
                 face.cell_nodes[I] = dofs[3 * I];
-              face.body = cell->material_id();
+              face.body = body_of_part[cell->material_id()];
               surface.owned_faces.push_back(face);
             }
         }

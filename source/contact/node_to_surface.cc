@@ -281,9 +281,8 @@ namespace IceImpact
     }
 
 
-    NodeToSurface::NodeToSurface(const NodeToSurfaceSettings &settings, const PairingRule &rule)
+    NodeToSurface::NodeToSurface(const NodeToSurfaceSettings &settings)
       : parameters(settings)
-      , pairing(rule)
     {}
 
 
@@ -659,9 +658,29 @@ namespace IceImpact
     NodeToSurfaceInterface::setup(const SolverView &new_view, const bool initial)
     {
       view = new_view;
+      if (initial)
+        engine.set_pairing(pairing_rule(view));
       engine.setup(view, settings, initial);
       if (initial && engine.initial_penetration() < -1e-6 * view.length_scale)
         report_overlap(-engine.initial_penetration());
+    }
+
+
+    unsigned int
+    NodeToSurfaceInterface::body_index(const SolverView &  view,
+                                       const std::string &name,
+                                       const std::string &parameter)
+    {
+      const auto &names = view.body_names;
+      const auto  found = std::find(names.begin(), names.end(), name);
+      if (found == names.end())
+        {
+          std::string known;
+          for (const auto &n : names)
+            known += (known.empty() ? "'" : ", '") + n + "'";
+          throw InputError(parameter, "unknown body '" + name + "'; the bodies are " + known);
+        }
+      return found - names.begin();
     }
 
 

@@ -1,3 +1,5 @@
+#include <deal.II/base/utilities.h>
+
 #include <ice_impact/contact/node_to_surface.h>
 #include <ice_impact/utilities/input_error.h>
 
@@ -11,36 +13,31 @@ namespace IceImpact
      * Eroding two-surface contact, registered as "two surface": the nodes
      * of one body against the faces of the other and the other way round
      * (symmetric, two-pass), e.g. ice against a deformable hull (LS-DYNA
-     * *CONTACT_ERODING_SURFACE_TO_SURFACE). Bodies are told apart by the
-     * body tag of their cells.
+     * *CONTACT_ERODING_SURFACE_TO_SURFACE). The bodies are named in
+     * 'Bodies'.
      */
     class TwoSurface : public NodeToSurfaceInterface
     {
     public:
-      TwoSurface()
-        : NodeToSurfaceInterface(rule(0, 1))
-      {}
-
       static void
       declare_parameters(dealii::ParameterHandler &prm)
       {
-        prm.declare_entry("Bodies", "0, 1",
-                          dealii::Patterns::List(dealii::Patterns::Integer(0), 2, 2),
-                          "Body tags (cell material ids) of the two surfaces in contact.");
+        prm.declare_entry("Bodies", "", dealii::Patterns::Anything(),
+                          "The two bodies in contact, by their names in 'Bodies/Names', "
+                          "e.g. 'iceberg, hull'.");
         NodeToSurfaceSettings::declare_parameters(prm);
       }
 
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        const auto bodies = parse_number_list(prm.get("Bodies"), "Bodies");
-        require(bodies[0] != bodies[1], "Bodies",
+        names = dealii::Utilities::split_string_list(prm.get("Bodies"));
+        require(names.size() == 2, "Bodies", "name exactly two bodies, e.g. 'iceberg, hull'");
+        require(names[0] != names[1], "Bodies",
                 "names one body twice; use 'single surface' for self-contact");
-        first  = static_cast<unsigned int>(bodies[0]);
-        second = static_cast<unsigned int>(bodies[1]);
         NodeToSurfaceSettings parameters;
         parameters.parse_parameters(prm);
-        engine = NodeToSurface(parameters, rule(first, second));
+        engine = NodeToSurface(parameters);
       }
 
       std::string
@@ -50,9 +47,11 @@ namespace IceImpact
       }
 
     private:
-      static NodeToSurface::PairingRule
-      rule(const unsigned int a, const unsigned int b)
+      NodeToSurface::PairingRule
+      pairing_rule(const SolverView &view) const override
       {
+        const unsigned int a = body_index(view, names[0], "Contact/two surface/Bodies");
+        const unsigned int b = body_index(view, names[1], "Contact/two surface/Bodies");
         return [a, b](const unsigned int node_body, const unsigned int face_body) {
           return (node_body == a && face_body == b) || (node_body == b && face_body == a);
         };
@@ -63,11 +62,12 @@ namespace IceImpact
       {
         std::ostringstream text;
         text << depth;
-        throw InputError("Contact/two surface/Bodies",
-                         "the two bodies overlap by " + text.str() + " m at t = 0; place them apart");
+        throw InputError("Contact/two surface/Bodies", "'" + names[0] + "' and '" + names[1] +
+                                                         "' overlap by " + text.str() +
+                                                         " m at t = 0; place them apart");
       }
 
-      unsigned int first = 0, second = 1;
+      std::vector<std::string> names;
     };
   } // namespace Contact
 } // namespace IceImpact

@@ -54,6 +54,9 @@ namespace IceImpact
           repetitions[d] = std::max(1, static_cast<int>(std::lround(size[d] / h)));
         dealii::GridGenerator::subdivided_hyper_rectangle(tria, repetitions, origin,
                                                           origin + size, /*colorize=*/true);
+        // colorize also numbers the cells by octant; the block is one component.
+        for (const auto &cell : tria.active_cell_iterators())
+          cell->set_material_id(0);
       }
 
     private:

@@ -13,7 +13,8 @@ namespace IceImpact
     /**
      * The spherical iceberg of paper §3.1: a sphere of given radius
      * truncated by a flat back face through its centre (a hemisphere), the
-     * pole pointing in -z. Meshed like a "cubed sphere": an inner cube of
+     * pole pointing in -z; or, with 'Portion = full sphere', the whole
+     * sphere (to be held at its far pole instead of its back face). Meshed like a "cubed sphere": an inner cube of
      * half-width 0.4 R and shells that join each cube face to the matching
      * cap of the sphere (equiangular grid), so that no cell has more than one
      * face on the sphere and none is degenerate. The grid has n = round(π R /
@@ -38,6 +39,10 @@ namespace IceImpact
                           dealii::Patterns::List(dealii::Patterns::Double(), 3, 3),
                           "Centre of the sphere = centre of the flat back face [m]; "
                           "the pole is at center - (0, 0, R).");
+        prm.declare_entry("Portion", "hemisphere", dealii::Patterns::Selection("hemisphere|full sphere"),
+                          "'hemisphere': the paper's body, truncated by a flat back face "
+                          "(boundary id 1) through the centre; 'full sphere': the whole "
+                          "sphere, all of its surface id 0 (hold it e.g. at its far pole).");
       }
 
       void
@@ -50,6 +55,7 @@ namespace IceImpact
         require(h <= radius, "Element size", "must not exceed the radius");
         const auto c = parse_number_list(prm.get("Center"), "Center");
         center       = dealii::Point<3>(c[0], c[1], c[2]);
+        full         = prm.get("Portion") == "full sphere";
       }
 
       void
@@ -90,8 +96,9 @@ namespace IceImpact
                 }
         };
 
-        // Inner cube, lower half: z in [-a, 0].
-        add_cells(n, n, n / 2, [&](unsigned int i, unsigned int j, unsigned int k) {
+        // Inner cube: z in [-a, 0] (hemisphere) or [-a, a].
+        const unsigned int nz = full ? n : n / 2;
+        add_cells(n, n, nz, [&](unsigned int i, unsigned int j, unsigned int k) {
           return dealii::Point<3>(a * (2. * i / n - 1), a * (2. * j / n - 1), a * (1. * k / (n / 2) - 1));
         });
         // Shells: the cube face point blended linearly to the sphere point in
@@ -116,10 +123,12 @@ namespace IceImpact
           });
         };
         shell(2, -1, 0, 1, false); // the cap around the pole
-        shell(0, -1, 1, 2, true);
-        shell(0, +1, 1, 2, true);
-        shell(1, -1, 0, 2, true);
-        shell(1, +1, 0, 2, true);
+        if (full)
+          shell(2, +1, 0, 1, false); // and around the far pole
+        shell(0, -1, 1, 2, !full);
+        shell(0, +1, 1, 2, !full);
+        shell(1, -1, 0, 2, !full);
+        shell(1, +1, 0, 2, !full);
 
         dealii::SubCellData subcell;
         std::vector<unsigned int> considered;
@@ -130,12 +139,14 @@ namespace IceImpact
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary())
               cell->face(f)->set_boundary_id(
-                std::abs(cell->face(f)->center()[2] - center[2]) < 1e-9 * radius ? 1 : 0);
+                !full && std::abs(cell->face(f)->center()[2] - center[2]) < 1e-9 * radius ? 1 : 0);
       }
 
       std::set<dealii::types::boundary_id>
       default_held_boundary_ids() const override
       {
+        if (full)
+          return {};
         return {1};
       }
 
@@ -143,6 +154,7 @@ namespace IceImpact
       double           radius = 1;
       double           h      = 0.05;
       dealii::Point<3> center;
+      bool             full = false;
     };
   } // namespace Geometry
 } // namespace IceImpact
@@ -150,4 +162,5 @@ namespace IceImpact
 ICE_IMPACT_REGISTER_SHAPE(IceImpact::Geometry::Sphere,
                           "sphere",
                           "hemisphere (sphere truncated by a flat back face through its "
-                          "centre, pole towards -z); boundary ids 0 = surface, 1 = back face")
+                          "centre, pole towards -z) or full sphere; boundary ids 0 = "
+                          "surface, 1 = back face")

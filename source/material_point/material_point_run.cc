@@ -58,18 +58,18 @@ namespace IceImpact
         const ScopedSubsection paths(prm, "Load paths");
         LoadPathRegistry::declare_plugin_parameters(prm);
       }
+      Material::declare_parameters(prm);
+      TemperatureProfile::declare_parameters(prm);
     }
 
 
     void
     Run::parse_parameters(dealii::ParameterHandler &prm)
     {
-      profile = TemperatureProfile::create(prm);
       output.parse_parameters(prm);
-      {
-        const ScopedSubsection scope(prm, "Material point");
-        parse_point_parameters(prm);
-      }
+      const ScopedSubsection scope(prm, "Material point");
+      profile = TemperatureProfile::create(prm);
+      parse_point_parameters(prm);
       model = Material::create(model_name, prm);
     }
 

@@ -11,9 +11,11 @@
 #include <ice_impact/solver/hexahedron.h>
 #include <ice_impact/utilities/input_error.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 namespace IceImpact
@@ -51,14 +53,12 @@ namespace IceImpact
 
 
     ExplicitSolver::ExplicitSolver(const MPI_Comm                                   communicator,
-                                   const Body &                                     body,
-                                   const BoundaryConditions &                       boundary_conditions,
+                                   std::vector<Body>                                bodies_,
                                    std::vector<std::shared_ptr<Contact::Interface>> contact_interfaces,
                                    const ElementSettings &                          element_settings,
                                    const TimeSettings &                             time_settings)
       : communicator(communicator)
-      , body(body)
-      , bc(boundary_conditions)
+      , bodies(std::move(bodies_))
       , interfaces(std::move(contact_interfaces))
       , element_settings(element_settings)
       , time(time_settings)
@@ -67,6 +67,14 @@ namespace IceImpact
     {
       fe.push_back(FESystem<3>(FE_Q<3>(1), 3));
       fe.push_back(FESystem<3>(FE_Nothing<3>(), 3));
+      AssertThrow(!bodies.empty(), ExcMessage("a run needs at least one body"));
+      for (unsigned int b = 0; b < bodies.size(); ++b)
+        for (unsigned int c = 0; c < bodies[b].component_names.size(); ++c)
+          parts.push_back({b, c,
+                           bodies[b].component_names.size() == 1 ?
+                             bodies[b].name :
+                             bodies[b].name + "/" + bodies[b].component_names[c]});
+      part_eroded_internal.assign(parts.size(), 0.);
     }
 
 
@@ -79,12 +87,7 @@ namespace IceImpact
     void
     ExplicitSolver::setup()
     {
-      const auto description = GridTools::get_coarse_mesh_description(*body.mesh);
-      triangulation.create_triangulation(std::get<0>(description),
-                                         std::get<1>(description),
-                                         std::get<2>(description));
-      const BoundingBox<3> box(body.mesh->get_vertices());
-      length_scale = box.get_boundary_points().first.distance(box.get_boundary_points().second);
+      create_coarse_mesh();
 
       interface_work.assign(interfaces.size(), 0.);
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -99,8 +102,10 @@ namespace IceImpact
         interface->setup(contact_view(), true);
 
       // Initial velocity (doc/formulation.md); v^{1/2} = v^0 since f^0 = 0.
-      for (const unsigned int i : owned_nodes)
+      for (unsigned int k = 0; k < owned_nodes.size(); ++k)
         {
+          const unsigned int        i  = owned_nodes[k];
+          const BoundaryConditions &bc = bodies[owned_node_bodies[k]].boundary_conditions;
           const Point<3> x(reference_position.local_element(i), reference_position.local_element(i + 1),
                            reference_position.local_element(i + 2));
           if (bc.initial_velocity_region.selects(x, {}, length_scale))
@@ -124,6 +129,51 @@ namespace IceImpact
         }
       else
         dt = stable;
+    }
+
+
+    void
+    ExplicitSolver::create_coarse_mesh()
+    {
+      // Vertices are not merged: bodies that touch stay separate and meet
+      // only through contact.
+      std::vector<Point<3>>    vertices;
+      std::vector<CellData<3>> cells;
+      SubCellData              faces;
+      unsigned int             first_part = 0;
+      for (const Body &b : bodies)
+        {
+          auto [body_vertices, body_cells, body_faces] = GridTools::get_coarse_mesh_description(*b.mesh);
+          const unsigned int offset = vertices.size();
+          vertices.insert(vertices.end(), body_vertices.begin(), body_vertices.end());
+          for (CellData<3> &cell : body_cells)
+            {
+              AssertThrow(cell.material_id < b.component_names.size(),
+                          ExcMessage("body '" + b.name + "' has a cell of component " +
+                                     std::to_string(cell.material_id) + " but only " +
+                                     std::to_string(b.component_names.size()) + " components"));
+              cell.material_id += first_part;
+              for (unsigned int &v : cell.vertices)
+                v += offset;
+              cells.push_back(cell);
+            }
+          for (CellData<2> &quad : body_faces.boundary_quads)
+            {
+              for (unsigned int &v : quad.vertices)
+                v += offset;
+              faces.boundary_quads.push_back(quad);
+            }
+          for (CellData<1> &line : body_faces.boundary_lines)
+            {
+              for (unsigned int &v : line.vertices)
+                v += offset;
+              faces.boundary_lines.push_back(line);
+            }
+          first_part += b.component_names.size();
+        }
+      triangulation.create_triangulation(vertices, cells, faces);
+      const BoundingBox<3> box(vertices);
+      length_scale = box.get_boundary_points().first.distance(box.get_boundary_points().second);
     }
 
 
@@ -166,6 +216,16 @@ namespace IceImpact
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
           cells.push_back(cell);
+      // Each part (so each material) one contiguous range for the kernel.
+      std::stable_sort(cells.begin(), cells.end(), [](const auto &a, const auto &b) {
+        return a->material_id() < b->material_id();
+      });
+      ranges.clear();
+      for (unsigned int e = 0; e < cells.size(); ++e)
+        if (ranges.empty() || ranges.back().part != cells[e]->material_id())
+          ranges.push_back({e, e + 1, cells[e]->material_id()});
+        else
+          ranges.back().end = e + 1;
 
       ElementArrays                        next;
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
@@ -194,7 +254,7 @@ namespace IceImpact
                   X[I][c] = cells[e]->vertex(I)[c];
               Hexahedron::to_modes(X, a);
               next.reference_volume[e] = Hexahedron::volume_gradient(a, g);
-              next.density[e]          = body.material->density();
+              next.density[e]          = bodies[parts[cells[e]->material_id()].body].material->density();
               next.hourglass[e].fill(0.);
               next.internal_energy[e] = next.hourglass_energy[e] = next.bulk_viscosity[e] = 0;
               AssertThrow(next.reference_volume[e] > 0,
@@ -241,6 +301,7 @@ namespace IceImpact
       prescribed.clear();
       prescribed_is_driven.clear();
       owned_nodes.clear();
+      owned_node_bodies.clear();
       std::vector<bool>                    seen(triangulation.n_vertices(), false);
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       const auto &                         partitioner = *displacement.get_partitioner();
@@ -258,33 +319,48 @@ namespace IceImpact
                 const Point<3> &   x    = cell->vertex(v);
                 owned_nodes.push_back(node);
 
-                const bool fixed  = bc.fixed.selects(x, vertex_ids[vertex], length_scale);
-                const bool driven = bc.driven.selects(x, vertex_ids[vertex], length_scale);
-                if (fixed && driven)
-                  throw InputError("Boundary conditions/Driven nodes",
-                                   "selects nodes that 'Fixed nodes' also selects (e.g. at " +
-                                     format(x[0]) + ", " + format(x[1]) + ", " + format(x[2]) +
-                                     ")");
-                for (unsigned int c = 0; c < 3; ++c)
-                  {
-                    const std::size_t before = prescribed.size();
-                    if (fixed)
-                      prescribed.emplace_back(node + c, 0.);
-                    else if (driven && bc.driven_components[c])
-                      prescribed.emplace_back(node + c, bc.driven_velocity[c]);
-                    else
-                      for (const auto &[axis, value] : bc.symmetry_planes)
-                        if (axis == c && std::abs(x[axis] - value) <= 1e-6 * length_scale)
-                          {
-                            prescribed.emplace_back(node + c, 0.);
-                            break;
-                          }
-                    if (prescribed.size() > before)
-                      prescribed_is_driven.push_back(driven && !fixed && bc.driven_components[c]);
-                  }
+                owned_node_bodies.push_back(parts[cell->material_id()].body);
+                add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_ids[vertex]);
               }
           }
-      surface = Contact::extract_exterior_surface(dof_handler, active_fe, *displacement.get_partitioner());
+      std::vector<unsigned int> body_of_part;
+      for (const Part &part : parts)
+        body_of_part.push_back(part.body);
+      surface = Contact::extract_exterior_surface(dof_handler, active_fe,
+                                                  *displacement.get_partitioner(), body_of_part);
+    }
+
+
+    void
+    ExplicitSolver::add_prescribed(const Body &b, const unsigned int node, const Point<3> &x,
+                                   const std::set<types::boundary_id> &boundary_ids)
+    {
+      const BoundaryConditions &bc    = b.boundary_conditions;
+      const bool                fixed = bc.fixed.selects(x, boundary_ids, length_scale);
+      // A rigid body moves as a whole with its driven velocity.
+      const bool driven = b.is_rigid() || bc.driven.selects(x, boundary_ids, length_scale);
+      if (fixed && driven && !b.is_rigid())
+        throw InputError("Bodies/" + b.name + "/Boundary conditions/Driven nodes",
+                         "selects nodes that 'Fixed nodes' also selects (e.g. at " + format(x[0]) +
+                           ", " + format(x[1]) + ", " + format(x[2]) + ")");
+      for (unsigned int c = 0; c < 3; ++c)
+        {
+          const bool        driven_c = driven && (b.is_rigid() || bc.driven_components[c]);
+          const std::size_t before   = prescribed.size();
+          if (fixed)
+            prescribed.emplace_back(node + c, 0.);
+          else if (driven_c)
+            prescribed.emplace_back(node + c, bc.driven_velocity[c]);
+          else
+            for (const auto &[axis, value] : bc.symmetry_planes)
+              if (axis == c && std::abs(x[axis] - value) <= 1e-6 * length_scale)
+                {
+                  prescribed.emplace_back(node + c, 0.);
+                  break;
+                }
+          if (prescribed.size() > before)
+            prescribed_is_driven.push_back(driven_c && !fixed);
+        }
     }
 
 
@@ -302,7 +378,19 @@ namespace IceImpact
       view.nodes              = &owned_nodes;
       view.surface            = &surface;
       view.length_scale       = length_scale;
-      view.body_velocity      = bc.driven.empty() ? Tensor<1, 3>() : bc.driven_velocity;
+      // The rigid plate measures penetration in the frame of the first
+      // deformable body with a driven layer (the iceberg's back layer).
+      for (const Body &b : bodies)
+        if (!b.is_rigid() && !b.boundary_conditions.driven.empty())
+          {
+            view.body_velocity = b.boundary_conditions.driven_velocity;
+            break;
+          }
+      for (const Body &b : bodies)
+        {
+          view.body_names.push_back(b.name);
+          view.body_is_rigid.push_back(b.is_rigid());
+        }
       return view;
     }
 
@@ -310,15 +398,20 @@ namespace IceImpact
     void
     ExplicitSolver::set_temperatures()
     {
-      const Geometry::SurfaceDistance distance(*body.mesh, body.held_boundary_ids);
+      // Depth below each body's own exposed surface (doc/temperature_profiles.md).
+      std::vector<std::unique_ptr<Geometry::SurfaceDistance>> distances;
+      for (const Body &b : bodies)
+        distances.push_back(std::make_unique<Geometry::SurfaceDistance>(*b.mesh, b.held_boundary_ids));
       for (unsigned int e = 0; e < elements.size(); ++e)
         {
-          Material::PointState &state = elements.states[e];
+          const unsigned int    b      = parts[element_cells[e]->material_id()].body;
+          Material::PointState &state  = elements.states[e];
           const Point<3>        center = element_cells[e]->center();
-          state.depth = distance.n_exposed_faces() > 0 ? distance(center) : 0.;
-          state.temperature =
-            body.temperature_profile ? body.temperature_profile->temperature(state.depth) : 0.;
-          body.material->initialize_point(state);
+          state.depth = distances[b]->n_exposed_faces() > 0 ? (*distances[b])(center) : 0.;
+          state.temperature = bodies[b].temperature_profile ?
+                                bodies[b].temperature_profile->temperature(state.depth) :
+                                0.;
+          bodies[b].material->initialize_point(state);
         }
     }
 
@@ -328,8 +421,11 @@ namespace IceImpact
     {
       const NodalView view{reference_position.begin(), displacement.begin(), velocity.begin(),
                            nullptr};
-      double local = stable_time_step(*body.material, view, elements, 0, elements.size(),
-                                      element_settings.finite_deformation);
+      double local = std::numeric_limits<double>::infinity();
+      for (const ElementRange &range : ranges)
+        if (!material_of(range).is_rigid())
+          local = std::min(local, stable_time_step(material_of(range), view, elements, range.begin,
+                                                   range.end, element_settings.finite_deformation));
       double stable = Utilities::MPI::min(local, communicator) * time.safety_factor;
       // Every element eroded: nothing limits the step any more.
       if (std::isinf(stable) && dt > 0 && n_active_elements() == 0)
@@ -410,8 +506,16 @@ namespace IceImpact
                   0.);
         const NodalView view{reference_position.begin(), displacement.begin(), velocity.begin(),
                              force.begin()};
-        totals = compute_internal_forces(*body.material, element_settings, dt, view, elements, 0,
-                                         elements.size());
+        // Rigid bodies carry no stress: their nodes' motion is prescribed.
+        for (const ElementRange &range : ranges)
+          if (!material_of(range).is_rigid())
+            {
+              const KernelTotals part = compute_internal_forces(material_of(range), element_settings,
+                                                                dt, view, elements, range.begin,
+                                                                range.end);
+              totals.add(part);
+              part_eroded_internal[range.part] += part.eroded_internal;
+            }
         force.compress(VectorOperation::add);
         local_element_cycles += elements.size();
         timings.internal_force += seconds_since(start);
@@ -668,7 +772,11 @@ namespace IceImpact
       kinetic_product = root ? kinetic_product_before - kinetic_loss : 0.;
       total_eroded += Utilities::MPI::sum(removed, communicator);
       failed_not_removed = 0;
-      body_eroded        = dof_handler.n_dofs() == 0;
+      unsigned int deformable = 0;
+      for (const ElementRange &range : ranges)
+        if (!material_of(range).is_rigid())
+          deformable += range.end - range.begin;
+      body_eroded = Utilities::MPI::sum(deformable, communicator) == 0;
     }
 
 
@@ -698,6 +806,28 @@ namespace IceImpact
       result.eroded_kinetic  = sum(accumulated.eroded_kinetic, communicator);
       result.eroded_internal = sum(accumulated.eroded_internal, communicator);
       result.initial_kinetic = sum(accumulated.initial_kinetic, communicator);
+      return result;
+    }
+
+
+    std::vector<ExplicitSolver::PartEnergy>
+    ExplicitSolver::part_energies() const
+    {
+      std::vector<double> local(3 * parts.size(), 0.);
+      for (const ElementRange &range : ranges)
+        for (unsigned int e = range.begin; e < range.end; ++e)
+          if (!elements.states[e].failed)
+            {
+              local[3 * range.part] += elements.internal_energy[e];
+              local[3 * range.part + 1] += elements.plastic_energy[e];
+            }
+      for (unsigned int p = 0; p < parts.size(); ++p)
+        local[3 * p + 2] = part_eroded_internal[p];
+      std::vector<double> global(local.size());
+      Utilities::MPI::sum(local, communicator, global);
+      std::vector<PartEnergy> result(parts.size());
+      for (unsigned int p = 0; p < parts.size(); ++p)
+        result[p] = {global[3 * p], global[3 * p + 1], global[3 * p + 2]};
       return result;
     }
 

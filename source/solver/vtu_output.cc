@@ -21,7 +21,7 @@ namespace IceImpact
       const unsigned int n_cells = triangulation.n_active_cells();
       const char *names[] = {"sigma_xx", "sigma_yy", "sigma_zz", "sigma_yz", "sigma_xz", "sigma_xy",
                              "von_mises", "pressure", "J2", "eps_eq", "temperature", "depth",
-                             "material_id", "mpi_rank", "cracked"};
+                             "part", "mpi_rank", "cracked"};
       constexpr unsigned int n_fields = 15;
       std::vector<Vector<float>> cell_data(n_fields, Vector<float>(n_cells));
       std::vector<bool>          shown(n_cells, false);

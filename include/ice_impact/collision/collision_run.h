@@ -2,8 +2,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <ice_impact/collision/body_description.h>
 #include <ice_impact/contact/contact_interface.h>
-#include <ice_impact/geometry/shape.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/utilities/output_files.h>
 
@@ -38,16 +38,19 @@ namespace IceImpact
     };
 
     /**
-     * The collision mode of ice-impact: an iceberg (shape, ice material,
-     * temperature profile) struck by a rigid plate, run by the explicit
-     * solver, with time-history CSV, VTU/PVD output, a progress line, an
-     * end-of-run summary and PNG plots (doc/running.md).
+     * The collision mode of ice-impact: bodies (each with shape, material,
+     * temperature profile, boundary conditions) and contact interfaces
+     * (the rigid plate among them), run by the explicit solver, with
+     * time-history CSV, VTU/PVD output, a progress line, an end-of-run
+     * summary and PNG plots (doc/running.md).
      */
     class Run
     {
     public:
+      /** Declare everything, with a subsection 'Bodies/<name>' for each of @p body_names. */
       static void
-      declare_parameters(dealii::ParameterHandler &prm);
+      declare_parameters(dealii::ParameterHandler &       prm,
+                         const std::vector<std::string> &body_names = {"iceberg"});
       void
       parse_parameters(dealii::ParameterHandler &prm);
 
@@ -70,11 +73,7 @@ namespace IceImpact
       }
 
     private:
-      std::string                                          shape_name;
-      std::unique_ptr<Geometry::Shape>                     shape;
-      std::shared_ptr<Material::Interface>                 material;
-      std::shared_ptr<TemperatureProfile::Interface>       profile;
-      std::string                                          held_ids_text;
+      std::vector<BodyDescription>                         bodies;
       /** The parsed parameters, written to the output folder. */
       std::string                                          used_parameters;
       Solver::BoundaryConditions                           boundary_conditions;

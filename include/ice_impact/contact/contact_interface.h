@@ -61,6 +61,10 @@ namespace IceImpact
       double                       length_scale;
       /** Velocity of the driven layer that carries the body (0 if none). */
       dealii::Tensor<1, 3>         body_velocity;
+      /** Names of the bodies ('Bodies/Names'); surface body tags index this list. */
+      std::vector<std::string> body_names;
+      /** Whether each body is rigid (prescribed motion). */
+      std::vector<bool> body_is_rigid;
     };
 
     /** The step for which forces are computed: t^{n+1}, Δt^{n+½}. */

@@ -26,7 +26,7 @@ namespace IceImpact
       std::array<dealii::types::global_dof_index, 4> nodes;
       /** The same for the 8 vertices of its cell: a node never contacts its own cells. */
       std::array<dealii::types::global_dof_index, 8> cell_nodes;
-      /** Body tag of its cell. */
+      /** Body of its cell (index into the solver's bodies). */
       unsigned int body;
 
       /** For Utilities::MPI::some_to_some (which copies the bytes of this trivially copyable type). */
@@ -49,7 +49,7 @@ namespace IceImpact
        * is on exactly one rank's list.
        */
       std::vector<unsigned int> owned_nodes;
-      /** Body tag of a cell of each node in owned_nodes. */
+      /** Body of each node in owned_nodes. */
       std::vector<unsigned int> owned_node_bodies;
     };
 
@@ -57,11 +57,13 @@ namespace IceImpact
      * Extract the exterior surface of the cells with FE index
      * @p active_fe_index (the others have eroded), in the numbering of
      * @p partitioner (the solver's vectors). Faces are oriented with the
-     * reference positions of their vertices.
+     * reference positions of their vertices. A cell's material id indexes
+     * @p body_of_part, which gives its body.
      */
     ExteriorSurface
-    extract_exterior_surface(const dealii::DoFHandler<3> &           dof_handler,
-                             const unsigned int                      active_fe_index,
-                             const dealii::Utilities::MPI::Partitioner &partitioner);
+    extract_exterior_surface(const dealii::DoFHandler<3> &              dof_handler,
+                             const unsigned int                         active_fe_index,
+                             const dealii::Utilities::MPI::Partitioner &partitioner,
+                             const std::vector<unsigned int> &          body_of_part);
   } // namespace Contact
 } // namespace IceImpact

@@ -66,7 +66,14 @@ namespace IceImpact
       /** Whether a node of body @p node_body may touch a face of body @p face_body. */
       using PairingRule = std::function<bool(unsigned int node_body, unsigned int face_body)>;
 
-      NodeToSurface(const NodeToSurfaceSettings &settings, const PairingRule &rule);
+      explicit NodeToSurface(const NodeToSurfaceSettings &settings = NodeToSurfaceSettings());
+
+      /** Which bodies may touch; set before the first setup(). */
+      void
+      set_pairing(const PairingRule &rule)
+      {
+        pairing = rule;
+      }
 
       /** Take the surface of @p view (after setup or erosion) and search. */
       void
@@ -185,9 +192,16 @@ namespace IceImpact
       compute_forces(const Step &step, NodalHistory &history, VectorType &force) override;
 
     protected:
-      explicit NodeToSurfaceInterface(const NodeToSurface::PairingRule &rule)
-        : engine(NodeToSurfaceSettings(), rule)
-      {}
+      /**
+       * Which bodies of @p view may touch, from the interface's 'Bodies'
+       * entry; throws an InputError for unknown or unsuitable bodies.
+       */
+      virtual NodeToSurface::PairingRule
+      pairing_rule(const SolverView &view) const = 0;
+
+      /** Index of body @p name in @p view; an InputError naming @p parameter if unknown. */
+      static unsigned int
+      body_index(const SolverView &view, const std::string &name, const std::string &parameter);
 
       /** Throw the input error for bodies that overlap by @p depth at t = 0. */
       virtual void

@@ -50,6 +50,20 @@ namespace IceImpact
       unsigned int failed_in_tension     = 0; ///< of which by the tensile cut-off
       double       material_seconds      = 0; ///< wall time in the material update
       int          inverted_element      = -1; ///< first element with V <= 0, or -1
+
+      /** Add the totals of another sweep (another element range) of the same step. */
+      void
+      add(const KernelTotals &other)
+      {
+        hourglass_work += other.hourglass_work;
+        bulk_viscosity_work += other.bulk_viscosity_work;
+        eroded_internal += other.eroded_internal;
+        newly_failed += other.newly_failed;
+        failed_in_tension += other.failed_in_tension;
+        material_seconds += other.material_seconds;
+        if (inverted_element < 0)
+          inverted_element = other.inverted_element;
+      }
     };
 
     /**

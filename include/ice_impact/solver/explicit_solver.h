@@ -9,7 +9,7 @@
 #include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/contact/exterior_surface.h>
 #include <ice_impact/material/material_model.h>
-#include <ice_impact/solver/boundary_conditions.h>
+#include <ice_impact/solver/body.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/energy_balance.h>
 #include <ice_impact/temperature/temperature_profile.h>
@@ -44,18 +44,6 @@ namespace IceImpact
       parse_parameters(dealii::ParameterHandler &prm);
     };
 
-    /** The deformable body: mesh, material and how its temperature is set. */
-    struct Body
-    {
-      /** The body's mesh (serial, reference configuration, boundary ids set). */
-      std::shared_ptr<const dealii::Triangulation<3>> mesh;
-      std::shared_ptr<const Material::Interface>      material;
-      /** Temperature from depth (doc/temperature_profiles.md); may be null. */
-      std::shared_ptr<const TemperatureProfile::Interface> temperature_profile;
-      /** Boundary ids not exposed to the water (held by supports, driven). */
-      std::set<dealii::types::boundary_id> held_boundary_ids;
-    };
-
     using Contact::ContactReport;
 
     /** Thrown when the run becomes unstable; carries step, time and cell. */
@@ -81,12 +69,15 @@ namespace IceImpact
     class ExplicitSolver
     {
     public:
-      ExplicitSolver(const MPI_Comm                                          communicator,
-                     const Body &                                            body,
-                     const BoundaryConditions &                              boundary_conditions,
+      /**
+       * @p bodies: at least one, each with its own mesh, material and
+       * boundary conditions; one deformable body at least.
+       */
+      ExplicitSolver(const MPI_Comm                                   communicator,
+                     std::vector<Body>                                bodies,
                      std::vector<std::shared_ptr<Contact::Interface>> contact_interfaces,
-                     const ElementSettings &                                 element_settings,
-                     const TimeSettings &                                    time_settings);
+                     const ElementSettings &                          element_settings,
+                     const TimeSettings &                             time_settings);
       ~ExplicitSolver();
 
       /** Build mesh, DoFs, elements, masses, temperatures, initial state. */
@@ -103,7 +94,7 @@ namespace IceImpact
         return current_time >= time.end_time * (1 - 1e-12) || body_eroded;
       }
 
-      /** Whether every element has failed: the run then ends early. */
+      /** Whether every deformable element has failed: the run then ends early. */
       bool
       whole_body_eroded() const
       {
@@ -129,6 +120,30 @@ namespace IceImpact
       /** Global energy account (collective). */
       EnergyBalance
       energies() const;
+
+      /** Energy held and lost by one component (collective sums). */
+      struct PartEnergy
+      {
+        double internal = 0; ///< stress work on its active elements (elastic + plastic)
+        double plastic  = 0; ///< plastic dissipation of its active elements
+        double eroded   = 0; ///< internal energy its eroded elements took away
+      };
+      /** Per component, in the order of get_parts() (collective). */
+      std::vector<PartEnergy>
+      part_energies() const;
+
+      /** The bodies, in the order of 'Bodies/Names'. */
+      const std::vector<Body> &
+      get_bodies() const
+      {
+        return bodies;
+      }
+      /** The components of all bodies; a cell's material id indexes this list. */
+      const std::vector<Part> &
+      get_parts() const
+      {
+        return parts;
+      }
 
       /** Reaction force of the driven layer on the body [N] (collective). */
       dealii::Tensor<1, 3>
@@ -251,6 +266,9 @@ namespace IceImpact
       }
 
     private:
+      /** One coarse mesh of all bodies: cells tagged by part, no shared vertices. */
+      void
+      create_coarse_mesh();
       void
       distribute_and_build();
       /**
@@ -283,9 +301,24 @@ namespace IceImpact
       std::vector<VectorType *>
       nodal_fields();
 
+      /** Elements [begin, end) of one part, so of one material. */
+      struct ElementRange
+      {
+        unsigned int begin, end, part;
+      };
+      const Material::Interface &
+      material_of(const ElementRange &range) const
+      {
+        return *bodies[parts[range.part].body].material;
+      }
+      /** Prescribed velocities of the nodes of body @p b at @p x. */
+      void
+      add_prescribed(const Body &b, const unsigned int node, const dealii::Point<3> &x,
+                     const std::set<dealii::types::boundary_id> &boundary_ids);
+
       MPI_Comm                                    communicator;
-      Body                                        body;
-      BoundaryConditions                          bc;
+      std::vector<Body>                           bodies;
+      std::vector<Part>                           parts;
       std::vector<std::shared_ptr<Contact::Interface>> interfaces;
       ElementSettings                             element_settings;
       TimeSettings                                time;
@@ -302,9 +335,13 @@ namespace IceImpact
       std::vector<double> interface_work;
 
       ElementArrays                                                      elements;
+      /** The elements of each part that has any on this rank, in order. */
+      std::vector<ElementRange>                                          ranges;
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>  element_cells;
       /** Owned node indices (local, component 0) of the active cells. */
       std::vector<unsigned int> owned_nodes;
+      /** Body of each of owned_nodes. */
+      std::vector<unsigned int> owned_node_bodies;
       /** The exterior surface of the active cells. */
       Contact::ExteriorSurface surface;
       /** Owned DoF indices (local) with a prescribed velocity, and its value. */
@@ -325,6 +362,7 @@ namespace IceImpact
       double       mass_eroded           = 0; ///< local
 
       EnergyBalance accumulated; ///< local sums of the incremental terms
+      std::vector<double> part_eroded_internal; ///< local, per part
       double        kinetic_product = 0; ///< local ½ Σ m v^{n-½}·v^{n+½}
       double        local_element_cycles = 0;
       Timings       timings;

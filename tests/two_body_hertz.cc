@@ -1,0 +1,198 @@
+// Two-body Hertz contact (doc/formulation.md, "Verification"): an elastic
+// body with a paraboloidal cap of radius R = 4 m (E1 = 9.5 GPa, ν1 = 0.3) is
+// pressed slowly onto a deformable elastic block of another material
+// (E2 = 19 GPa, ν2 = 0.2) through the 'two surface' penalty interface; two
+// bodies, each with its own material, in one run. Reference: Hertz,
+// F = (4/3) E* sqrt(R) δ^{3/2}, 1/E* = (1 - ν1²)/E1 + (1 - ν2²)/E2, within
+// 5 % over a range of δ. δ is the sum of the two bodies' elastic approaches
+// at the contact centre, w1 + w2 (each relative to its driven or fixed far
+// face), so the penalty layer's own compression does not count. Quarter
+// model (symmetry planes x = 0, y = 0) of two 1 x 1 x 1 m bodies meshed
+// with hexahedra graded from 7.5 mm at the contact (8 cells across the
+// largest contact radius) growing by 1.25 per cell. Also: the interface
+// conserves momentum (its forces sum to zero). On 2 ranks.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+
+#include <ice_impact/contact/contact_interface.h>
+#include <ice_impact/material/material_model.h>
+#include <ice_impact/solver/explicit_solver.h>
+
+#include <cmath>
+
+#include "tests.h"
+
+using namespace IceImpact;
+using testing::check;
+using testing::fmt;
+
+namespace
+{
+  constexpr double H = 1., W = 1., R = 4., a_max = 0.06, h0 = a_max / 8;
+
+  // Cell sizes from 0 to length: uniform h0 up to 'fine', then growing by 1.25.
+  std::vector<double>
+  graded(const double fine, const double length)
+  {
+    std::vector<double> steps;
+    double              x = 0, h = h0;
+    while (x + 1e-12 < length)
+      {
+        if (x >= fine)
+          h *= 1.25;
+        const double step = std::min(h, length - x);
+        steps.push_back(step);
+        x += step;
+      }
+    return steps;
+  }
+
+  /**
+   * A W x W x H box from z = z0, fine at z = z0 + H (@p fine_at_top) or at
+   * z0; boundary ids 0-5 as GridGenerator colorizes them (4: bottom, 5: top).
+   */
+  std::shared_ptr<dealii::Triangulation<3>>
+  box(const double z0, const bool fine_at_top)
+  {
+    std::vector<double> x = graded(1.3 * a_max, W), z = graded(1.3 * a_max, H);
+    if (fine_at_top)
+      std::reverse(z.begin(), z.end());
+    auto mesh = std::make_shared<dealii::Triangulation<3>>();
+    dealii::GridGenerator::subdivided_hyper_rectangle(*mesh, {x, x, z}, dealii::Point<3>(0, 0, z0),
+                                                      dealii::Point<3>(W, W, z0 + H), true);
+    for (const auto &cell : mesh->active_cell_iterators())
+      cell->set_material_id(0); // colorize numbers cells by octant; one component here
+    return mesh;
+  }
+
+  std::shared_ptr<const Material::Interface>
+  elastic(const double E, const double nu)
+  {
+    dealii::ParameterHandler prm;
+    Material::declare_parameters(prm);
+    prm.enter_subsection("Material models");
+    prm.enter_subsection("linear elastic");
+    prm.set("Young's modulus", E);
+    prm.set("Poisson's ratio", nu);
+    prm.leave_subsection();
+    prm.leave_subsection();
+    return Material::create("linear elastic", prm);
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const MPI_Comm communicator = MPI_COMM_WORLD;
+  const double   E1 = 9.5e9, nu1 = 0.3, E2 = 19e9, nu2 = 0.2;
+  const double   E_star    = 1. / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2);
+  const double   delta_max = a_max * a_max / R, gap = 1e-5;
+
+  // The block below, fixed at its base; the capped body above, its cap
+  // z = H + gap + r²/(2R) out to r_cap = 5 a_max, then the tangent cone,
+  // the rise fading linearly to its flat, driven top.
+  std::vector<Solver::Body> bodies(2);
+  bodies[0].name                                = "block";
+  bodies[0].mesh                                = box(0, true);
+  bodies[0].material                            = elastic(E2, nu2);
+  bodies[0].boundary_conditions.fixed           = Solver::NodeSelector("boundary 4", "Fixed nodes");
+  bodies[0].boundary_conditions.symmetry_planes = {{0, 0.}, {1, 0.}};
+  {
+    auto         cap   = box(H + gap, false);
+    const double r_cap = 5 * a_max, top = 2 * H + gap;
+    dealii::GridTools::transform(
+      [&](const dealii::Point<3> &p) {
+        const double r    = std::hypot(p[0], p[1]);
+        const double rise = r <= r_cap ? r * r / (2 * R) :
+                                         r_cap * r_cap / (2 * R) + r_cap * (r - r_cap) / R;
+        return dealii::Point<3>(p[0], p[1], p[2] + ((top - p[2]) / H) * rise);
+      },
+      *cap);
+    bodies[1].name = "cap";
+    bodies[1].mesh = cap;
+  }
+  bodies[1].material = elastic(E1, nu1);
+  const double load_time = 0.01; // five periods of the lowest mode, 4 H / c_s
+  const double speed     = 1.5 * delta_max / load_time;
+  auto &       bc        = bodies[1].boundary_conditions;
+  bc.driven              = Solver::NodeSelector("boundary 5", "Driven nodes");
+  bc.driven_velocity     = dealii::Tensor<1, 3>({0., 0., -speed});
+  bc.symmetry_planes     = {{0, 0.}, {1, 0.}};
+
+  dealii::ParameterHandler prm;
+  Contact::declare_parameters(prm);
+  prm.parse_input_from_string(R"(
+    subsection Contact
+      set Interfaces           = two surface
+      set Friction coefficient = 0
+      subsection two surface
+        set Bodies = block, cap
+      end
+    end
+  )");
+  std::vector<std::shared_ptr<Contact::Interface>> interfaces;
+  for (auto &i : Contact::create_interfaces(prm))
+    interfaces.push_back(std::move(i));
+  Solver::ElementSettings element;
+  Solver::TimeSettings    time;
+  time.end_time = load_time;
+  Solver::ExplicitSolver solver(communicator, bodies, interfaces, element, time);
+  solver.setup();
+
+  // The cap's pole (0, 0, H + gap) and the block's top centre (0, 0, H).
+  const auto &X    = solver.get_reference_position();
+  int         pole = -1, centre = -1;
+  for (unsigned int i = 0; i < X.locally_owned_size(); i += 3)
+    if (std::abs(X.local_element(i)) + std::abs(X.local_element(i + 1)) < 1e-12)
+      {
+        if (std::abs(X.local_element(i + 2) - H - gap) < 1e-9)
+          pole = i + 2;
+        if (std::abs(X.local_element(i + 2) - H) < 1e-9)
+          centre = i + 2;
+      }
+  const auto global_value = [&](const int i, const dealii::LinearAlgebra::distributed::Vector<double> &v) {
+    return dealii::Utilities::MPI::sum(i >= 0 ? v.local_element(i) : 0., communicator);
+  };
+
+  const double targets[] = {0.5, 0.75, 1.0};
+  unsigned int next      = 0;
+  double       worst_momentum = 0;
+  while (!solver.finished() && next < 3)
+    {
+      solver.advance();
+      const auto &u = solver.get_displacement();
+      // w1: how much less the pole has moved than the driven top; w2: how
+      // far the block's top centre has been pushed down.
+      const double w1    = speed * solver.get_time() + global_value(pole, u);
+      const double w2    = -global_value(centre, u);
+      const double delta = w1 + w2;
+      // Force on the block (z < H + gap/2) and the sum over both bodies.
+      const auto &f        = solver.get_interface_force(0);
+      double      local[2] = {0, 0};
+      for (unsigned int i = 0; i < X.locally_owned_size(); i += 3)
+        {
+          local[0] += X.local_element(i + 2) < H + gap / 2 ? f.local_element(i + 2) : 0.;
+          local[1] += f.local_element(i + 2);
+        }
+      const double F = -4 * dealii::Utilities::MPI::sum(local[0], communicator);
+      const double total = 4 * dealii::Utilities::MPI::sum(local[1], communicator);
+      if (F > 0)
+        worst_momentum = std::max(worst_momentum, std::abs(total) / F);
+      if (delta >= targets[next] * delta_max)
+        {
+          const double F_hertz = 4. / 3. * E_star * std::sqrt(R) * std::pow(delta, 1.5);
+          check(testing::relatively_close(F, F_hertz, 0.05),
+                "delta = " + fmt(delta * 1e3, 3) + " mm (w1 " + fmt(w1 * 1e3, 3) + ", w2 " +
+                  fmt(w2 * 1e3, 3) + " mm, a = " + fmt(std::sqrt(R * delta) * 1e3, 3) +
+                  " mm): F = " + fmt(F / 1e3, 4) + " kN, Hertz " + fmt(F_hertz / 1e3, 4) +
+                  " kN (within 5%)");
+          ++next;
+        }
+    }
+  check(next == 3, "all three approaches reached");
+  check(worst_momentum < 1e-9, "the interface forces sum to zero (momentum conserved)");
+  return testing::finish();
+}
