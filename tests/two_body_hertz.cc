@@ -4,9 +4,21 @@
 // (E2 = 19 GPa, ν2 = 0.2) through the 'two surface' penalty interface; two
 // bodies, each with its own material, in one run. Reference: Hertz,
 // F = (4/3) E* sqrt(R) δ^{3/2}, 1/E* = (1 - ν1²)/E1 + (1 - ν2²)/E2, within
-// 5 % over a range of δ. δ is the sum of the two bodies' elastic approaches
-// at the contact centre, w1 + w2 (each relative to its driven or fixed far
-// face), so the penalty layer's own compression does not count. Quarter
+// 5 % over a range of δ. δ is the approach of the far faces, D = v t, less
+// the part of the penalty layer's compression that acts like a uniform gap:
+// the layer overlaps the surfaces by c(r) ∝ p(r), and by reciprocity a
+// small gap change c(r) shifts the load as a uniform one of its mean
+// weighted with the flat-punch pressure 1 / sqrt(a² - r²), which for the
+// Hertzian c(r) = c0 sqrt(1 - r²/a²) is c0 / 2. With c0 = D - (w1 + w2),
+// w1 + w2 the two bodies' elastic approaches at the centre (each relative
+// to its driven or fixed far face), δ = D - c0 / 2 = (D + w1 + w2) / 2.
+// Hertz's δ is the approach of points far away in two half-spaces; here
+// the far faces are at H = 1 m from the contact, which a half-space would
+// have moved by Boussinesq's u_z = F (1 + ν)(3 - 2ν) / (2π E H) each (4-5 %
+// of δ here), so that is added to δ. The penalty scale is raised to 0.5
+// (stable: contact frequency sqrt(2 s) / Δt = 1 / Δt) so that c0 stays
+// small against δ, and the capped body starts with the speed of its
+// driven face, so that no stress wave rings through it. Quarter
 // model (symmetry planes x = 0, y = 0) of two 1 x 1 x 1 m bodies meshed
 // with hexahedra graded from 7.5 mm at the contact (8 cells across the
 // largest contact radius) growing by 1.25 per cell. Also: the interface
@@ -30,11 +42,11 @@ using testing::fmt;
 
 namespace
 {
-  constexpr double H = 1., W = 1., R = 4., a_max = 0.06, h0 = a_max / 8;
+  constexpr double H = 1., W = 1., R = 4., a_max = 0.06;
 
   // Cell sizes from 0 to length: uniform h0 up to 'fine', then growing by 1.25.
   std::vector<double>
-  graded(const double fine, const double length)
+  graded(const double h0, const double fine, const double length)
   {
     std::vector<double> steps;
     double              x = 0, h = h0;
@@ -50,13 +62,14 @@ namespace
   }
 
   /**
-   * A W x W x H box from z = z0, fine at z = z0 + H (@p fine_at_top) or at
-   * z0; boundary ids 0-5 as GridGenerator colorizes them (4: bottom, 5: top).
+   * A W x W x H box from z = z0 with cells of size h0 near z = z0 + H
+   * (@p fine_at_top) or z0 and near the axis; boundary ids 0-5 as
+   * GridGenerator colorizes them (4: bottom, 5: top).
    */
   std::shared_ptr<dealii::Triangulation<3>>
-  box(const double z0, const bool fine_at_top)
+  box(const double z0, const double h0, const bool fine_at_top)
   {
-    std::vector<double> x = graded(1.3 * a_max, W), z = graded(1.3 * a_max, H);
+    std::vector<double> x = graded(h0, 1.3 * a_max, W), z = graded(h0, 1.3 * a_max, H);
     if (fine_at_top)
       std::reverse(z.begin(), z.end());
     auto mesh = std::make_shared<dealii::Triangulation<3>>();
@@ -96,12 +109,14 @@ main(int argc, char **argv)
   // the rise fading linearly to its flat, driven top.
   std::vector<Solver::Body> bodies(2);
   bodies[0].name                                = "block";
-  bodies[0].mesh                                = box(0, true);
+  // Non-matching meshes (7.5 and 6 mm at the contact), as bodies in
+  // contact usually are: no node meets a node of the other body.
+  bodies[0].mesh                                = box(0, a_max / 10, true);
   bodies[0].material                            = elastic(E2, nu2);
   bodies[0].boundary_conditions.fixed           = Solver::NodeSelector("boundary 4", "Fixed nodes");
   bodies[0].boundary_conditions.symmetry_planes = {{0, 0.}, {1, 0.}};
   {
-    auto         cap   = box(H + gap, false);
+    auto         cap   = box(H + gap, a_max / 8, false);
     const double r_cap = 5 * a_max, top = 2 * H + gap;
     dealii::GridTools::transform(
       [&](const dealii::Point<3> &p) {
@@ -121,6 +136,7 @@ main(int argc, char **argv)
   bc.driven              = Solver::NodeSelector("boundary 5", "Driven nodes");
   bc.driven_velocity     = dealii::Tensor<1, 3>({0., 0., -speed});
   bc.symmetry_planes     = {{0, 0.}, {1, 0.}};
+  bc.initial_velocity    = bc.driven_velocity;
 
   dealii::ParameterHandler prm;
   Contact::declare_parameters(prm);
@@ -128,6 +144,7 @@ main(int argc, char **argv)
     subsection Contact
       set Interfaces           = two surface
       set Friction coefficient = 0
+      set Penalty scale        = 0.5
       subsection two surface
         set Bodies = block, cap
       end
@@ -157,18 +174,21 @@ main(int argc, char **argv)
     return dealii::Utilities::MPI::sum(i >= 0 ? v.local_element(i) : 0., communicator);
   };
 
-  const double targets[] = {0.5, 0.75, 1.0};
-  unsigned int next      = 0;
-  double       worst_momentum = 0;
-  while (!solver.finished() && next < 3)
+  // Samples (δ^{3/2}, F) in windows of ±5 % of δ_max about 0.5, 0.75 and
+  // 1.0 δ_max: the means filter the contact's step-to-step noise.
+  const double     targets[] = {0.5, 0.75, 1.0};
+  double           sums[3][3] = {}; // Σ δ^{3/2}, Σ F, count
+  double           worst_momentum = 0, delta = 0;
+  while (!solver.finished() && delta < 1.06 * delta_max)
     {
       solver.advance();
       const auto &u = solver.get_displacement();
       // w1: how much less the pole has moved than the driven top; w2: how
       // far the block's top centre has been pushed down.
-      const double w1    = speed * solver.get_time() + global_value(pole, u);
-      const double w2    = -global_value(centre, u);
-      const double delta = w1 + w2;
+      const double D  = speed * solver.get_time();
+      const double w1 = D + global_value(pole, u);
+      const double w2 = -global_value(centre, u);
+      delta           = (D + w1 + w2) / 2;
       // Force on the block (z < H + gap/2) and the sum over both bodies.
       const auto &f        = solver.get_interface_force(0);
       double      local[2] = {0, 0};
@@ -177,22 +197,33 @@ main(int argc, char **argv)
           local[0] += X.local_element(i + 2) < H + gap / 2 ? f.local_element(i + 2) : 0.;
           local[1] += f.local_element(i + 2);
         }
-      const double F = -4 * dealii::Utilities::MPI::sum(local[0], communicator);
+      const double F     = -4 * dealii::Utilities::MPI::sum(local[0], communicator);
       const double total = 4 * dealii::Utilities::MPI::sum(local[1], communicator);
+      const auto   boussinesq = [&](const double E, const double nu) {
+        return F * (1 + nu) * (3 - 2 * nu) / (2 * M_PI * E * H);
+      };
+      delta += boussinesq(E1, nu1) + boussinesq(E2, nu2);
       if (F > 0)
         worst_momentum = std::max(worst_momentum, std::abs(total) / F);
-      if (delta >= targets[next] * delta_max)
-        {
-          const double F_hertz = 4. / 3. * E_star * std::sqrt(R) * std::pow(delta, 1.5);
-          check(testing::relatively_close(F, F_hertz, 0.05),
-                "delta = " + fmt(delta * 1e3, 3) + " mm (w1 " + fmt(w1 * 1e3, 3) + ", w2 " +
-                  fmt(w2 * 1e3, 3) + " mm, a = " + fmt(std::sqrt(R * delta) * 1e3, 3) +
-                  " mm): F = " + fmt(F / 1e3, 4) + " kN, Hertz " + fmt(F_hertz / 1e3, 4) +
-                  " kN (within 5%)");
-          ++next;
-        }
+      for (unsigned int k = 0; k < 3; ++k)
+        if (std::abs(delta - targets[k] * delta_max) <= 0.05 * delta_max)
+          {
+            sums[k][0] += std::pow(delta, 1.5);
+            sums[k][1] += F;
+            sums[k][2] += 1;
+          }
     }
-  check(next == 3, "all three approaches reached");
+  for (unsigned int k = 0; k < 3; ++k)
+    {
+      const double n       = std::max(sums[k][2], 1.);
+      const double d       = std::pow(sums[k][0] / n, 2. / 3.);
+      const double F       = sums[k][1] / n;
+      const double F_hertz = 4. / 3. * E_star * std::sqrt(R) * sums[k][0] / n;
+      check(sums[k][2] > 0 && testing::relatively_close(F, F_hertz, 0.05),
+            "delta = " + fmt(d * 1e3, 3) + " mm (a = " + fmt(std::sqrt(R * d) * 1e3, 3) +
+              " mm, mean of " + fmt(sums[k][2], 3) + " steps): F = " + fmt(F / 1e3, 4) +
+              " kN, Hertz " + fmt(F_hertz / 1e3, 4) + " kN (within 5%)");
+    }
   check(worst_momentum < 1e-9, "the interface forces sum to zero (momentum conserved)");
   return testing::finish();
 }
