@@ -215,6 +215,10 @@ namespace IceImpact
               << solver->get_time_step() << " s, end time " << time.end_time << " s\n";
           for (const BodyDescription &b : bodies)
             out << "  body '" << b.name() << "': " << b.summary() << '\n';
+          out << "  parts (VTU field 'part'):";
+          for (unsigned int p = 0; p < solver->get_parts().size(); ++p)
+            out << (p > 0 ? "," : "") << ' ' << p << " = " << solver->get_parts()[p].name;
+          out << '\n';
         }
 
       std::ofstream csv;
