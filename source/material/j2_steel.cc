@@ -57,7 +57,8 @@ namespace IceImpact
 
     void
     J2Steel::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
-                             const dealii::ArrayView<PointState> &states) const
+                             const dealii::ArrayView<PointState> &states,
+                             const HistoryView &) const
     {
       AssertDimension(increments.size(), states.size());
       const double G = elastic.shear_modulus;
@@ -89,7 +90,7 @@ namespace IceImpact
 
 
     double
-    J2Steel::yield_function(const PointState &state) const
+    J2Steel::yield_function(const PointState &state, const double *) const
     {
       return std::sqrt(3. * second_deviatoric_invariant(state.stress)) -
              curve->yield_stress(state.equivalent_plastic_strain);

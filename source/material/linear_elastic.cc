@@ -21,7 +21,8 @@ namespace IceImpact
 
     void
     LinearElastic::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
-                                   const dealii::ArrayView<PointState> &states) const
+                                   const dealii::ArrayView<PointState> &states,
+                                   const HistoryView &) const
     {
       AssertDimension(increments.size(), states.size());
       for (unsigned int q = 0; q < states.size(); ++q)

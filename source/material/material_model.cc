@@ -5,12 +5,12 @@ namespace IceImpact
   namespace Material
   {
     void
-    Interface::initialize_point(PointState &) const
+    Interface::initialize_point(const PointState &, double *) const
     {}
 
 
     double
-    Interface::yield_function(const PointState &) const
+    Interface::yield_function(const PointState &, const double *) const
     {
       return 0.;
     }

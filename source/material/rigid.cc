@@ -23,7 +23,8 @@ namespace IceImpact
 
     void
     Rigid::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
-                           const dealii::ArrayView<PointState> &states) const
+                           const dealii::ArrayView<PointState> &states,
+                           const HistoryView &) const
     {
       (void)increments;
       AssertDimension(increments.size(), states.size());

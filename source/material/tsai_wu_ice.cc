@@ -59,34 +59,39 @@ namespace IceImpact
 
 
     void
-    TsaiWuIce::initialize_point(PointState &state) const
+    TsaiWuIce::initialize_point(const PointState &state, double *history) const
     {
       const TsaiWuCoefficients c = table->coefficients(state.temperature);
-      state.point_constants      = {{c.a0, c.a1, c.a2}};
+      history[a0_index]          = c.a0;
+      history[a1_index]          = c.a1;
+      history[a2_index]          = c.a2;
+      history[cracked_index]     = 0.;
     }
 
 
     void
     TsaiWuIce::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
-                               const dealii::ArrayView<PointState> &states) const
+                               const dealii::ArrayView<PointState> &states,
+                               const HistoryView &                  history) const
     {
       AssertDimension(increments.size(), states.size());
       for (unsigned int q = 0; q < states.size(); ++q)
         {
           PointState &state = states[q];
+          double *    row   = history[q];
           if (state.failed)
             {
               state.stress = SymmetricTensor<2, 3>();
               continue;
             }
-          if (state.cracked)
+          if (is_cracked(row))
             {
               update_cracked(increments[q], state);
               continue;
             }
           const SymmetricTensor<2, 3> trial =
             elastic.elastic_predictor(state.stress, increments[q]);
-          const TsaiWuCoefficients c = coefficients_of(state);
+          const TsaiWuCoefficients c = coefficients_of(row);
           TsaiWuReturn             r = tsai_wu_return_mapping(
             trial, c, elastic.bulk_modulus, elastic.shear_modulus, flow);
           // The cap belongs to the failure criterion (paper Eq. 2's cut-off):
@@ -107,8 +112,8 @@ namespace IceImpact
               pressure(state.stress) < failure.cutoff_pressure)
             {
               // The tensile stress is released at once; the crack can close.
-              state.cracked = true;
-              state.stress  = SymmetricTensor<2, 3>();
+              row[cracked_index] = 1.;
+              state.stress       = SymmetricTensor<2, 3>();
             }
         }
     }
@@ -128,9 +133,9 @@ namespace IceImpact
 
 
     double
-    TsaiWuIce::yield_function(const PointState &state) const
+    TsaiWuIce::yield_function(const PointState &state, const double *history) const
     {
-      return coefficients_of(state).yield_function(second_deviatoric_invariant(state.stress),
+      return coefficients_of(history).yield_function(second_deviatoric_invariant(state.stress),
                                                    pressure(state.stress));
     }
   } // namespace Material

@@ -39,10 +39,11 @@ namespace IceImpact
     std::vector<Record>
     Driver::run(const std::vector<PathSegment> &segments, Material::PointState initial) const
     {
-      model.initialize_point(initial);
       std::vector<Record> records(1);
-      records[0].state          = initial;
-      records[0].yield_function = model.yield_function(initial);
+      records[0].state = initial;
+      records[0].history.assign(model.history_names().size(), 0.);
+      model.initialize_point(records[0].state, records[0].history.data());
+      records[0].yield_function = model.yield_function(records[0].state, records[0].history.data());
 
       std::array<double, n_components> previous_increment{};
       unsigned int                     step = 0;
@@ -70,13 +71,15 @@ namespace IceImpact
                     de[c]     = previous_increment[c];
                   }
 
+              // The point after increment d from the last record: a copy of
+              // the last record with the new state and history.
               const auto stress_after = [&](const std::array<double, n_components> &d) {
-                Material::PointState trial = last.state;
-                model.update_stress(from_voigt(d), trial);
+                Record trial = last;
+                model.update_stress(from_voigt(d), trial.state, trial.history.data());
                 return trial;
               };
 
-              Material::PointState next = stress_after(de);
+              Record             next = stress_after(de);
               const unsigned int   n    = unknowns.size();
               if (n > 0)
                 {
@@ -95,7 +98,7 @@ namespace IceImpact
                       double norm = 0;
                       for (unsigned int i = 0; i < n; ++i)
                         {
-                          r[i] = component(next.stress, unknowns[i]) - target[unknowns[i]];
+                          r[i] = component(next.state.stress, unknowns[i]) - target[unknowns[i]];
                           norm = std::max(norm, std::abs(r[i]));
                         }
                       if (norm <= tolerance)
@@ -107,10 +110,10 @@ namespace IceImpact
                         {
                           auto perturbed = de;
                           perturbed[unknowns[j]] += h;
-                          const Material::PointState p = stress_after(perturbed);
+                          const Record p = stress_after(perturbed);
                           for (unsigned int i = 0; i < n; ++i)
-                            J(i, j) = (component(p.stress, unknowns[i]) -
-                                       component(next.stress, unknowns[i])) /
+                            J(i, j) = (component(p.state.stress, unknowns[i]) -
+                                       component(next.state.stress, unknowns[i])) /
                                       h;
                         }
                       try
@@ -138,16 +141,16 @@ namespace IceImpact
                 }
               previous_increment = de;
 
-              Record record;
+              Record record = std::move(next);
               record.step   = step;
               record.strain = last.strain + from_voigt(de);
-              record.state  = next;
               record.failure =
-                model.failure_mode(Material::pressure(next.stress), model.failure_strain_measure(next));
+                model.failure_mode(Material::pressure(record.state.stress),
+                                   model.failure_strain_measure(record.state));
               // The failed point keeps the stress at which it failed in
               // this last record; it would carry none from the next step.
               record.state.failed = record.failure != Material::FailureMode::none;
-              record.yield_function = model.yield_function(record.state);
+              record.yield_function = model.yield_function(record.state, record.history.data());
               records.push_back(record);
               if (record.failure != Material::FailureMode::none)
                 return records;
@@ -158,11 +161,14 @@ namespace IceImpact
 
 
     std::string
-    csv_header()
+    csv_header(const Material::Interface &model)
     {
-      return "step,eps_xx,eps_yy,eps_zz,eps_yz,eps_xz,eps_xy,"
-             "sigma_xx,sigma_yy,sigma_zz,sigma_yz,sigma_xz,sigma_xy,"
-             "p,J2,eps_eq,f,failed";
+      std::string header = "step,eps_xx,eps_yy,eps_zz,eps_yz,eps_xz,eps_xy,"
+                           "sigma_xx,sigma_yy,sigma_zz,sigma_yz,sigma_xz,sigma_xy,"
+                           "p,J2,eps_eq,f,failed";
+      for (const std::string &name : model.history_names())
+        header += ',' + name;
+      return header;
     }
 
 
@@ -179,6 +185,8 @@ namespace IceImpact
           << Material::second_deviatoric_invariant(r.state.stress) << ','
           << r.state.equivalent_plastic_strain << ',' << r.yield_function << ','
           << (r.state.failed ? 1 : 0);
+      for (const double value : r.history)
+        out << ',' << value;
       return out.str();
     }
   } // namespace MaterialPoint

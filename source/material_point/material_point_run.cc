@@ -111,6 +111,7 @@ namespace IceImpact
     double
     yield_surface_radius(const Material::Interface &model,
                          const Material::PointState &prepared,
+                         const double *              history,
                          const double                p)
     {
       // Stress -p I + τ (e_x ⊗ e_y + e_y ⊗ e_x) has J2 = τ²; find f = 0 in τ.
@@ -120,7 +121,7 @@ namespace IceImpact
         for (unsigned int d = 0; d < 3; ++d)
           s.stress[d][d] = -p;
         s.stress[0][1] = tau;
-        return model.yield_function(s);
+        return model.yield_function(s, history);
       };
       if (f(0.) > 0.)
         return -1.;
@@ -158,7 +159,7 @@ namespace IceImpact
             const std::vector<Record> records = driver.run(paths[i]->segments(), initial);
 
             std::ostringstream csv;
-            csv << csv_header() << '\n';
+            csv << csv_header(*model) << '\n';
             double peak_axial = 0;
             for (const Record &r : records)
               {
@@ -186,11 +187,12 @@ namespace IceImpact
         {
           Material::PointState state;
           state.temperature = T;
-          model->initialize_point(state);
+          std::vector<double> history(model->history_names().size(), 0.);
+          model->initialize_point(state, history.data());
           for (unsigned int k = 0; k <= n_samples; ++k)
             {
               const double p = pressure_min + (pressure_max - pressure_min) * k / n_samples;
-              const double r = yield_surface_radius(*model, state, p);
+              const double r = yield_surface_radius(*model, state, history.data(), p);
               if (r >= 0.)
                 surfaces << T << ',' << p << ',' << r << '\n';
             }

@@ -32,7 +32,7 @@ namespace IceImpact
         SymmetricTensor<2, 3> strain_increment;
         SymmetricTensor<2, 3> rotated_old_stress;
         SymmetricTensor<2, 3> rotated_old_plastic_strain;
-        bool                  was_cracked;
+        bool                  had_released_stress;
         double                rotation[3][3];
         double                end_modes[8][3];
         double                hourglass_increment[4][3];
@@ -58,6 +58,9 @@ namespace IceImpact
       SymmetricTensor<2, 3>                        increments[batch_size];
       const double                                 wave_modulus = model.p_wave_modulus();
       const bool                                   finite       = settings.finite_deformation;
+      // The model's crack flag, if it has one (a virtual call per range, not per point).
+      const unsigned int release_flag   = model.stress_release_flag();
+      const bool         tracks_release = release_flag != dealii::numbers::invalid_unsigned_int;
 
       for (unsigned int first = begin; first < end; first += batch_size)
         {
@@ -136,7 +139,8 @@ namespace IceImpact
                     s.rotation[i][j] = (i == j);
               s.rotated_old_stress         = state.stress;
               s.rotated_old_plastic_strain = state.plastic_strain;
-              s.was_cracked                = state.cracked;
+              s.had_released_stress =
+                tracks_release && elements.history_row(e)[release_flag] != 0.;
               increments[b]        = s.strain_increment;
 
               // Hourglass increments Δq_α = 8 (Δũ_α - L a_α): orthogonal to
@@ -188,7 +192,8 @@ namespace IceImpact
           const auto start = std::chrono::steady_clock::now();
           model.update_stresses(dealii::make_array_view(increments, increments + n),
                                 dealii::make_array_view(&elements.states[first],
-                                                        &elements.states[first] + n));
+                                                        &elements.states[first] + n),
+                                elements.history_view(first));
           totals.material_seconds +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -240,11 +245,13 @@ namespace IceImpact
               // between the hypoelastic rate update and ½ σ:C⁻¹:σ -- stays
               // elastic (doc/formulation.md, "Energy account"). Ice that
               // cracks now (Tensile failure = pressure only) releases its
-              // stress without plastic strain: its whole elastic energy is
-              // dissipated by the crack.
+              // stress without plastic strain (the model's stress release
+              // flag, Material::Interface::stress_release_flag()): its whole
+              // elastic energy is dissipated by the crack.
               elements.plastic_energy[e] +=
                 s.mid_volume * (state.stress * (state.plastic_strain - s.rotated_old_plastic_strain));
-              if (state.cracked && !s.was_cracked)
+              if (tracks_release && elements.history_row(e)[release_flag] != 0. &&
+                  !s.had_released_stress)
                 elements.plastic_energy[e] = elements.internal_energy[e];
               elements.hourglass_energy[e] += hourglass_work;
               totals.hourglass_work += hourglass_work;

@@ -170,6 +170,7 @@ namespace IceImpact
       ElementArrays                        next;
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       const auto &                         partitioner = *displacement.get_partitioner();
+      next.history_stride = body.material->history_names().size();
       next.resize(cells.size());
       for (unsigned int e = 0; e < cells.size(); ++e)
         {
@@ -318,7 +319,7 @@ namespace IceImpact
           state.depth = distance.n_exposed_faces() > 0 ? distance(center) : 0.;
           state.temperature =
             body.temperature_profile ? body.temperature_profile->temperature(state.depth) : 0.;
-          body.material->initialize_point(state);
+          body.material->initialize_point(state, elements.history_row(e));
         }
     }
 
@@ -581,9 +582,10 @@ namespace IceImpact
           const auto is_element = [&](const unsigned int c) {
             return previous_index[c] >= 0 && !previous.states[previous_index[c]].failed;
           };
-          using Record                 = ElementArrays::Record;
-          const std::size_t nodal_size = 8 * n_values * sizeof(double);
-          const std::size_t size       = 1 + sizeof(Record) + nodal_size;
+          using Record                  = ElementArrays::Record;
+          const std::size_t record_size = Record::packed_size(previous.history_stride);
+          const std::size_t nodal_size  = 8 * n_values * sizeof(double);
+          const std::size_t size        = 1 + record_size + nodal_size;
           const auto weight = triangulation.signals.weight.connect(
             [&](const typename Triangulation<3>::cell_iterator &cell,
                 const typename Triangulation<3>::CellStatus) -> unsigned int {
@@ -597,10 +599,9 @@ namespace IceImpact
               if (is_element(c))
                 {
                   bytes[0]            = 1;
-                  const Record record = previous.record(previous_index[c]);
-                  std::memcpy(&bytes[1], &record, sizeof(Record));
+                  previous.record(previous_index[c]).pack(&bytes[1]);
                   for (unsigned int v = 0; v < 8; ++v)
-                    std::memcpy(&bytes[1 + sizeof(Record) + v * n_values * sizeof(double)],
+                    std::memcpy(&bytes[1 + record_size + v * n_values * sizeof(double)],
                                 &saved[cell->vertex_index(v) * n_values], n_values * sizeof(double));
                 }
               return bytes;
@@ -627,16 +628,14 @@ namespace IceImpact
             if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
               {
                 const std::vector<char> &bytes = records[cell->active_cell_index()];
-                const double *nodal = reinterpret_cast<const double *>(&bytes[1 + sizeof(Record)]);
+                const double *nodal = reinterpret_cast<const double *>(&bytes[1 + record_size]);
                 std::vector<double> values(nodal, nodal + 8 * n_values);
                 for_each_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
                   value = values[v * n_values + j];
                 });
-                Record record;
-                std::memcpy(&record, &bytes[1], sizeof(Record));
                 const unsigned int e = previous.size();
                 previous.resize(e + 1);
-                previous.assign(e, record);
+                previous.assign(e, Record::unpack(&bytes[1], previous.history_stride));
                 previous_index[cell->active_cell_index()] = e;
               }
           // Ghost nodes of ghost cells come from their owners.

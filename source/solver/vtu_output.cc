@@ -18,11 +18,17 @@ namespace IceImpact
                               const unsigned int counter) const
     {
       // Cell data, indexed by active cell index; eroded cells are not written.
-      const unsigned int n_cells = triangulation.n_active_cells();
-      const char *names[] = {"sigma_xx", "sigma_yy", "sigma_zz", "sigma_yz", "sigma_xz", "sigma_xy",
-                             "von_mises", "pressure", "J2", "eps_eq", "temperature", "depth",
-                             "material_id", "mpi_rank", "cracked"};
-      constexpr unsigned int n_fields = 15;
+      // The fields every model has, then the model's history fields named
+      // by the model (Material::Interface::history_names()).
+      const unsigned int       n_cells = triangulation.n_active_cells();
+      std::vector<std::string> names   = {"sigma_xx", "sigma_yy", "sigma_zz",    "sigma_yz",
+                                        "sigma_xz", "sigma_xy", "von_mises",   "pressure",
+                                        "J2",       "eps_eq",   "temperature", "depth",
+                                        "material_id", "mpi_rank"};
+      const unsigned int       n_common  = names.size();
+      const std::vector<std::string> history_names = body.material->history_names();
+      names.insert(names.end(), history_names.begin(), history_names.end());
+      const unsigned int         n_fields = names.size();
       std::vector<Vector<float>> cell_data(n_fields, Vector<float>(n_cells));
       std::vector<bool>          shown(n_cells, false);
       const unsigned int         rank = Utilities::MPI::this_mpi_process(communicator);
@@ -45,7 +51,9 @@ namespace IceImpact
           cell_data[11][c] = s.depth;
           cell_data[12][c] = element_cells[e]->material_id();
           cell_data[13][c] = rank;
-          cell_data[14][c] = s.cracked;
+          const double *history = elements.history_row(e);
+          for (unsigned int k = 0; k < history_names.size(); ++k)
+            cell_data[n_common + k][c] = history[k];
         }
 
       DataOut<3> data_out;

@@ -26,11 +26,12 @@ namespace IceImpact
 
       void
       update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &strain_increments,
-                      const dealii::ArrayView<PointState> &states) const override;
+                      const dealii::ArrayView<PointState> &                 states,
+                      const HistoryView &                                   history) const override;
 
       /** sqrt(3 J2) - σ_y(ε_eq). */
       double
-      yield_function(const PointState &state) const override;
+      yield_function(const PointState &state, const double *history) const override;
 
       /** Fails (erodes) when ε_eq reaches the failure strain. */
       FailureMode

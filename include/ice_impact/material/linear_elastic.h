@@ -17,7 +17,8 @@ namespace IceImpact
 
       void
       update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &strain_increments,
-                      const dealii::ArrayView<PointState> &states) const override;
+                      const dealii::ArrayView<PointState> &                 states,
+                      const HistoryView &                                   history) const override;
     };
   } // namespace Material
 } // namespace IceImpact

@@ -3,11 +3,13 @@
 #include <deal.II/base/array_view.h>
 #include <deal.II/base/parameter_handler.h>
 
+#include <ice_impact/material/point_history.h>
 #include <ice_impact/material/point_state.h>
 #include <ice_impact/utilities/plugin_registry.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace IceImpact
 {
@@ -23,6 +25,11 @@ namespace IceImpact
      * Strain increments are small-strain increments in the frame in which
      * the stress is stored (the solver rotates the stress objectively
      * first, see kinematics/objective_rotation.h).
+     *
+     * Besides the common PointState, each point has a row of
+     * history_names().size() model-specific values (doc/extending.md,
+     * "Material history"); the solver stores and moves these rows without
+     * knowing what they mean.
      */
     class Interface
     {
@@ -51,31 +58,66 @@ namespace IceImpact
       }
 
       /**
-       * Prepare a point whose temperature and depth are set: fill
-       * PointState::point_constants. Called once per point before the run.
+       * Names of the model's history values per point, in their order in
+       * the point's history row; the number of names is the row's length.
+       * They name the VTU cell fields and the material-point CSV columns,
+       * so give units in them or in the model's documentation. Default:
+       * no history.
        */
-      virtual void
-      initialize_point(PointState &state) const;
+      virtual std::vector<std::string>
+      history_names() const
+      {
+        return {};
+      }
 
       /**
-       * σ_{n+1} for each point from its state and strain increment Δε;
-       * updates plastic strains. A failed point keeps zero stress.
+       * Position in the history row of a flag (0 or 1) that the model sets
+       * when a point releases its stress without plastic strain, as a crack
+       * does; the solver then counts the whole stored elastic energy of the
+       * element as dissipated (doc/formulation.md, "Energy account").
+       * dealii::numbers::invalid_unsigned_int (default) if the model has no
+       * such flag.
+       */
+      virtual unsigned int
+      stress_release_flag() const
+      {
+        return dealii::numbers::invalid_unsigned_int;
+      }
+
+      /**
+       * Fill the history row @p history of a point whose temperature and
+       * depth are set, e.g. with constants that follow from them. Called
+       * once per point before the run; the row arrives zeroed. Default:
+       * nothing to prepare.
+       */
+      virtual void
+      initialize_point(const PointState &state, double *history) const;
+
+      /**
+       * σ_{n+1} for each point from its state, its history row and its
+       * strain increment Δε; updates plastic strains and the history. A
+       * failed point keeps zero stress.
        */
       virtual void
       update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &strain_increments,
-                      const dealii::ArrayView<PointState> &                 states) const = 0;
+                      const dealii::ArrayView<PointState> &                 states,
+                      const HistoryView &                                   history) const = 0;
 
       /** Single-point convenience form of update_stresses(). */
       void
-      update_stress(const SymmetricTensor<2, 3> &strain_increment, PointState &state) const
+      update_stress(const SymmetricTensor<2, 3> &strain_increment,
+                    PointState &                 state,
+                    double *                     history) const
       {
+        // One row: its stride is never used.
         update_stresses(dealii::make_array_view(&strain_increment, &strain_increment + 1),
-                        dealii::make_array_view(&state, &state + 1));
+                        dealii::make_array_view(&state, &state + 1),
+                        HistoryView{history, 0});
       }
 
       /** Yield function value at the current state (0 for elastic models). */
       virtual double
-      yield_function(const PointState &state) const;
+      yield_function(const PointState &state, const double *history) const;
 
       /** The strain measure that the failure criterion uses. */
       virtual double

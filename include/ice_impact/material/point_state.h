@@ -2,8 +2,6 @@
 
 #include <deal.II/base/symmetric_tensor.h>
 
-#include <array>
-
 namespace IceImpact
 {
   namespace Material
@@ -11,8 +9,12 @@ namespace IceImpact
     using dealii::SymmetricTensor;
 
     /**
-     * What one material point carries from step to step: the
-     * quadrature-point history of deal.II's step-18, for every model.
+     * What every material point carries from step to step, whatever its
+     * model: the quadrature-point history of deal.II's step-18 that the
+     * solver itself reads (stress for the forces, plastic strain for the
+     * dissipation, failure for erosion). A model's own history (constants,
+     * flags, internal variables) lives in a separate per-point row, see
+     * Interface::history_names() and point_history.h.
      * Stress is Cauchy stress, tension positive [Pa] (doc/ice_model.md).
      */
     struct PointState
@@ -26,27 +28,14 @@ namespace IceImpact
       double temperature = 0.;
       /** Reference-configuration distance to the exposed surface [m]. */
       double depth = 0.;
-      /**
-       * Constants a model derives once per point from its temperature (the
-       * Tsai-Wu coefficients a0, a1, a2 in SI units), filled by
-       * Interface::initialize_point() so that the time loop never
-       * interpolates tables.
-       */
-      std::array<double, 3> point_constants{{0., 0., 0.}};
       /** Set when the point's element has failed: it carries no stress. */
       bool failed = false;
-      /**
-       * Set when ice met the tensile cut-off under 'Tensile failure =
-       * pressure only': the point then carries hydrostatic compression only.
-       */
-      bool cracked = false;
 
       template <class Archive>
       void
       serialize(Archive &archive, const unsigned int /*version*/)
       {
-        archive &stress &plastic_strain &equivalent_plastic_strain &temperature &depth
-          &point_constants &failed &cracked;
+        archive &stress &plastic_strain &equivalent_plastic_strain &temperature &depth &failed;
       }
     };
 

@@ -38,7 +38,8 @@ namespace IceImpact
       /** Strain increments of a rigid body are zero: stress stays zero. */
       void
       update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &strain_increments,
-                      const dealii::ArrayView<PointState> &states) const override;
+                      const dealii::ArrayView<PointState> &                 states,
+                      const HistoryView &                                   history) const override;
       double
       strain_energy_density(const SymmetricTensor<2, 3> &) const override
       {

@@ -6,6 +6,8 @@
 #include <ice_impact/material/yield_coefficient_table.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace IceImpact
 {
@@ -28,16 +30,45 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override;
 
+      /**
+       * Positions in a point's history row: the Tsai-Wu coefficients at the
+       * point's temperature in SI units (a0 [Pa²], a1 [Pa], a2 [-]; paper
+       * Eq. 1, Table 1), stored once so that the time loop never
+       * interpolates the table, and the tensile crack flag of 'Tensile
+       * failure = pressure only' (1 once cracked: the point then carries
+       * hydrostatic compression only, doc/ice_model.md).
+       */
+      enum History : unsigned int
+      {
+        a0_index,
+        a1_index,
+        a2_index,
+        cracked_index
+      };
+
+      std::vector<std::string>
+      history_names() const override
+      {
+        return {"tsai_wu_a0_Pa2", "tsai_wu_a1_Pa", "tsai_wu_a2", "cracked"};
+      }
+
+      unsigned int
+      stress_release_flag() const override
+      {
+        return cracked_index;
+      }
+
       /** Stores the coefficients at the point's temperature. */
       void
-      initialize_point(PointState &state) const override;
+      initialize_point(const PointState &state, double *history) const override;
 
       void
       update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &strain_increments,
-                      const dealii::ArrayView<PointState> &states) const override;
+                      const dealii::ArrayView<PointState> &                 states,
+                      const HistoryView &                                   history) const override;
 
       double
-      yield_function(const PointState &state) const override;
+      yield_function(const PointState &state, const double *history) const override;
 
       double
       failure_strain_measure(const PointState &state) const override
@@ -59,9 +90,16 @@ namespace IceImpact
 
       /** The coefficients of a point prepared by initialize_point(). */
       static TsaiWuCoefficients
-      coefficients_of(const PointState &state)
+      coefficients_of(const double *history)
       {
-        return {state.point_constants[0], state.point_constants[1], state.point_constants[2]};
+        return {history[a0_index], history[a1_index], history[a2_index]};
+      }
+
+      /** Whether the point of history row @p history has cracked in tension. */
+      static bool
+      is_cracked(const double *history)
+      {
+        return history[cracked_index] != 0.;
       }
 
       const YieldCoefficientTable &

@@ -16,6 +16,8 @@ namespace IceImpact
       unsigned int                          step = 0;
       dealii::SymmetricTensor<2, 3>         strain; ///< accumulated small strain
       Material::PointState                  state;
+      /** The model's history row (Material::Interface::history_names()). */
+      std::vector<double>                   history;
       double                                yield_function = 0.;
       Material::FailureMode                 failure        = Material::FailureMode::none;
     };
@@ -37,7 +39,7 @@ namespace IceImpact
 
       /**
        * Run @p segments from @p initial (whose temperature must be set;
-       * initialize_point() is called here). Returns one record per step,
+       * the history row is created and initialize_point() called here). Returns one record per step,
        * the initial state first. Throws std::runtime_error naming the step
        * if the stress targets cannot be met (e.g. a prescribed stress above
        * the strength of a perfectly plastic material).
@@ -49,12 +51,15 @@ namespace IceImpact
       const Material::Interface &model;
     };
 
-    /** The record's values as one CSV row (see csv_header()). */
+    /** The record's values as one CSV row (see csv_header()), its history last. */
     std::string
     csv_row(const Record &record);
 
-    /** Header of the material-point CSV files. */
+    /**
+     * Header of the material-point CSV files: strain, stress and the common
+     * state, then the history of @p model under its history_names().
+     */
     std::string
-    csv_header();
+    csv_header(const Material::Interface &model);
   } // namespace MaterialPoint
 } // namespace IceImpact

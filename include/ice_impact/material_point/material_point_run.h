@@ -53,12 +53,14 @@ namespace IceImpact
 
     /**
      * sqrt(J2) on the yield surface of @p model at pressure @p p for a point
-     * prepared at @p state's temperature; negative if @p p lies outside the
-     * surface (not even the hydrostatic state is admissible).
+     * prepared at @p state's temperature, with history row @p history;
+     * negative if @p p lies outside the surface (not even the hydrostatic
+     * state is admissible).
      */
     double
     yield_surface_radius(const Material::Interface &model,
                          const Material::PointState &state,
+                         const double *              history,
                          const double                p);
   } // namespace MaterialPoint
 } // namespace IceImpact
