@@ -23,23 +23,29 @@ namespace
 {
   using Clock = std::chrono::steady_clock;
 
-  // ns per point for updating @p base + @p increments @p sweeps times. Each
-  // sweep starts from a fresh copy of @p base (outside the timed region) so
-  // every update sees the same kind of trial state.
+  // ns per point for updating @p base (with history rows @p base_history,
+  // history_names().size() values each) + @p increments @p sweeps times.
+  // Each sweep starts from a fresh copy of the base (outside the timed
+  // region) so every update sees the same kind of trial state.
   double
   time_updates(const Interface &                         model,
                const std::vector<PointState> &           base,
+               const std::vector<double> &               base_history,
                const std::vector<SymmetricTensor<2, 3>> &increments,
                const unsigned int                        sweeps,
                double &                                  checksum)
   {
     std::vector<PointState> work(base);
+    std::vector<double>     work_history(base_history);
+    const unsigned int      stride   = model.history_names().size();
     double                  total_ns = 0;
     for (unsigned int s = 0; s < sweeps; ++s)
       {
         std::copy(base.begin(), base.end(), work.begin());
+        std::copy(base_history.begin(), base_history.end(), work_history.begin());
         const auto t1 = Clock::now();
-        model.update_stresses(dealii::make_array_view(increments), dealii::make_array_view(work));
+        model.update_stresses(dealii::make_array_view(increments), dealii::make_array_view(work),
+                              HistoryView{work_history.data(), stride});
         const auto t2 = Clock::now();
         total_ns += std::chrono::duration<double, std::nano>(t2 - t1).count();
         checksum += work[s % work.size()].stress[0][0];
@@ -93,13 +99,16 @@ main(int argc, char **argv)
     std::uniform_real_distribution<double> temperature(-16, -1);
     std::vector<PointState>                elastic_states(n_points), plastic_states(n_points);
     std::vector<SymmetricTensor<2, 3>>     small(n_points), outward(n_points);
+    const unsigned int                     stride = ice.history_names().size();
+    std::vector<double>                    history(n_points * stride);
     unsigned int                           iterations = 0, plastic = 0;
     for (unsigned int q = 0; q < n_points; ++q)
       {
-        PointState s;
-        s.temperature = temperature(rng);
-        ice.initialize_point(s);
-        const TsaiWuCoefficients c = TsaiWuIce::coefficients_of(s);
+        PointState    s;
+        double *const row = &history[q * stride];
+        s.temperature     = temperature(rng);
+        ice.initialize_point(s, row);
+        const TsaiWuCoefficients c = TsaiWuIce::coefficients_of(row);
         s.stress                   = 1e6 * random_direction(rng); // |σ| = 1 MPa: elastic
         elastic_states[q]          = s;
         small[q]                   = 1e-7 * random_direction(rng);
@@ -118,8 +127,8 @@ main(int argc, char **argv)
         iterations += r.iterations;
         plastic += r.plastic;
       }
-    report("ice elastic", time_updates(ice, elastic_states, small, sweeps, checksum));
-    report("ice plastic", time_updates(ice, plastic_states, outward, sweeps, checksum));
+    report("ice elastic", time_updates(ice, elastic_states, history, small, sweeps, checksum));
+    report("ice plastic", time_updates(ice, plastic_states, history, outward, sweeps, checksum));
     std::cout << "  (plastic: " << plastic << " of " << n_points
               << " trial states outside, mean Newton iterations " << std::setprecision(2)
               << double(iterations) / std::max(1u, plastic) << ")\n";
@@ -140,8 +149,9 @@ main(int argc, char **argv)
         plastic_states[q]               = s;
         outward[q]                      = 1e-4 * n / n.norm();
       }
-    report("steel elastic", time_updates(steel, elastic_states, small, sweeps, checksum));
-    report("steel plastic", time_updates(steel, plastic_states, outward, sweeps, checksum));
+    // Steel has no history.
+    report("steel elastic", time_updates(steel, elastic_states, {}, small, sweeps, checksum));
+    report("steel plastic", time_updates(steel, plastic_states, {}, outward, sweeps, checksum));
   }
   std::cout << "\n(checksum " << std::setprecision(3) << std::scientific << checksum << ")\n";
   return 0;

@@ -108,7 +108,7 @@ main()
                     std::abs(dealii::trace(r.state.plastic_strain) - std::max(0., tr + p_cutoff / K)) <=
                       1e-12 * tr;
           no_failure = no_failure && r.failure == FailureMode::none && !r.state.failed &&
-                       !r.state.cracked;
+                       !TsaiWuIce::is_cracked(r.history.data());
           all_finite = all_finite && finite(r.state.stress);
         }
       check(follows, flow + ": hydrostatic tension to tr(eps) = 3e-3: p = max(-K tr(eps), -2 MPa), "
@@ -139,12 +139,13 @@ main()
           const auto ice = make_ice("pressure cap", flow);
           for (const double tau : {1.5 * std::sqrt(J2_cap), 1e6})
             {
-              PointState state;
+              PointState          state;
+              std::vector<double> history(ice->history_names().size());
               state.temperature = T[i];
-              ice->initialize_point(state);
+              ice->initialize_point(state, history.data());
               SymmetricTensor<2, 3> increment = (-p_tr / K / 3.) * dealii::unit_symmetric_tensor<3>();
               increment[0][1] = tau / (2. * G);
-              ice->update_stress(increment, state);
+              ice->update_stress(increment, state, history.data());
               const double p  = pressure(state.stress);
               const double J2 = second_deviatoric_invariant(state.stress);
               const std::string what = "T = " + fmt(T[i]) + ", " + flow + ", p_tr = -8 MPa, sqrt(J2_tr) = " +
@@ -170,12 +171,13 @@ main()
     // Shear large enough that the associated return alone lifts p above the
     // cut-off: the cap stays inactive and the state is on f = 0.
     const auto ice = make_ice("pressure cap");
-    PointState state;
+    PointState          state;
+    std::vector<double> history(ice->history_names().size());
     state.temperature = -16;
-    ice->initialize_point(state);
+    ice->initialize_point(state, history.data());
     SymmetricTensor<2, 3> increment = (8e6 / K / 3.) * dealii::unit_symmetric_tensor<3>();
     increment[0][1] = 16e6 / (2. * G);
-    ice->update_stress(increment, state);
+    ice->update_stress(increment, state, history.data());
     const double p  = pressure(state.stress) / 1e6;
     const double J2 = second_deviatoric_invariant(state.stress) / 1e12;
     check(p > -2 && std::abs(J2 - (a0[1] + a1[1] * p + a2[1] * p * p)) <= 1e-8 * a0[1],

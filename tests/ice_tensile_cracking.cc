@@ -36,11 +36,15 @@ namespace
   }
 
   void
-  step(const TsaiWuIce &ice, PointState &state, const SymmetricTensor<2, 3> &increment)
+  step(const TsaiWuIce &           ice,
+       PointState &                state,
+       std::vector<double> &       history,
+       const SymmetricTensor<2, 3> &increment)
   {
     const SymmetricTensor<2, 3> increments[1] = {increment};
     ice.update_stresses(dealii::make_array_view(increments, increments + 1),
-                        dealii::make_array_view(&state, &state + 1));
+                        dealii::make_array_view(&state, &state + 1),
+                        Material::HistoryView{history.data(), 1});
   }
 
   SymmetricTensor<2, 3>
@@ -56,27 +60,28 @@ main()
   const double E = 9.5e9, nu = 0.3, K = E / (3 * (1 - 2 * nu));
 
   const auto ice = make_ice("pressure only");
-  PointState state;
+  PointState          state;
+  std::vector<double> history(ice->history_names().size());
   state.temperature = -1;
-  ice->initialize_point(state);
+  ice->initialize_point(state, history.data());
 
   // Hydrostatic tension in steps of 1e-4 volumetric strain (Δp = -0.79 MPa).
   double       p_before = 0;
   unsigned int steps    = 0;
-  while (!state.cracked && steps < 100)
+  while (!TsaiWuIce::is_cracked(history.data()) && steps < 100)
     {
       p_before = pressure(state.stress);
-      step(*ice, state, volumetric(1e-4));
+      step(*ice, state, history, volumetric(1e-4));
       ++steps;
     }
-  check(state.cracked && !state.failed && steps == 3,
+  check(TsaiWuIce::is_cracked(history.data()) && !state.failed && steps == 3,
         "hydrostatic tension cracks the point at the third step (p would be " +
           fmt(-3e-4 * K / 1e6, 4) + " MPa < -2 MPa), without eroding it");
   check(testing::relatively_close(p_before, -2e-4 * K, 1e-10),
         "before cracking p = -K tr(eps) = " + fmt(-2e-4 * K / 1e6, 4) + " MPa");
   check(state.stress.norm() == 0, "cracking releases the stress at once");
 
-  step(*ice, state, volumetric(-2e-4));
+  step(*ice, state, history, volumetric(-2e-4));
   check(testing::relatively_close(pressure(state.stress), 2e-4 * K, 1e-12) &&
           dealii::deviator(state.stress).norm() <= 1e-12 * state.stress.norm(),
         "closing the crack by tr(eps) = -2e-4: p = K 2e-4 = " + fmt(2e-4 * K / 1e6, 4) +
@@ -87,7 +92,7 @@ main()
   SymmetricTensor<2, 3> shear;
   shear[0][1] = 1e-3; // engineering shear 2e-3
   for (unsigned int k = 0; k < 10; ++k)
-    step(*ice, state, shear);
+    step(*ice, state, history, shear);
   check(testing::relatively_close(pressure(state.stress), p_closed, 1e-12) &&
           dealii::deviator(state.stress).norm() <= 1e-12 * state.stress.norm(),
         "pure shear on the cracked point: stress stays -p I");
@@ -96,16 +101,17 @@ main()
         "pure shear adds sqrt(2/3 dev:dev) per step to eps_eq (" +
           fmt(10 * std::sqrt(2. / 3. * 2e-6), 4) + ")");
 
-  step(*ice, state, volumetric(5e-4));
+  step(*ice, state, history, volumetric(5e-4));
   check(state.stress.norm() == 0, "opening the crack again: p = 0, no tension");
 
   const auto eroding = make_ice("erode");
-  PointState intact;
+  PointState          intact;
+  std::vector<double> intact_history(eroding->history_names().size());
   intact.temperature = -1;
-  eroding->initialize_point(intact);
+  eroding->initialize_point(intact, intact_history.data());
   for (unsigned int k = 0; k < 3; ++k)
-    step(*eroding, intact, volumetric(1e-4));
-  check(!intact.cracked && pressure(intact.stress) < -2e6,
+    step(*eroding, intact, intact_history, volumetric(1e-4));
+  check(!TsaiWuIce::is_cracked(intact_history.data()) && pressure(intact.stress) < -2e6,
         "default 'erode': the point keeps its tension (p = " +
           fmt(pressure(intact.stress) / 1e6, 4) + " MPa) for the solver to erode it");
   return testing::finish();

@@ -47,14 +47,15 @@ main()
   for (unsigned int i = 0; i < 4; ++i)
     {
       Material::PointState state;
+      std::vector<double>  history(ice.history_names().size());
       state.temperature = temperatures[i];
-      ice.initialize_point(state);
+      ice.initialize_point(state, history.data());
       // Hydrostatic stress -p I: f(p) = -(a0 + a1 p + a2 p²).
       const auto f_hydrostatic = [&](const double p) {
         Material::PointState s = state;
         for (unsigned int d = 0; d < 3; ++d)
           s.stress[d][d] = -p;
-        return ice.yield_function(s);
+        return ice.yield_function(s, history.data());
       };
       const double p1 = bisect(f_hydrostatic, -50e6, 0.);
       const double p2 = bisect(f_hydrostatic, 50e6, 200e6);
@@ -67,7 +68,7 @@ main()
 
       // Widest point: maximise the radius by golden-section search.
       const auto radius = [&](const double p) {
-        return MaterialPoint::yield_surface_radius(ice, state, p);
+        return MaterialPoint::yield_surface_radius(ice, state, history.data(), p);
       };
       double a = 0, b = 90e6;
       for (int k = 0; k < 100; ++k)
