@@ -56,7 +56,8 @@ namespace IceImpact
      * One-point (uniform strain) hexahedra with Flanagan-Belytschko
      * stiffness hourglass control for elements [begin, end) of one material:
      * strain increment and rotation on the mid-step configuration (Hughes-
-     * Winget), batched stress update by @p model, failure check (the
+     * Winget), batched stress update by @p model (with the elements'
+     * history rows, ElementArrays::history), failure check (the
      * element's single point is its mean), hourglass update, and the nodal
      * forces on the end-of-step configuration, subtracted from
      * @p nodes.force. Failed elements carry no stress or hourglass force.
