@@ -230,6 +230,11 @@ namespace IceImpact
       ElementArrays                        next;
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       const auto &                         partitioner = *displacement.get_partitioner();
+      // One stride for all: the longest history of the run's materials.
+      next.history_stride = 0;
+      for (const Body &b : bodies)
+        next.history_stride =
+          std::max<unsigned int>(next.history_stride, b.material->history_names().size());
       next.resize(cells.size());
       for (unsigned int e = 0; e < cells.size(); ++e)
         {
@@ -411,7 +416,7 @@ namespace IceImpact
           state.temperature = bodies[b].temperature_profile ?
                                 bodies[b].temperature_profile->temperature(state.depth) :
                                 0.;
-          bodies[b].material->initialize_point(state);
+          bodies[b].material->initialize_point(state, elements.history_row(e));
         }
     }
 
@@ -685,9 +690,10 @@ namespace IceImpact
           const auto is_element = [&](const unsigned int c) {
             return previous_index[c] >= 0 && !previous.states[previous_index[c]].failed;
           };
-          using Record                 = ElementArrays::Record;
-          const std::size_t nodal_size = 8 * n_values * sizeof(double);
-          const std::size_t size       = 1 + sizeof(Record) + nodal_size;
+          using Record                  = ElementArrays::Record;
+          const std::size_t record_size = Record::packed_size(previous.history_stride);
+          const std::size_t nodal_size  = 8 * n_values * sizeof(double);
+          const std::size_t size        = 1 + record_size + nodal_size;
           const auto weight = triangulation.signals.weight.connect(
             [&](const typename Triangulation<3>::cell_iterator &cell,
                 const typename Triangulation<3>::CellStatus) -> unsigned int {
@@ -701,10 +707,9 @@ namespace IceImpact
               if (is_element(c))
                 {
                   bytes[0]            = 1;
-                  const Record record = previous.record(previous_index[c]);
-                  std::memcpy(&bytes[1], &record, sizeof(Record));
+                  previous.record(previous_index[c]).pack(&bytes[1]);
                   for (unsigned int v = 0; v < 8; ++v)
-                    std::memcpy(&bytes[1 + sizeof(Record) + v * n_values * sizeof(double)],
+                    std::memcpy(&bytes[1 + record_size + v * n_values * sizeof(double)],
                                 &saved[cell->vertex_index(v) * n_values], n_values * sizeof(double));
                 }
               return bytes;
@@ -731,16 +736,14 @@ namespace IceImpact
             if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
               {
                 const std::vector<char> &bytes = records[cell->active_cell_index()];
-                const double *nodal = reinterpret_cast<const double *>(&bytes[1 + sizeof(Record)]);
+                const double *nodal = reinterpret_cast<const double *>(&bytes[1 + record_size]);
                 std::vector<double> values(nodal, nodal + 8 * n_values);
                 for_each_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
                   value = values[v * n_values + j];
                 });
-                Record record;
-                std::memcpy(&record, &bytes[1], sizeof(Record));
                 const unsigned int e = previous.size();
                 previous.resize(e + 1);
-                previous.assign(e, record);
+                previous.assign(e, Record::unpack(&bytes[1], previous.history_stride));
                 previous_index[cell->active_cell_index()] = e;
               }
           // Ghost nodes of ghost cells come from their owners.

@@ -4,6 +4,7 @@
 
 #include <ice_impact/solver/explicit_solver.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace IceImpact
@@ -18,11 +19,24 @@ namespace IceImpact
                               const unsigned int counter) const
     {
       // Cell data, indexed by active cell index; eroded cells are not written.
-      const unsigned int n_cells = triangulation.n_active_cells();
-      const char *names[] = {"sigma_xx", "sigma_yy", "sigma_zz", "sigma_yz", "sigma_xz", "sigma_xy",
-                             "von_mises", "pressure", "J2", "eps_eq", "temperature", "depth",
-                             "part", "mpi_rank", "cracked"};
-      constexpr unsigned int n_fields = 15;
+      // The fields every model has, then the history fields that the
+      // models name (Material::Interface::history_names()): the union over
+      // the bodies' materials; a cell whose model lacks a field shows 0.
+      const unsigned int       n_cells = triangulation.n_active_cells();
+      std::vector<std::string> names   = {"sigma_xx", "sigma_yy", "sigma_zz",    "sigma_yz",
+                                        "sigma_xz", "sigma_xy", "von_mises",   "pressure",
+                                        "J2",       "eps_eq",   "temperature", "depth",
+                                        "part",     "mpi_rank"};
+      std::vector<std::vector<unsigned int>> history_columns(bodies.size());
+      for (unsigned int b = 0; b < bodies.size(); ++b)
+        for (const std::string &name : bodies[b].material->history_names())
+          {
+            const auto found = std::find(names.begin(), names.end(), name);
+            history_columns[b].push_back(found - names.begin());
+            if (found == names.end())
+              names.push_back(name);
+          }
+      const unsigned int n_fields = names.size();
       std::vector<Vector<float>> cell_data(n_fields, Vector<float>(n_cells));
       std::vector<bool>          shown(n_cells, false);
       const unsigned int         rank = Utilities::MPI::this_mpi_process(communicator);
@@ -45,7 +59,10 @@ namespace IceImpact
           cell_data[11][c] = s.depth;
           cell_data[12][c] = element_cells[e]->material_id();
           cell_data[13][c] = rank;
-          cell_data[14][c] = s.cracked;
+          const double *history = elements.history_row(e);
+          const auto &  columns = history_columns[parts[element_cells[e]->material_id()].body];
+          for (unsigned int k = 0; k < columns.size(); ++k)
+            cell_data[columns[k]][c] = history[k];
         }
 
       DataOut<3> data_out;
