@@ -37,6 +37,9 @@ namespace IceImpact
                         "Nodes that start with 'Initial velocity': 'all', or 'box' and "
                         "'plane' criteria as in 'Fixed nodes' (reference coordinates), e.g. "
                         "one of two bodies set on collision course.");
+      prm.declare_entry("Gravity", "0, 0, 0", dealii::Patterns::List(dealii::Patterns::Double(), 3, 3),
+                        "Gravitational acceleration g [m/s²], e.g. '0, 0, -9.81': every node "
+                        "feels the body force m g (lumped mass m); its work is external work.");
     }
 
 
@@ -54,6 +57,8 @@ namespace IceImpact
       const auto w = parse_number_list(prm.get("Initial velocity"), "Initial velocity");
       initial_velocity = dealii::Tensor<1, 3>({w[0], w[1], w[2]});
       initial_velocity_region = NodeSelector(prm.get("Initial velocity region"), "Initial velocity region");
+      const auto g = parse_number_list(prm.get("Gravity"), "Gravity");
+      gravity      = dealii::Tensor<1, 3>({g[0], g[1], g[2]});
 
       std::stringstream planes(prm.get("Symmetry planes"));
       std::string       plane;

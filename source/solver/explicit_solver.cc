@@ -47,6 +47,30 @@ namespace IceImpact
         s << x;
         return s.str();
       }
+
+      /**
+       * Add the body force m_i g to the owned entries of @p force and return
+       * its work over the step that led to u^{n+1}, trapezoidal as every
+       * other work term (doc/formulation.md, "Gravity"):
+       * ½ (f^n + f^{n+1})·Δt v^{n+½} with f constant, except in the first
+       * step, which starts from f^0 = 0 (v^{½} = v^0, see setup()).
+       */
+      double
+      add_gravity(const Tensor<1, 3> &g, const VectorType &mass, const VectorType &velocity,
+                  const double time_step, const bool first_step, VectorType &force)
+      {
+        if (g.norm_square() == 0)
+          return 0;
+        // Owned entries: a node's three components are adjacent, from component 0.
+        double power = 0;
+        for (unsigned int i = 0; i < force.locally_owned_size(); ++i)
+          {
+            const double f = mass.local_element(i) * g[i % 3];
+            force.local_element(i) += f;
+            power += f * velocity.local_element(i);
+          }
+        return (first_step ? 0.5 : 1.) * time_step * power;
+      }
     } // namespace
 
 
@@ -98,7 +122,8 @@ namespace IceImpact
       for (const auto &interface : interfaces)
         interface->setup(contact_view(), true);
 
-      // Initial velocity (doc/formulation.md); v^{1/2} = v^0 since f^0 = 0.
+      // Initial velocity (doc/formulation.md); v^{1/2} = v^0: the first
+      // half step is taken without forces (f^0 = 0, gravity included).
       for (const unsigned int i : owned_nodes)
         {
           const Point<3> x(reference_position.local_element(i), reference_position.local_element(i + 1),
@@ -443,6 +468,7 @@ namespace IceImpact
           }
         timings.contact += seconds_since(start);
       }
+      accumulated.external_work += add_gravity(bc.gravity, mass, velocity, dt, step_number == 0, force);
 
       // Next step size, then v^{n+3/2} = v^{n+½} + Δt_mean M⁻¹ f^{n+1}.
       double dt_new = dt;

@@ -17,8 +17,8 @@ namespace IceImpact
      * Kinematic boundary conditions (doc/formulation.md), subsection "Boundary
      * conditions": fixed nodes (zero velocity), a driven layer with a
      * prescribed constant velocity (the rigid layer glued to the back of
-     * the iceberg in paper §3.2), symmetry planes (zero normal velocity)
-     * and the initial velocity of the body.
+     * the iceberg in paper §3.2), symmetry planes (zero normal velocity),
+     * the initial velocity of the body and the gravitational body force.
      */
     struct BoundaryConditions
     {
@@ -32,6 +32,8 @@ namespace IceImpact
       dealii::Tensor<1, 3>                         initial_velocity;
       /** Nodes that start with initial_velocity (the others at rest). */
       NodeSelector initial_velocity_region{"all", "Initial velocity region"};
+      /** Gravitational acceleration [m/s²]: nodal body force m_i g (doc/formulation.md). */
+      dealii::Tensor<1, 3> gravity;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
