@@ -552,6 +552,33 @@ namespace IceImpact
     }
 
 
+    double
+    NodeToSurface::spring_depth(const double gap, const double vn, const double dt,
+                                const double size, double *state)
+    {
+      // Penetration offset (as LS-DYNA's IGNORE option): a node that is
+      // found behind a face deeper than its approach in this step could
+      // have brought it -- a face exposed by erosion across it, a crushed
+      // neighbourhood -- is only held against going deeper, and the offset
+      // follows it out; a penalty spring at full depth would instead inject
+      // ½ k g² of energy. The same holds when a node in contact changes
+      // faces and its gap jumps (doc/formulation.md, "Sliding across face
+      // edges"): the spring keeps the depth it had, so that its force stays
+      // continuous. state = offset, in-contact flag, depth of the last step.
+      const double approach = 2 * std::abs(vn) * dt + 1e-9 * size;
+      double       offset   = state[0];
+      if (state[1] == 0)
+        offset = gap < -approach ? gap : 0.;
+      else if (std::abs(gap - (state[0] + state[2])) > approach)
+        offset = std::min(0., gap - state[2]);
+      offset   = std::min(0., std::max(offset, gap));
+      state[0] = offset;
+      state[1] = 1;
+      state[2] = gap - offset;
+      return state[2];
+    }
+
+
     ContactTotals
     NodeToSurface::compute_forces(const Step &step, NodalHistory &history, VectorType &force)
     {
@@ -572,10 +599,10 @@ namespace IceImpact
           const unsigned int i = slaves[s];
           Projection         contact_point;
           const int  chosen = entered_face(s, contact_point);
-          double *history_entry = &history.state.local_element(i); // offset, in-contact flag
+          double *history_entry = &history.state.local_element(i); // see spring_depth()
           if (chosen < 0)
             {
-              history_entry[0] = history_entry[1] = 0;
+              history_entry[0] = history_entry[1] = history_entry[2] = 0;
               continue;
             }
 
@@ -592,20 +619,7 @@ namespace IceImpact
           for (unsigned int d = 0; d < 3; ++d)
             vn += v_rel[d] * n[d];
 
-          // Penetration offset (as LS-DYNA's IGNORE option): a node that is
-          // found behind a face deeper than its approach in this step could
-          // have brought it -- a face exposed by erosion across it, a
-          // crushed neighbourhood -- is only held against going deeper, and
-          // the offset follows it out; a penalty spring at full depth would
-          // instead inject ½ k g² of energy.
-          const double gap = contact_point.gap;
-          double       offset = history_entry[0];
-          if (history_entry[1] == 0)
-            offset = gap < -(2 * std::abs(vn) * dt + 1e-9 * planes[chosen].size) ? gap : 0.;
-          offset           = std::min(0., std::max(offset, gap));
-          history_entry[0] = offset;
-          history_entry[1] = 1;
-          const double depth = gap - offset;
+          const double depth = spring_depth(contact_point.gap, vn, dt, planes[chosen].size, history_entry);
           if (!(depth < 0))
             continue;
 
@@ -669,6 +683,13 @@ namespace IceImpact
     NodeToSurfaceInterface::compute_forces(const Step &step, NodalHistory &history, VectorType &force)
     {
       return engine.compute_forces(step, history, force);
+    }
+
+
+    double
+    NodeToSurfaceInterface::friction_dissipation() const
+    {
+      return Utilities::MPI::sum(engine.friction_dissipation(), view.communicator);
     }
   } // namespace Contact
 } // namespace IceImpact

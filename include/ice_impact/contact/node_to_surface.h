@@ -134,6 +134,14 @@ namespace IceImpact
       /** The face that slave @p s has entered (-1 if none), and where. */
       int
       entered_face(const unsigned int s, Projection &point) const;
+      /**
+       * Depth g - g₀ < 0 that the penalty spring of a node in contact
+       * with gap @p gap sees, from its penetration offset g₀ kept in
+       * @p state (offset, in-contact flag, last depth), which is updated;
+       * @p vn is the relative normal velocity, @p size the face's.
+       */
+      static double
+      spring_depth(const double gap, const double vn, const double dt, const double size, double *state);
       /** Planes of all faces from the current positions. */
       void
       update_planes();
@@ -183,6 +191,10 @@ namespace IceImpact
 
       ContactTotals
       compute_forces(const Step &step, NodalHistory &history, VectorType &force) override;
+
+      /** Friction work of all steps so far, all ranks (collective) [J]. */
+      double
+      friction_dissipation() const;
 
     protected:
       explicit NodeToSurfaceInterface(const NodeToSurface::PairingRule &rule)
