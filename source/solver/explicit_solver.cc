@@ -49,6 +49,39 @@ namespace IceImpact
         s << x;
         return s.str();
       }
+
+      /**
+       * Add the body force m_i g of each node's body to the owned entries of
+       * @p force (@p nodes: component 0 of the owned nodes) and return
+       * its work over the step that led to u^{n+1}, trapezoidal as every
+       * other work term (doc/formulation.md, "Gravity"):
+       * ½ (f^n + f^{n+1})·Δt v^{n+½} with f constant, except in the first
+       * step, which starts from f^0 = 0 (v^{½} = v^0, see setup()).
+       */
+      double
+      add_gravity(const std::vector<Body> &        bodies,
+                  const std::vector<unsigned int> &nodes,
+                  const std::vector<unsigned int> &node_bodies,
+                  const VectorType &               mass,
+                  const VectorType &               velocity,
+                  const double                     time_step,
+                  const bool                       first_step,
+                  VectorType &                     force)
+      {
+        double power = 0;
+        for (unsigned int k = 0; k < nodes.size(); ++k)
+          {
+            const Tensor<1, 3> &g = bodies[node_bodies[k]].boundary_conditions.gravity;
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                const unsigned int i = nodes[k] + c;
+                const double       f = mass.local_element(i) * g[c];
+                force.local_element(i) += f;
+                power += f * velocity.local_element(i);
+              }
+          }
+        return (first_step ? 0.5 : 1.) * time_step * power;
+      }
     } // namespace
 
 
@@ -101,7 +134,8 @@ namespace IceImpact
       for (const auto &interface : interfaces)
         interface->setup(contact_view(), true);
 
-      // Initial velocity (doc/formulation.md); v^{1/2} = v^0 since f^0 = 0.
+      // Initial velocity (doc/formulation.md); v^{1/2} = v^0: the first
+      // half step is taken without forces (f^0 = 0, gravity included).
       for (unsigned int k = 0; k < owned_nodes.size(); ++k)
         {
           const unsigned int        i  = owned_nodes[k];
@@ -552,6 +586,8 @@ namespace IceImpact
           }
         timings.contact += seconds_since(start);
       }
+      accumulated.external_work += add_gravity(bodies, owned_nodes, owned_node_bodies, mass, velocity,
+                                               dt, step_number == 0, force);
 
       // Next step size, then v^{n+3/2} = v^{n+½} + Δt_mean M⁻¹ f^{n+1}.
       double dt_new = dt;
