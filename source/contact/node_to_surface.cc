@@ -225,7 +225,7 @@ namespace IceImpact
 
 
     int
-    NodeToSurface::entered_face(const unsigned int s, Projection &point) const
+    NodeToSurface::entered_face(const unsigned int s, Projection &point, bool *on_a_face) const
     {
       // Of the faces the node has entered (projection on the face,
       // -d_max < g < 0), the shallowest decides -- unless the node lies in
@@ -253,6 +253,8 @@ namespace IceImpact
           const Projection p = project(x, xa);
           if (!p.inside)
             continue;
+          if (on_a_face && std::abs(p.gap) <= 1e-9 * size)
+            *on_a_face = true;
           if (p.gap > 1e-9 * size)
             front = std::min(front, p.gap);
           else if (p.gap < -1e-9 * size && p.gap > best && p.gap > -depth)
@@ -324,12 +326,16 @@ namespace IceImpact
 
       if (!initial)
         return;
-      // Deepest penetration at the start: the bodies must not overlap.
+      // Deepest penetration at the start: the bodies must not overlap. A
+      // node that lies on a face of the other body touches it, whatever
+      // other face it is behind (a plate node under the block's bottom face
+      // is also behind its side faces): bodies placed in contact are fine.
       deepest_initial = 0;
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
           Projection point;
-          if (entered_face(s, point) >= 0)
+          bool       touching = false;
+          if (entered_face(s, point, &touching) >= 0 && !touching)
             deepest_initial = std::min(deepest_initial, point.gap);
         }
       deepest_initial = Utilities::MPI::min(deepest_initial, view.communicator);

@@ -138,9 +138,13 @@ namespace IceImpact
       struct Projection;
       static Projection
       project(const double *x, const double (&xa)[4][3]);
-      /** The face that slave @p s has entered (-1 if none), and where. */
+      /**
+       * The face that slave @p s has entered (-1 if none), and where; if
+       * @p on_a_face is given, it is set when the node lies on a face
+       * (gap within round-off of zero).
+       */
       int
-      entered_face(const unsigned int s, Projection &point) const;
+      entered_face(const unsigned int s, Projection &point, bool *on_a_face = nullptr) const;
       /**
        * Depth g - g₀ < 0 that the penalty spring of a node in contact
        * with gap @p gap sees, from its penetration offset g₀ kept in
