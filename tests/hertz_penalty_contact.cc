@@ -25,31 +25,12 @@
 
 #include <cmath>
 
+#include "graded_steps.h"
 #include "tests.h"
 
 using namespace IceImpact;
 using testing::check;
 using testing::fmt;
-
-namespace
-{
-  // Cell sizes from 0 to length: uniform h0 up to 'fine', then growing by 1.25.
-  std::vector<double>
-  graded(const double h0, const double fine, const double length)
-  {
-    std::vector<double> steps;
-    double              x = 0, h = h0;
-    while (x + 1e-12 < length)
-      {
-        if (x >= fine)
-          h *= 1.25;
-        const double step = std::min(h, length - x);
-        steps.push_back(step);
-        x += step;
-      }
-    return steps;
-  }
-} // namespace
 
 int
 main(int argc, char **argv)
@@ -61,7 +42,8 @@ main(int argc, char **argv)
 
   auto mesh = std::make_shared<dealii::Triangulation<3>>();
   {
-    std::vector<double> x = graded(h0, 1.3 * a_max, W), z = graded(h0, 1.3 * a_max, H);
+    std::vector<double> x = testing::graded_steps(h0, 1.3 * a_max, W);
+    std::vector<double> z = testing::graded_steps(h0, 1.3 * a_max, H);
     std::reverse(z.begin(), z.end()); // fine at the top
     dealii::GridGenerator::subdivided_hyper_rectangle(*mesh, {x, x, z}, dealii::Point<3>(),
                                                       dealii::Point<3>(W, W, H), true);

@@ -34,6 +34,7 @@
 
 #include <cmath>
 
+#include "graded_steps.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -44,23 +45,6 @@ namespace
 {
   constexpr double H = 1., W = 1., R = 4., a_max = 0.06;
 
-  // Cell sizes from 0 to length: uniform h0 up to 'fine', then growing by 1.25.
-  std::vector<double>
-  graded(const double h0, const double fine, const double length)
-  {
-    std::vector<double> steps;
-    double              x = 0, h = h0;
-    while (x + 1e-12 < length)
-      {
-        if (x >= fine)
-          h *= 1.25;
-        const double step = std::min(h, length - x);
-        steps.push_back(step);
-        x += step;
-      }
-    return steps;
-  }
-
   /**
    * A W x W x H box from z = z0 with cells of size h0 near z = z0 + H
    * (@p fine_at_top) or z0 and near the axis; boundary ids 0-5 as
@@ -69,7 +53,8 @@ namespace
   std::shared_ptr<dealii::Triangulation<3>>
   box(const double z0, const double h0, const bool fine_at_top)
   {
-    std::vector<double> x = graded(h0, 1.3 * a_max, W), z = graded(h0, 1.3 * a_max, H);
+    std::vector<double> x = testing::graded_steps(h0, 1.3 * a_max, W);
+    std::vector<double> z = testing::graded_steps(h0, 1.3 * a_max, H);
     if (fine_at_top)
       std::reverse(z.begin(), z.end());
     auto mesh = std::make_shared<dealii::Triangulation<3>>();
