@@ -68,6 +68,10 @@ namespace IceImpact
                   const bool                       first_step,
                   VectorType &                     force)
       {
+        if (std::all_of(bodies.begin(), bodies.end(), [](const Body &b) {
+              return b.boundary_conditions.gravity.norm_square() == 0;
+            }))
+          return 0; // no pass over the nodes where nothing is loaded
         double power = 0;
         for (unsigned int k = 0; k < nodes.size(); ++k)
           {
