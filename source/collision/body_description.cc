@@ -26,6 +26,14 @@ namespace IceImpact
                         "of this body (two bodies may use one model with different "
                         "parameters). 'rigid': the body moves with its 'Boundary "
                         "conditions/Driven velocity' as a whole.");
+      prm.declare_entry("Element technology", "hexahedron",
+                        Patterns::Selection("hexahedron|solid shell"),
+                        "'hexahedron': one-point hexahedra with hourglass control. 'solid "
+                        "shell': for plates meshed with one hexahedron through the "
+                        "thickness (the thinnest direction of each cell), with thickness "
+                        "points, a uniform thickness stress, physical hourglass control and "
+                        "selective mass scaling of the thickness modes (settings in "
+                        "'Element/Solid shell'; doc/formulation.md, 'Solid-shell element').");
       prm.declare_entry("Held boundary ids", "shape default", Patterns::Anything(),
                         "Boundary ids of faces held by a support or driving layer, which "
                         "do not count as exposed surface for the depth and temperature "
@@ -62,6 +70,9 @@ namespace IceImpact
       shape_name    = prm.get("Shape");
       material_name = prm.get("Material model");
       held_ids_text = prm.get("Held boundary ids");
+      technology    = prm.get("Element technology") == "solid shell" ?
+                        Solver::ElementTechnology::solid_shell :
+                        Solver::ElementTechnology::hexahedron;
       if (held_ids_text != "shape default" && held_ids_text != "none")
         for (const double id : parse_number_list(held_ids_text, "Held boundary ids"))
           require(id >= 0 && id < 255 && id == std::floor(id), "Held boundary ids",
@@ -116,6 +127,7 @@ namespace IceImpact
       body.material            = material;
       body.temperature_profile = profile;
       body.boundary_conditions = boundary_conditions;
+      body.technology          = technology;
       if (held_ids_text == "shape default")
         body.held_boundary_ids = shape->default_held_boundary_ids();
       else if (held_ids_text != "none")

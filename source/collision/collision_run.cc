@@ -34,7 +34,7 @@ namespace IceImpact
         "time,dt,penetration,force_x,force_y,force_z,normal_force,nominal_area,actual_area,"
         "nominal_pressure,actual_pressure,kinetic,elastic,plastic,contact,hourglass,"
         "bulk_viscosity,external_work,eroded_kinetic,eroded_internal,energy_error,"
-        "eroded_elements,contact_nodes";
+        "eroded_elements,contact_nodes,added_mass";
 
       /** A name as a CSV column suffix: blanks become underscores. */
       std::string
@@ -208,6 +208,9 @@ namespace IceImpact
         throw InputError("Output/Directory", error.substr(error.find(": ") + 2));
 
       const unsigned int n_elements = solver->n_active_elements();
+      // Selective mass scaling of solid shells: reported, as LS-DYNA does.
+      double       added_mass = solver->added_mass();
+      const double shell_mass = solver->shell_mass();
       if (root)
         {
           out << "Collision: " << n_elements << " elements on "
@@ -215,6 +218,10 @@ namespace IceImpact
               << solver->get_time_step() << " s, end time " << time.end_time << " s\n";
           for (const BodyDescription &b : bodies)
             out << "  body '" << b.name() << "': " << b.summary() << '\n';
+          if (shell_mass > 0)
+            out << "  solid shells: mass " << shell_mass << " kg, selective mass scaling adds "
+                << added_mass << " kg (" << 100 * added_mass / shell_mass
+                << " % of it) to the thickness modes; translational mass unchanged\n";
           out << "  parts (VTU field 'part'):";
           for (unsigned int p = 0; p < solver->get_parts().size(); ++p)
             out << (p > 0 ? "," : "") << ' ' << p << " = " << solver->get_parts()[p].name;
@@ -245,6 +252,7 @@ namespace IceImpact
       double peak_force = 0, max_penetration = 0;
       const auto record = [&]() {
         const Solver::EnergyBalance e = solver->energies();
+        added_mass                    = solver->added_mass(); // eroded elements take theirs
         const Solver::ContactReport c = solver->contact_report();
         const std::vector<double>   interface_energy = solver->interface_energies();
         const auto                  part_energy = solver->part_energies();
@@ -262,7 +270,8 @@ namespace IceImpact
                 << pressure(c.actual_area) << ',' << e.kinetic << ',' << e.elastic << ',' << e.plastic
                 << ',' << e.contact << ',' << e.hourglass << ',' << e.bulk_viscosity << ','
                 << e.external_work << ',' << e.eroded_kinetic << ',' << e.eroded_internal << ','
-                << e.relative_error() << ',' << solver->n_eroded() << ',' << c.n_contact_nodes;
+                << e.relative_error() << ',' << solver->n_eroded() << ',' << c.n_contact_nodes << ','
+                << added_mass;
             for (unsigned int k = 0; k < interface_energy.size(); ++k)
               csv << ',' << interface_energy[k] << ',' << interface_nodes[k];
             for (const auto &p : part_energy)

@@ -9,6 +9,7 @@
 #include <ice_impact/geometry/surface_distance.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/solver/hexahedron.h>
+#include <ice_impact/solver/solid_shell_kernel.h>
 #include <ice_impact/utilities/input_error.h>
 
 #include <algorithm>
@@ -134,6 +135,7 @@ namespace IceImpact
       build_elements(nullptr, {});
       compute_mass();
       build_node_sets();
+      setup_mass_scaling();
       set_temperatures();
       for (const auto &interface : interfaces)
         interface->setup(contact_view(), true);
@@ -259,9 +261,12 @@ namespace IceImpact
         return a->material_id() < b->material_id();
       });
       ranges.clear();
+      const auto is_shell = [&](const auto &cell) {
+        return bodies[parts[cell->material_id()].body].technology == ElementTechnology::solid_shell;
+      };
       for (unsigned int e = 0; e < cells.size(); ++e)
         if (ranges.empty() || ranges.back().part != cells[e]->material_id())
-          ranges.push_back({e, e + 1, cells[e]->material_id()});
+          ranges.push_back({e, e + 1, cells[e]->material_id(), is_shell(cells[e])});
         else
           ranges.back().end = e + 1;
 
@@ -274,15 +279,28 @@ namespace IceImpact
         next.history_stride =
           std::max<unsigned int>(next.history_stride, b.material->history_names().size());
       next.resize(cells.size());
+      const SolidShellSettings &shell = element_settings.solid_shell;
+      next.max_points = 0;
+      for (const Body &b : bodies)
+        if (b.technology == ElementTechnology::solid_shell)
+          next.max_points = shell.thickness_points;
       for (unsigned int e = 0; e < cells.size(); ++e)
         {
           cells[e]->get_dof_indices(dofs);
+          // Solid shells: the local vertex order with ζ across the thickness.
+          double X[8][3];
+          for (unsigned int I = 0; I < 8; ++I)
+            for (unsigned int c = 0; c < 3; ++c)
+              X[I][c] = cells[e]->vertex(I)[c];
+          std::array<unsigned int, 8> order = {{0, 1, 2, 3, 4, 5, 6, 7}};
+          if (is_shell(cells[e]))
+            order = SolidShell::thickness_order(X);
           for (unsigned int I = 0; I < 8; ++I)
             {
-              const unsigned int first = partitioner.global_to_local(dofs[3 * I]);
+              const unsigned int first = partitioner.global_to_local(dofs[3 * order[I]]);
               // The kernel relies on a node's 3 components being adjacent.
-              AssertThrow(partitioner.global_to_local(dofs[3 * I + 1]) == first + 1 &&
-                            partitioner.global_to_local(dofs[3 * I + 2]) == first + 2,
+              AssertThrow(partitioner.global_to_local(dofs[3 * order[I] + 1]) == first + 1 &&
+                            partitioner.global_to_local(dofs[3 * order[I] + 2]) == first + 2,
                           ExcMessage("node components are not stored contiguously"));
               next.nodes[e][I] = first;
             }
@@ -291,14 +309,23 @@ namespace IceImpact
             next.assign(e, previous->record(old));
           else
             {
-              double X[8][3], a[8][3], g[8][3];
-              for (unsigned int I = 0; I < 8; ++I)
-                for (unsigned int c = 0; c < 3; ++c)
-                  X[I][c] = cells[e]->vertex(I)[c];
+              double a[8][3], g[8][3];
               Hexahedron::to_modes(X, a);
               next.reference_volume[e] = Hexahedron::volume_gradient(a, g);
               next.density[e]          = bodies[parts[cells[e]->material_id()].body].material->density();
               next.hourglass[e].fill(0.);
+              next.pair_mass[e] = {{0, 0, 0}};
+              if (is_shell(cells[e]))
+                {
+                  next.add_points(e, shell.thickness_points);
+                  double Xl[8][3];
+                  for (unsigned int I = 0; I < 8; ++I)
+                    for (unsigned int c = 0; c < 3; ++c)
+                      Xl[I][c] = X[order[I]][c];
+                  if (shell.mass_scaling)
+                    next.pair_mass[e] =
+                      SolidShell::pair_mass(Xl, next.density[e], shell.mass_scaling_ratio);
+                }
               next.internal_energy[e] = next.hourglass_energy[e] = next.bulk_viscosity[e] = 0;
               AssertThrow(next.reference_volume[e] > 0,
                           ExcMessage("the mesh has an inverted or degenerate cell at " +
@@ -455,6 +482,14 @@ namespace IceImpact
                                 bodies[b].temperature_profile->temperature(state.depth) :
                                 0.;
           bodies[b].material->initialize_point(state, elements.history_row(e));
+          for (unsigned int k = 0; k < elements.n_points[e]; ++k)
+            {
+              const unsigned int point     = elements.first_point[e] + k;
+              elements.points[point].depth       = state.depth;
+              elements.points[point].temperature = state.temperature;
+              bodies[b].material->initialize_point(elements.points[point],
+                                                   elements.point_history_row(point));
+            }
         }
     }
 
@@ -467,8 +502,14 @@ namespace IceImpact
       double local = std::numeric_limits<double>::infinity();
       for (const ElementRange &range : ranges)
         if (!material_of(range).is_rigid())
-          local = std::min(local, stable_time_step(material_of(range), view, elements, range.begin,
-                                                   range.end, element_settings.finite_deformation));
+          local = std::min(local,
+                           range.solid_shell ?
+                             solid_shell_stable_time_step(material_of(range), view, elements,
+                                                          range.begin, range.end,
+                                                          element_settings.finite_deformation,
+                                                          element_settings.solid_shell.mass_scaling) :
+                             stable_time_step(material_of(range), view, elements, range.begin,
+                                              range.end, element_settings.finite_deformation));
       double stable = Utilities::MPI::min(local, communicator) * time.safety_factor;
       // Every element eroded: nothing limits the step any more.
       if (std::isinf(stable) && dt > 0 && n_active_elements() == 0)
@@ -493,7 +534,7 @@ namespace IceImpact
       double ke = 0;
       for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
         ke += 0.5 * mass.local_element(i) * velocity.local_element(i) * velocity.local_element(i);
-      return ke;
+      return ke + mass_scaling.kinetic_energy(velocity);
     }
 
 
@@ -553,9 +594,12 @@ namespace IceImpact
         for (const ElementRange &range : ranges)
           if (!material_of(range).is_rigid())
             {
-              const KernelTotals part = compute_internal_forces(material_of(range), element_settings,
-                                                                dt, view, elements, range.begin,
-                                                                range.end);
+              const KernelTotals part =
+                range.solid_shell ?
+                  compute_solid_shell_forces(material_of(range), element_settings, dt, view,
+                                             elements, range.begin, range.end) :
+                  compute_internal_forces(material_of(range), element_settings, dt, view, elements,
+                                          range.begin, range.end);
               totals.add(part);
               part_eroded_internal[range.part] += part.eroded_internal;
             }
@@ -603,6 +647,8 @@ namespace IceImpact
       const double dt_mean = 0.5 * (dt + dt_new);
       {
         const auto start = Clock::now();
+        if (!mass_scaling.empty())
+          mass_scaling.effective_force(force, velocity, dt_mean);
         // Kinetic energy at the integer step, ½ m v^{n+½}·v^{n+3/2}: with
         // the trapezoidal work terms it makes the discrete energy of the
         // central-difference scheme exactly conserved for linear forces.
@@ -638,6 +684,7 @@ namespace IceImpact
                                  std::to_string(step_number + 1) + ", t = " + format(t_new) +
                                  " s; the run is unstable");
         velocity.update_ghost_values();
+        kinetic_product += mass_scaling.kinetic_product(velocity);
         accumulated.external_work += reaction_work + rigid_partner_work;
         timings.update += seconds_since(start) - contact_seconds;
       }
@@ -731,7 +778,8 @@ namespace IceImpact
             return previous_index[c] >= 0 && !previous.states[previous_index[c]].failed;
           };
           using Record                  = ElementArrays::Record;
-          const std::size_t record_size = Record::packed_size(previous.history_stride);
+          const std::size_t record_size =
+            Record::packed_size(previous.history_stride, previous.max_points);
           const std::size_t nodal_size  = 8 * n_values * sizeof(double);
           const std::size_t size        = 1 + record_size + nodal_size;
           const auto weight = triangulation.signals.weight.connect(
@@ -802,6 +850,7 @@ namespace IceImpact
       build_elements(&previous, previous_index);
       compute_mass();
       build_node_sets();
+      setup_mass_scaling();
       for (const auto &interface : interfaces)
         interface->setup(contact_view(), false);
 
@@ -940,6 +989,71 @@ namespace IceImpact
     ExplicitSolver::n_failed_in_tension() const
     {
       return Utilities::MPI::sum(failed_in_tension, communicator);
+    }
+
+
+    void
+    ExplicitSolver::setup_mass_scaling()
+    {
+      // Fibres of every solid-shell cell this rank sees (owned and ghost),
+      // so that each rank knows all fibres of its owned nodes.
+      std::vector<SelectiveMassScaling::Pair> pairs;
+      const SolidShellSettings &           shell = element_settings.solid_shell;
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      const auto &                         partitioner = *displacement.get_partitioner();
+      if (shell.mass_scaling)
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (!cell->is_artificial() && cell->active_fe_index() == active_fe &&
+              bodies[parts[cell->material_id()].body].technology == ElementTechnology::solid_shell &&
+              !bodies[parts[cell->material_id()].body].is_rigid())
+            {
+              double X[8][3], Xl[8][3];
+              for (unsigned int I = 0; I < 8; ++I)
+                for (unsigned int c = 0; c < 3; ++c)
+                  X[I][c] = cell->vertex(I)[c];
+              const auto order = SolidShell::thickness_order(X);
+              for (unsigned int I = 0; I < 8; ++I)
+                for (unsigned int c = 0; c < 3; ++c)
+                  Xl[I][c] = X[order[I]][c];
+              const std::array<double, 3> beta = SolidShell::pair_mass(
+                Xl, bodies[parts[cell->material_id()].body].material->density(),
+                shell.mass_scaling_ratio);
+              cell->get_dof_indices(dofs);
+              const auto node = [&](const unsigned int I) {
+                return static_cast<unsigned int>(partitioner.global_to_local(dofs[3 * order[I]]));
+              };
+              // The four pairs across local direction d: I and I + 2^d.
+              for (unsigned int d = 0; d < 3; ++d)
+                if (beta[d] > 0)
+                  for (unsigned int I = 0; I < 8; ++I)
+                    if (!(I & (1u << d)))
+                      pairs.push_back({node(I), node(I | (1u << d)), beta[d]});
+            }
+      mass_scaling.reinit(pairs, prescribed, mass);
+    }
+
+
+    double
+    ExplicitSolver::added_mass() const
+    {
+      double m = 0;
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        if (!elements.states[e].failed)
+          m += 8 * (elements.pair_mass[e][0] + elements.pair_mass[e][1] + elements.pair_mass[e][2]);
+      return sum(m, communicator);
+    }
+
+
+    double
+    ExplicitSolver::shell_mass() const
+    {
+      double m = 0;
+      for (const ElementRange &range : ranges)
+        if (range.solid_shell)
+          for (unsigned int e = range.begin; e < range.end; ++e)
+            if (!elements.states[e].failed)
+              m += elements.density[e] * elements.reference_volume[e];
+      return sum(m, communicator);
     }
 
 

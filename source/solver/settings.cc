@@ -29,6 +29,50 @@ namespace IceImpact
                         "Quadratic coefficient (LS-DYNA default Q1 = 1.5).");
       prm.declare_entry("Bulk viscosity linear", "0.06", dealii::Patterns::Double(0),
                         "Linear coefficient (LS-DYNA default Q2 = 0.06).");
+      SolidShellSettings::declare_parameters(prm);
+    }
+
+
+    void
+    SolidShellSettings::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Solid shell");
+      prm.declare_entry("Thickness points", "5", dealii::Patterns::Integer(1, max_thickness_points),
+                        "Gauss points through the thickness at the in-plane centre of a "
+                        "solid-shell element (bodies with 'Element technology = solid "
+                        "shell'). Elastic bending is exact from 2; 5 Gauss points give the "
+                        "fully plastic moment within 5.5 % (5 Lobatto points: 8.7 %), "
+                        "LS-DYNA's recommendation for plastic shells.");
+      prm.declare_entry("Hourglass scale", "1", dealii::Patterns::Double(0),
+                        "Scale of the physical hourglass stiffnesses of the solid shell: 1 "
+                        "gives each of its six hourglass modes the energy its strains have "
+                        "in a rectangular element, without the terms that lock "
+                        "(doc/formulation.md, 'Solid-shell element').");
+      prm.declare_entry("Mass scaling", "true", dealii::Patterns::Bool(),
+                        "Selective mass scaling of the through-thickness modes (Olovsson "
+                        "et al. 2005): mass on the relative motion of each element's "
+                        "top/bottom node pairs only, so that the stable step follows from "
+                        "the in-plane size; rigid-body translation keeps its mass. The "
+                        "added mass is reported. false: the thickness sets the step.");
+      prm.declare_entry("Mass scaling ratio", "1", dealii::Patterns::Double(0.1, 10),
+                        "The stable step of the mass-scaled thickness modes as a multiple "
+                        "of the element's in-plane step l/c; 1: they no longer limit it.");
+      prm.declare_entry("Thickness iterations", "4", dealii::Patterns::Integer(0, 20),
+                        "Secant iterations (elastic modulus) that make the thickness "
+                        "stress uniform through the thickness of an element with plastic "
+                        "points; elastic steps are exact without.");
+    }
+
+
+    void
+    SolidShellSettings::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Solid shell");
+      thickness_points     = prm.get_integer("Thickness points");
+      hourglass_scale      = prm.get_double("Hourglass scale");
+      mass_scaling         = prm.get_bool("Mass scaling");
+      mass_scaling_ratio   = prm.get_double("Mass scaling ratio");
+      thickness_iterations = prm.get_integer("Thickness iterations");
     }
 
 
@@ -41,6 +85,7 @@ namespace IceImpact
       bulk_viscosity           = prm.get_bool("Bulk viscosity");
       bulk_viscosity_quadratic = prm.get_double("Bulk viscosity quadratic");
       bulk_viscosity_linear    = prm.get_double("Bulk viscosity linear");
+      solid_shell.parse_parameters(prm);
     }
 
 

@@ -59,6 +59,7 @@ namespace IceImpact
       dealii::Tensor<1, 3>                           translation, rotation_axis;
       double                                         rotation_angle = 0; ///< radians
       Solver::BoundaryConditions                     boundary_conditions;
+      Solver::ElementTechnology technology = Solver::ElementTechnology::hexahedron;
     };
 
     /** Names in 'Bodies/Names' of a parameter file or text (read leniently). */

@@ -22,6 +22,17 @@ namespace IceImpact
      * triangulation; bodies share no nodes, so they interact only through
      * contact interfaces.
      */
+    /**
+     * How a body's hexahedral cells are treated (doc/formulation.md):
+     * one-point hexahedra, or solid-shell elements for plates meshed with
+     * one element through the thickness (solid_shell_kernel.h).
+     */
+    enum class ElementTechnology
+    {
+      hexahedron,
+      solid_shell
+    };
+
     struct Body
     {
       /** Name from 'Bodies/Names', used by contact interfaces and reports. */
@@ -44,6 +55,8 @@ namespace IceImpact
        * selects it): rigid bodies have prescribed motion.
        */
       BoundaryConditions boundary_conditions;
+      /** 'Bodies/<name>/Element technology'. */
+      ElementTechnology technology = ElementTechnology::hexahedron;
 
       bool
       is_rigid() const

@@ -15,10 +15,14 @@ namespace IceImpact
   namespace Solver
   {
     /**
-     * Everything the explicit loop keeps per element (one-point hexahedra,
-     * so one material point each), in arrays indexed by the element's
-     * position in the rank's element list. Elements are sorted by material
-     * so that each material is one contiguous range.
+     * Everything the explicit loop keeps per element, in arrays indexed by
+     * the element's position in the rank's element list. Elements are
+     * sorted by material so that each material is one contiguous range.
+     * A one-point hexahedron has one material point, its entry in
+     * `states`; a solid-shell element (solid_shell_kernel.h) has in
+     * addition its thickness points, each with its own state and history
+     * row, in `points` (its entry in `states` is then their thickness
+     * average, for output and erosion bookkeeping).
      */
     struct ElementArrays
     {
@@ -35,33 +39,66 @@ namespace IceImpact
           std::array<double, 12> hourglass{};
           double reference_volume = 0, density = 0, internal_energy = 0, hourglass_energy = 0,
                  bulk_viscosity = 0, plastic_energy = 0;
+          std::array<double, 3> pair_mass{};
+          /** Thickness points of a solid-shell element (0 for a hexahedron). */
+          unsigned int n_points = 0;
         };
         Fixed               fixed;
         std::vector<double> history;
+        /** The thickness points' states and their history rows (solid shells). */
+        std::vector<Material::PointState> points;
+        std::vector<double>               point_history;
 
-        /** Bytes of a packed record whose history row has @p stride values. */
+        /**
+         * Bytes of a packed record whose history rows have @p stride values
+         * and which has room for @p max_points thickness points (the most
+         * any element of the run has, ElementArrays::max_points): one size
+         * for every element of a run.
+         */
         static std::size_t
-        packed_size(const unsigned int stride)
+        packed_size(const unsigned int stride, const unsigned int max_points = 0)
         {
-          return sizeof(Fixed) + stride * sizeof(double);
+          return sizeof(Fixed) + stride * sizeof(double) +
+                 max_points * (sizeof(Material::PointState) + stride * sizeof(double));
         }
 
-        /** Write the record to packed_size(history.size()) bytes at @p bytes. */
+        /** Write the record to packed_size(history.size(), max_points) bytes at @p bytes. */
         void
         pack(char *bytes) const
         {
+          const std::size_t stride = history.size();
+          AssertDimension(points.size(), fixed.n_points);
+          AssertDimension(point_history.size(), points.size() * stride);
           std::memcpy(bytes, &fixed, sizeof(Fixed));
-          std::memcpy(bytes + sizeof(Fixed), history.data(), history.size() * sizeof(double));
+          bytes += sizeof(Fixed);
+          std::memcpy(bytes, history.data(), stride * sizeof(double));
+          bytes += stride * sizeof(double);
+          if (!points.empty())
+            {
+              std::memcpy(bytes, points.data(), points.size() * sizeof(Material::PointState));
+              bytes += points.size() * sizeof(Material::PointState);
+              std::memcpy(bytes, point_history.data(), point_history.size() * sizeof(double));
+            }
         }
 
-        /** The record that pack() wrote with a history row of @p stride values. */
+        /** The record that pack() wrote with history rows of @p stride values. */
         static Record
         unpack(const char *bytes, const unsigned int stride)
         {
           Record r;
           std::memcpy(&r.fixed, bytes, sizeof(Fixed));
+          bytes += sizeof(Fixed);
           r.history.resize(stride);
-          std::memcpy(r.history.data(), bytes + sizeof(Fixed), stride * sizeof(double));
+          std::memcpy(r.history.data(), bytes, stride * sizeof(double));
+          bytes += stride * sizeof(double);
+          r.points.resize(r.fixed.n_points);
+          r.point_history.resize(static_cast<std::size_t>(r.fixed.n_points) * stride);
+          if (r.fixed.n_points > 0)
+            {
+              std::memcpy(r.points.data(), bytes, r.points.size() * sizeof(Material::PointState));
+              bytes += r.points.size() * sizeof(Material::PointState);
+              std::memcpy(r.point_history.data(), bytes, r.point_history.size() * sizeof(double));
+            }
           return r;
         }
       };
@@ -96,6 +133,43 @@ namespace IceImpact
       std::vector<double> bulk_viscosity;
       /** Index of the element's cell in the rank's list of owned cells. */
       std::vector<unsigned int> cell_index;
+      /**
+       * Selective mass scaling of a solid-shell element: the mass β added
+       * to the relative motion of each node pair across its local direction
+       * ξ, η, ζ (selective_mass_scaling.h); 0 for hexahedra and for the
+       * directions that are not scaled.
+       */
+      std::vector<std::array<double, 3>> pair_mass;
+      /**
+       * Thickness points: element e owns points [first_point[e],
+       * first_point[e] + n_points[e]) of `points`, with history rows of
+       * history_stride values in point_history. Points are appended in the
+       * order add_points() or assign() is called, so elements set up in
+       * order have their points contiguous (the kernel relies on it).
+       */
+      std::vector<unsigned int>         first_point;
+      std::vector<unsigned int>         n_points;
+      std::vector<Material::PointState> points;
+      std::vector<double>               point_history;
+      /** The most thickness points any element of the run has (sizes a Record). */
+      unsigned int max_points = 0;
+
+      double *
+      point_history_row(const unsigned int point)
+      {
+        return point_history.data() + static_cast<std::size_t>(point) * history_stride;
+      }
+
+      /** Give element e (which has none yet) @p count zeroed thickness points. */
+      void
+      add_points(const unsigned int e, const unsigned int count)
+      {
+        Assert(n_points[e] == 0, dealii::ExcMessage("element already has its points"));
+        first_point[e] = points.size();
+        n_points[e]    = count;
+        points.resize(points.size() + count);
+        point_history.resize(points.size() * static_cast<std::size_t>(history_stride), 0.);
+      }
 
       double *
       history_row(const unsigned int e)
@@ -119,12 +193,24 @@ namespace IceImpact
       Record
       record(const unsigned int e) const
       {
-        return {{states[e], hourglass[e], reference_volume[e], density[e], internal_energy[e],
-                 hourglass_energy[e], bulk_viscosity[e], plastic_energy[e]},
-                std::vector<double>(history_row(e), history_row(e) + history_stride)};
+        Record r{{states[e], hourglass[e], reference_volume[e], density[e], internal_energy[e],
+                  hourglass_energy[e], bulk_viscosity[e], plastic_energy[e], pair_mass[e],
+                  n_points[e]},
+                 std::vector<double>(history_row(e), history_row(e) + history_stride),
+                 {},
+                 {}};
+        const auto first = points.begin() + first_point[e];
+        r.points.assign(first, first + n_points[e]);
+        const auto rows = point_history.begin() + static_cast<std::size_t>(first_point[e]) * history_stride;
+        r.point_history.assign(rows, rows + static_cast<std::size_t>(n_points[e]) * history_stride);
+        return r;
       }
 
-      /** Set element e from @p r, whose history row must have history_stride values. */
+      /**
+       * Set element e from @p r, whose history rows must have history_stride
+       * values. An element without points yet gets the record's points
+       * appended (see first_point).
+       */
       void
       assign(const unsigned int e, const Record &r)
       {
@@ -137,7 +223,18 @@ namespace IceImpact
         hourglass_energy[e] = r.fixed.hourglass_energy;
         bulk_viscosity[e]   = r.fixed.bulk_viscosity;
         plastic_energy[e]   = r.fixed.plastic_energy;
+        pair_mass[e]        = r.fixed.pair_mass;
         std::copy(r.history.begin(), r.history.end(), history_row(e));
+        if (r.fixed.n_points > 0)
+          {
+            if (n_points[e] == 0)
+              add_points(e, r.fixed.n_points);
+            AssertDimension(n_points[e], r.fixed.n_points);
+            AssertDimension(r.point_history.size(), r.points.size() * history_stride);
+            std::copy(r.points.begin(), r.points.end(), points.begin() + first_point[e]);
+            std::copy(r.point_history.begin(), r.point_history.end(),
+                      point_history.begin() + static_cast<std::size_t>(first_point[e]) * history_stride);
+          }
       }
 
       unsigned int
@@ -146,7 +243,10 @@ namespace IceImpact
         return nodes.size();
       }
 
-      /** Resize to @p n elements; set history_stride first. */
+      /**
+       * Resize to @p n elements; set history_stride first. New elements have
+       * no thickness points (add_points()).
+       */
       void
       resize(const unsigned int n)
       {
@@ -161,6 +261,14 @@ namespace IceImpact
         bulk_viscosity.resize(n);
         plastic_energy.resize(n);
         cell_index.resize(n);
+        pair_mass.resize(n);
+        first_point.resize(n);
+        n_points.resize(n);
+        if (n == 0)
+          {
+            points.clear();
+            point_history.clear();
+          }
       }
     };
   } // namespace Solver

@@ -4,6 +4,7 @@
 
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/element_arrays.h>
+#include <ice_impact/solver/solid_shell_settings.h>
 
 namespace IceImpact
 {
@@ -24,6 +25,8 @@ namespace IceImpact
       bool   bulk_viscosity = true;
       double bulk_viscosity_quadratic = 1.5;
       double bulk_viscosity_linear    = 0.06;
+      /** The solid-shell element of bodies with 'Element technology = solid shell'. */
+      SolidShellSettings solid_shell;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

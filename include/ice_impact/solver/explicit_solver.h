@@ -12,6 +12,7 @@
 #include <ice_impact/solver/body.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/energy_balance.h>
+#include <ice_impact/solver/selective_mass_scaling.h>
 #include <ice_impact/temperature/temperature_profile.h>
 
 #include <memory>
@@ -196,6 +197,17 @@ namespace IceImpact
       n_active_elements() const;
       double
       total_mass() const;
+      /**
+       * Mass that selective mass scaling adds to the thickness modes of the
+       * solid-shell elements: Σ_e 8 β_e, the increase of the mass matrix's
+       * diagonal per direction (the translational mass total_mass() does
+       * not change; collective).
+       */
+      double
+      added_mass() const;
+      /** Mass of the solid-shell elements (collective). */
+      double
+      shell_mass() const;
       /** Mass of the failed elements so far (collective). */
       double
       eroded_mass() const;
@@ -286,6 +298,9 @@ namespace IceImpact
       set_temperatures();
       double
       estimate_stable_time_step() const;
+      /** The thickness fibres of the solid-shell cells this rank sees. */
+      void
+      setup_mass_scaling();
       void
       remove_failed_elements();
       /** Set prescribed velocities; returns the reaction work of this step. */
@@ -305,6 +320,7 @@ namespace IceImpact
       struct ElementRange
       {
         unsigned int begin, end, part;
+        bool         solid_shell; ///< its body's 'Element technology'
       };
       const Material::Interface &
       material_of(const ElementRange &range) const
@@ -344,6 +360,8 @@ namespace IceImpact
       std::vector<unsigned int> owned_node_bodies;
       /** The exterior surface of the active cells. */
       Contact::ExteriorSurface surface;
+      /** Selective mass scaling of the solid-shell thickness modes. */
+      SelectiveMassScaling mass_scaling;
       /** Owned DoF indices (local) with a prescribed velocity, and its value. */
       std::vector<std::pair<unsigned int, double>> prescribed;
       /** Whether each prescribed entry belongs to the driven layer. */
