@@ -10,7 +10,7 @@
 // Reference: Timoshenko beam theory of the T-section, tip deflection
 // P L³ / (3 E I) + P L / (G A_web), within 5 % -- the joint must carry the
 // shear flow between web and plating (a web not attached to the plating
-// would give I of the parts, a factor 2.6 softer). Also: rigid translation
+// would give the sum of the parts' own I, 3 times softer). Also: rigid translation
 // keeps its mass (total lumped mass = ρ V) with the joint's coupled pair
 // groups, and the run is stable at the in-plane step.
 

@@ -674,6 +674,16 @@ namespace IceImpact
       double dt = std::numeric_limits<double>::infinity();
       if (model.p_wave_modulus() <= 0)
         return dt;
+      // With the thickness modes mass-scaled, the thickness strain cannot
+      // follow the fastest in-plane modes, and an element's highest mode
+      // is its dilatation at the modulus λ + 2G + 2λ = 3K rather than
+      // λ + 2G (measured by power iteration on M_s⁻¹K: a free element
+      // reaches ω = 2 sqrt(3K/ρ)/l, a free 4 x 4 plate 1.12 · 2c/l;
+      // doc/formulation.md, "Selective mass scaling").
+      double modulus = model.p_wave_modulus();
+      if (mass_scaled)
+        if (const auto *elastic = dynamic_cast<const Material::ElasticMaterial *>(&model))
+          modulus += 2 * elastic->elastic_constants().lame_lambda;
       for (unsigned int e = begin; e < end; ++e)
         {
           if (elements.states[e].failed)
@@ -692,7 +702,7 @@ namespace IceImpact
           const double              V = l.volume;
           const double length = mass_scaled ? l.in_plane : *std::min_element(l.across.begin(), l.across.end());
           const double rho = elements.density[e] * elements.reference_volume[e] / std::max(V, 1e-300);
-          const double c   = std::sqrt(model.p_wave_modulus() / rho);
+          const double c   = std::sqrt(modulus / rho);
           dt               = std::min(dt, (V > 0 ? length : 0.) / c);
         }
       return dt;
