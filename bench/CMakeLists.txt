@@ -12,7 +12,12 @@ add_executable(collision-benchmark EXCLUDE_FROM_ALL collision_benchmark.cc)
 target_link_libraries(collision-benchmark ice_impact)
 deal_ii_setup_target(collision-benchmark)
 
-add_custom_target(benchmarks DEPENDS material-point-benchmark collision-benchmark)
+add_executable(solid-shell-benchmark EXCLUDE_FROM_ALL solid_shell_benchmark.cc)
+target_link_libraries(solid-shell-benchmark ice_impact)
+deal_ii_setup_target(solid-shell-benchmark)
+
+add_custom_target(benchmarks DEPENDS material-point-benchmark collision-benchmark
+                                     solid-shell-benchmark)
 
 # Study tool of doc/ice_model.md ("Temperature-gradient cube: tensile erosion").
 add_executable(gradient-cube-study EXCLUDE_FROM_ALL gradient_cube_study.cc)
