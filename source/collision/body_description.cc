@@ -32,10 +32,13 @@ namespace IceImpact
                         "(doc/temperature_profiles.md): comma-separated ids, 'none', or "
                         "'shape default' (sphere: its flat back face, id 1; block and mesh "
                         "file: none).");
-      prm.declare_entry("Components", "all", Patterns::Anything(),
+      prm.declare_entry("Components", "shape default", Patterns::Anything(),
                         "Names of the body's components (parts, for the energy report), "
                         "comma-separated; the k-th name is the component of the cells with "
-                        "material id k in the shape's mesh (0 for the built-in shapes).");
+                        "material id k in the shape's mesh. 'shape default': the shape's "
+                        "own names (fpso side segment: outer plating, inner plating, "
+                        "transverse web frame, longitudinal girder, platform; the other "
+                        "shapes: one component 'all').");
       {
         const ScopedSubsection scope(prm, "Placement");
         prm.declare_entry("Translation", "0, 0, 0", Patterns::List(Patterns::Double(), 3, 3),
@@ -66,11 +69,14 @@ namespace IceImpact
         for (const double id : parse_number_list(held_ids_text, "Held boundary ids"))
           require(id >= 0 && id < 255 && id == std::floor(id), "Held boundary ids",
                   "must be 'shape default', 'none' or boundary ids 0-254");
-      component_names = Utilities::split_string_list(prm.get("Components"));
-      require(!component_names.empty(), "Components", "name at least one component");
-      require(std::set<std::string>(component_names.begin(), component_names.end()).size() ==
-                component_names.size(),
-              "Components", "names a component twice");
+      if (prm.get("Components") != "shape default")
+        {
+          component_names = Utilities::split_string_list(prm.get("Components"));
+          require(!component_names.empty(), "Components", "name at least one component");
+          require(std::set<std::string>(component_names.begin(), component_names.end()).size() ==
+                    component_names.size(),
+                  "Components", "names a component twice");
+        }
       {
         const ScopedSubsection scope(prm, "Placement");
         const auto t = parse_number_list(prm.get("Translation"), "Translation");
@@ -85,6 +91,8 @@ namespace IceImpact
         const ScopedSubsection shapes(prm, "Shapes");
         shape = Geometry::ShapeRegistry::create(shape_name, prm);
       }
+      if (component_names.empty())
+        component_names = shape->default_component_names();
       material = Material::create(material_name, prm);
       profile  = TemperatureProfile::create(prm);
       boundary_conditions.parse_parameters(prm);

@@ -83,6 +83,7 @@ namespace IceImpact
                         "on the pressure-area plot, 'name: C, e' separated by ';'. "
                         "Default: the ISO 19906 abnormal-level ice event curve of Masterson "
                         "et al. (2007), p = 7.40 A^-0.70, as commonly cited.");
+      StructureResponse::declare_parameters(prm);
     }
 
 
@@ -148,6 +149,10 @@ namespace IceImpact
       time.parse_parameters(prm);
       output.parse_parameters(prm);
       history.parse_parameters(prm);
+      {
+        const ScopedSubsection scope(prm, "Output");
+        response.parse_parameters(prm, names);
+      }
 
       std::ostringstream text;
       prm.print_parameters(text, ParameterHandler::PRM);
@@ -228,7 +233,9 @@ namespace IceImpact
           // repeated from its output folder alone.
           write_file_atomically(output.directory + "/parameters.prm", used_parameters);
           csv.open(output.directory + "/time_history.csv");
-          csv << history_header << extra_columns(*solver) << '\n' << std::setprecision(9);
+          csv << history_header << extra_columns(*solver)
+              << (response.enabled() ? StructureResponse::header() : "") << '\n'
+              << std::setprecision(9);
         }
       std::vector<std::pair<double, std::string>> snapshots;
       unsigned int                                 vtu_counter = 0;
@@ -242,7 +249,8 @@ namespace IceImpact
           }
       };
 
-      double peak_force = 0, max_penetration = 0;
+      double            peak_force = 0, max_penetration = 0;
+      StructureResponse structure = response;
       const auto record = [&]() {
         const Solver::EnergyBalance e = solver->energies();
         const Solver::ContactReport c = solver->contact_report();
@@ -251,6 +259,10 @@ namespace IceImpact
         std::vector<unsigned int>   interface_nodes;
         for (unsigned int k = 0; k < interface_energy.size(); ++k)
           interface_nodes.push_back(solver->interface_report(k).n_contact_nodes);
+        StructureResponse::Values r;
+        if (structure.enabled())
+          r = structure.evaluate(*solver, std::any_of(interface_nodes.begin(), interface_nodes.end(),
+                                                      [](const unsigned int n) { return n > 0; }));
         peak_force      = std::max(peak_force, c.normal_force);
         max_penetration = std::max(max_penetration, c.penetration);
         if (root)
@@ -267,6 +279,9 @@ namespace IceImpact
               csv << ',' << interface_energy[k] << ',' << interface_nodes[k];
             for (const auto &p : part_energy)
               csv << ',' << p.internal << ',' << p.plastic << ',' << p.eroded;
+            if (structure.enabled())
+              csv << ',' << r.deformation << ',' << r.travel << ',' << r.penetration << ','
+                  << r.ice_ratio;
             csv << std::endl; // flushed: a killed run keeps every finished row
           }
         return e;

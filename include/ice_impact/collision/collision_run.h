@@ -3,6 +3,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <ice_impact/collision/body_description.h>
+#include <ice_impact/collision/structure_response.h>
 #include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/utilities/output_files.h>
@@ -83,6 +84,7 @@ namespace IceImpact
       Solver::TimeSettings                                 time;
       OutputSettings                                       output;
       HistorySettings                                      history;
+      StructureResponse                                    response;
     };
   } // namespace Collision
 } // namespace IceImpact

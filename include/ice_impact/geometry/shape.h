@@ -7,6 +7,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 namespace IceImpact
 {
@@ -42,6 +43,17 @@ namespace IceImpact
       default_held_boundary_ids() const
       {
         return {};
+      }
+
+      /**
+       * Names of the components the mesh's material ids 0, 1, ... stand
+       * for, unless the parameter file names them ('Components'); e.g. the
+       * members of the FPSO side segment. One component by default.
+       */
+      virtual std::vector<std::string>
+      default_component_names() const
+      {
+        return {"all"};
       }
     };
 
