@@ -5,6 +5,8 @@ time_history.csv and design_curves.csv in the output folder:
                          actual) on log-log axes with the design curves
   force_penetration.png  normal contact force vs penetration
   energies.png           the energy account vs time
+and, for a run with 'Output/Structure response', what structure_response.py
+writes (component energies, energy ratio, structure_response.csv).
 Usage: plot_collision.py OUTPUT_DIRECTORY"""
 import csv
 import os
@@ -84,6 +86,10 @@ def main(directory):
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, ncol=2)
     save(fig, directory, "energies.png")
+
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import structure_response
+    structure_response.main(directory)
 
 
 if __name__ == "__main__":

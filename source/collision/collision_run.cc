@@ -196,6 +196,7 @@ namespace IceImpact
       };
       // Set up first: a scenario that cannot start leaves no output behind.
       auto solver = make_solver(communicator);
+      response.check_reach(*solver, time.end_time);
 
       // Rank 0 checks and creates the folder; everybody learns the verdict.
       std::string error;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace IceImpact
@@ -52,20 +53,63 @@ namespace IceImpact
     std::string
     StructureResponse::header()
     {
-      return ",hull_deformation,travel,penetration,ice_internal_ratio";
+      return ",hull_deformation,travel,penetration_depth,ice_internal_ratio";
+    }
+
+
+    namespace
+    {
+      unsigned int
+      body_index(const std::vector<Solver::Body> &bodies, const std::string &name)
+      {
+        return static_cast<unsigned int>(
+          std::find_if(bodies.begin(), bodies.end(), [&](const auto &b) { return b.name == name; }) -
+          bodies.begin());
+      }
+    } // namespace
+
+
+    void
+    StructureResponse::check_reach(const Solver::ExplicitSolver &solver, const double end_time) const
+    {
+      if (!enabled())
+        return;
+      const auto &        bodies = solver.get_bodies();
+      const unsigned int  hull = body_index(bodies, structure), ice = body_index(bodies, striking);
+      const Tensor<1, 3> &v    = bodies[ice].boundary_conditions.driven_velocity;
+      if (v.norm() == 0)
+        return;
+      const Tensor<1, 3> e = v / v.norm();
+      // Leading point of the ice and nearest point of the hull along e.
+      double ice_front = -std::numeric_limits<double>::max(), hull_back = std::numeric_limits<double>::max();
+      for (const auto &cell : solver.get_dof_handler().active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const unsigned int b = solver.get_parts()[cell->material_id()].body;
+            for (const unsigned int k : cell->vertex_indices())
+              {
+                const double s = cell->vertex(k) * e;
+                if (b == ice)
+                  ice_front = std::max(ice_front, s);
+                else if (b == hull)
+                  hull_back = std::min(hull_back, s);
+              }
+          }
+      const MPI_Comm comm = solver.get_communicator();
+      const double   gap  = Utilities::MPI::min(hull_back, comm) - Utilities::MPI::max(ice_front, comm);
+      if (gap > v.norm() * end_time)
+        throw InputError("Time/End time",
+                         "'" + striking + "' does not reach '" + structure + "' within the run: it "
+                         "travels " + std::to_string(v.norm() * end_time) + " m, but starts " +
+                         std::to_string(gap) + " m away along its driven velocity");
     }
 
 
     StructureResponse::Values
     StructureResponse::evaluate(const Solver::ExplicitSolver &solver, const bool in_contact)
     {
-      const auto &bodies = solver.get_bodies();
-      const auto  index  = [&](const std::string &name) {
-        return static_cast<unsigned int>(
-          std::find_if(bodies.begin(), bodies.end(), [&](const auto &b) { return b.name == name; }) -
-          bodies.begin());
-      };
-      const unsigned int hull = index(structure), ice = index(striking);
+      const auto &       bodies = solver.get_bodies();
+      const unsigned int hull = body_index(bodies, structure), ice = body_index(bodies, striking);
       const auto &       parts = solver.get_parts();
 
       // Largest |u| of the selected nodes, over the active cells of the hull

@@ -50,6 +50,15 @@ namespace IceImpact
       };
 
       /**
+       * Refuse a run in which the striking body cannot reach the structure:
+       * the gap between their bounding boxes along the driven velocity is
+       * larger than the travel |v| @p end_time (collective; names
+       * 'Time/End time').
+       */
+      void
+      check_reach(const Solver::ExplicitSolver &solver, const double end_time) const;
+
+      /**
        * The values now (collective). @p in_contact: whether any contact
        * interface carries load now; the first such call fixes the travel
        * at first contact.
