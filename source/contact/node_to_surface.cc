@@ -455,8 +455,8 @@ namespace IceImpact
 
       // Bucket grid over the faces' boxes grown by the reach (margin plus
       // the deepest penetration the face accepts); a slave's candidates are
-      // the faces listed in its bucket whose grown box holds it and that it
-      // may touch within the margin.
+      // the faces listed in its bucket whose grown box holds it and that lie
+      // within that reach in front of or behind it.
       update_planes();
       std::vector<Box> boxes(faces.size(), empty_box());
       Box              all = empty_box();
@@ -527,10 +527,13 @@ namespace IceImpact
               bool               near = true;
               for (unsigned int d = 0; d < 3; ++d)
                 near = near && x[d] >= boxes[k][d] && x[d] <= boxes[k][d + 3];
+              // Faces in front count as far as faces behind: a node that
+              // has entered a face is outside the body if a face of it lies
+              // nearer in front (entered_face()), e.g. a node in front of a
+              // thin plate is also behind the plate's far face.
+              const double reach = margin + parameters.max_penetration_factor * planes[k].size;
               if (!near || !pairing(slave_bodies[s], face.source.body) ||
-                  !planes[k].may_touch(x, margin,
-                                       margin + parameters.max_penetration_factor * planes[k].size,
-                                       margin) ||
+                  !planes[k].may_touch(x, reach, reach, margin) ||
                   std::find(face.source.cell_nodes.begin(), face.source.cell_nodes.end(),
                             slave_dofs[s]) != face.source.cell_nodes.end())
                 continue;
