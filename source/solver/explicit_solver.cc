@@ -324,7 +324,8 @@ namespace IceImpact
                       Xl[I][c] = X[order[I]][c];
                   if (shell.mass_scaling)
                     next.pair_mass[e] =
-                      SolidShell::pair_mass(Xl, next.density[e], shell.mass_scaling_ratio);
+                      SolidShell::pair_mass(Xl, next.density[e], shell.mass_scaling_ratio,
+                                            shell.mass_scaling_length);
                 }
               next.internal_energy[e] = next.hourglass_energy[e] = next.bulk_viscosity[e] = 0;
               AssertThrow(next.reference_volume[e] > 0,
@@ -507,7 +508,8 @@ namespace IceImpact
                              solid_shell_stable_time_step(material_of(range), view, elements,
                                                           range.begin, range.end,
                                                           element_settings.finite_deformation,
-                                                          element_settings.solid_shell.mass_scaling) :
+                                                          element_settings.solid_shell.mass_scaling,
+                                                          element_settings.solid_shell.mass_scaling_length) :
                              stable_time_step(material_of(range), view, elements, range.begin,
                                               range.end, element_settings.finite_deformation));
       double stable = Utilities::MPI::min(local, communicator) * time.safety_factor;
@@ -1017,7 +1019,7 @@ namespace IceImpact
                   Xl[I][c] = X[order[I]][c];
               const std::array<double, 3> beta = SolidShell::pair_mass(
                 Xl, bodies[parts[cell->material_id()].body].material->density(),
-                shell.mass_scaling_ratio);
+                shell.mass_scaling_ratio, shell.mass_scaling_length);
               cell->get_dof_indices(dofs);
               const auto node = [&](const unsigned int I) {
                 return static_cast<unsigned int>(partitioner.global_to_local(dofs[3 * order[I]]));

@@ -57,6 +57,13 @@ namespace IceImpact
       prm.declare_entry("Mass scaling ratio", "1", dealii::Patterns::Double(0.1, 10),
                         "The stable step of the mass-scaled thickness modes as a multiple "
                         "of the element's in-plane step l/c; 1: they no longer limit it.");
+      prm.declare_entry("Mass scaling length", "0", dealii::Patterns::Double(0),
+                        "Smallest in-plane length [m] that mass scaling aims at. Where "
+                        "three plates cross, a cell is short in all three directions "
+                        "(e.g. 14 x 14 x 20 mm) and would set the step; with this length "
+                        "(e.g. the plates' 0.225 m mesh size) it gets pair mass across every "
+                        "direction shorter than it, and steps like the plates. 0: each "
+                        "cell's own in-plane length.");
       prm.declare_entry("Thickness iterations", "4", dealii::Patterns::Integer(0, 20),
                         "Secant iterations (elastic modulus) that make the thickness "
                         "stress uniform through the thickness of an element with plastic "
@@ -73,6 +80,7 @@ namespace IceImpact
       mass_scaling         = prm.get_bool("Mass scaling");
       mass_scaling_ratio   = prm.get_double("Mass scaling ratio");
       thickness_iterations = prm.get_integer("Thickness iterations");
+      mass_scaling_length  = prm.get_double("Mass scaling length");
     }
 
 

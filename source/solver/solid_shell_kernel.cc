@@ -234,7 +234,7 @@ namespace IceImpact
 
 
       Lengths
-      lengths(const double (&X)[8][3])
+      lengths(const double (&X)[8][3], const double minimum_in_plane)
       {
         double a[8][3], g[8][3];
         Hexahedron::to_modes(X, a);
@@ -249,18 +249,20 @@ namespace IceImpact
         for (const double length : l.across)
           if (length >= 0.5 * longest)
             l.in_plane = std::min(l.in_plane, length);
+        l.in_plane = std::max(l.in_plane, minimum_in_plane);
         return l;
       }
 
 
       std::array<double, 3>
-      pair_mass(const double (&X)[8][3], const double density, const double ratio)
+      pair_mass(const double (&X)[8][3], const double density, const double ratio,
+                const double minimum_in_plane)
       {
         // Modes that vary across d have the modal mass ρV (lumped) plus
         // 16 β_d: their frequencies drop by sqrt(1 + 16 β_d / ρV). The
         // stiffest, the stretch across d, has ω = 2c / l_d; the in-plane
         // modes reach 2c / l_s. So 1 + 16 β_d / ρV = (ratio l_s / l_d)².
-        const Lengths         l = lengths(X);
+        const Lengths         l = lengths(X, minimum_in_plane);
         std::array<double, 3> beta{};
         for (unsigned int d = 0; d < 3; ++d)
           if (l.across[d] < l.in_plane)
@@ -669,7 +671,8 @@ namespace IceImpact
                                  const unsigned int         begin,
                                  const unsigned int         end,
                                  const bool                 current_configuration,
-                                 const bool                 mass_scaled)
+                                 const bool                 mass_scaled,
+                                 const double               minimum_in_plane)
     {
       double dt = std::numeric_limits<double>::infinity();
       if (model.p_wave_modulus() <= 0)
@@ -698,7 +701,7 @@ namespace IceImpact
                 for (unsigned int c = 0; c < 3; ++c)
                   x[I][c] += u[I][c];
             }
-          const SolidShell::Lengths l = SolidShell::lengths(x);
+          const SolidShell::Lengths l = SolidShell::lengths(x, mass_scaled ? minimum_in_plane : 0.);
           const double              V = l.volume;
           const double length = mass_scaled ? l.in_plane : *std::min_element(l.across.begin(), l.across.end());
           const double rho = elements.density[e] * elements.reference_volume[e] / std::max(V, 1e-300);

@@ -35,7 +35,8 @@ namespace IceImpact
        * The element's length across each local direction ξ, η, ζ (V over
        * the mid-section normal to it) and, for mass scaling, the in-plane
        * length l_s that sets its stable step: the shortest of the lengths
-       * at least half the longest. A plate cell has one short direction
+       * at least half the longest, but not below @p minimum_in_plane
+       * (SolidShellSettings::mass_scaling_length). A plate cell has one short direction
        * (ζ); the cell where a web meets the plating (web thickness by
        * plating thickness by in-plane size) has two.
        */
@@ -46,7 +47,7 @@ namespace IceImpact
         double                volume;
       };
       Lengths
-      lengths(const double (&X)[8][3]);
+      lengths(const double (&X)[8][3], const double minimum_in_plane = 0);
 
       /**
        * Mass β added to the relative motion of each node pair across local
@@ -57,7 +58,8 @@ namespace IceImpact
        * the in-plane directions.
        */
       std::array<double, 3>
-      pair_mass(const double (&X)[8][3], const double density, const double ratio);
+      pair_mass(const double (&X)[8][3], const double density, const double ratio,
+                const double minimum_in_plane = 0);
     } // namespace SolidShell
 
     /**
@@ -91,6 +93,7 @@ namespace IceImpact
                                  const unsigned int         begin,
                                  const unsigned int         end,
                                  const bool                 current_configuration,
-                                 const bool                 mass_scaled);
+                                 const bool                 mass_scaled,
+                                 const double               minimum_in_plane = 0);
   } // namespace Solver
 } // namespace IceImpact

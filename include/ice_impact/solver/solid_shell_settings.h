@@ -30,6 +30,13 @@ namespace IceImpact
        * in-plane one: the pair mass is chosen to make it so.
        */
       double mass_scaling_ratio = 1.;
+      /**
+       * Smallest in-plane length [m] that mass scaling aims at: cells
+       * whose own in-plane length is shorter (where three plates cross, all
+       * three directions are short) get pair mass across every direction
+       * shorter than this. 0: each cell's own in-plane length.
+       */
+      double mass_scaling_length = 0.;
       /** Secant iterations for a uniform thickness stress in plastic elements. */
       unsigned int thickness_iterations = 4;
 
