@@ -17,6 +17,19 @@ endif()
 
 option(ICE_IMPACT_NATIVE "Compile the element kernels for this CPU (-march=native)" ON)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for our code (doc/running.md,
+# "Sanitizer build"): configure in a build directory of its own, then
+# 'ctest -L sanitize'. Any finding aborts the run (no recovery), so that a
+# test fails on it. deal.II, p4est and Open MPI come uninstrumented from the
+# distribution: errors inside them are not seen, and their leaks at exit are
+# suppressed (tests/sanitize/lsan.supp).
+option(ICE_IMPACT_SANITIZE "Build with -fsanitize=address,undefined (own build directory)" OFF)
+if(ICE_IMPACT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Plots are drawn by python3 + matplotlib. The first interpreter on PATH may
 # not see the distribution's matplotlib (e.g. a pyenv shim), so try the
 # candidates in turn and keep the first one that can import it.

@@ -1,6 +1,9 @@
 // Cost of the explicit loop in ns per element-cycle, total and split into
 // internal force (element kinematics, hourglass, forces), constitutive update,
-// contact, erosion/redistribution, nodal update and output, for two cases:
+// contact, erosion/redistribution, nodal update, communication (ghost
+// exchange) and output; and the resident memory per element (VmRSS and
+// VmHWM of /proc/self/status, summed over the ranks) with the share of the
+// solver's main structures. Cases:
 //
 //   block   the peer case "ice block crush": 32 x 32 x 32 hexahedra of 0.05 m
 //           (a 1.6 m cube) of Table 1 ice at -1 C, bottom fixed, top driven
@@ -19,8 +22,11 @@
 #include <ice_impact/application.h>
 #include <ice_impact/collision/collision_run.h>
 
+#include <deal.II/distributed/tria.h>
+
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -95,6 +101,39 @@ namespace
       set End time = 1
     end
   )";
+  /** Field @p key ("VmRSS", "VmHWM") of /proc/self/status [bytes]. */
+  double
+  status_bytes(const std::string &key)
+  {
+    std::ifstream in("/proc/self/status");
+    std::string   name, unit;
+    double        kilobytes = 0;
+    while (in >> name)
+      {
+        if (name == key + ":" && in >> kilobytes >> unit)
+          return kilobytes * 1024;
+        std::getline(in, unit);
+      }
+    return 0;
+  }
+
+  /** Bytes held by a vector (its capacity). */
+  template <typename T>
+  double
+  bytes(const std::vector<T> &v)
+  {
+    return static_cast<double>(v.capacity() * sizeof(T));
+  }
+
+  /** Bytes of the element arrays (Solver::ElementArrays) of this rank. */
+  double
+  element_array_bytes(const Solver::ElementArrays &e)
+  {
+    return bytes(e.nodes) + bytes(e.states) + bytes(e.history) + bytes(e.hourglass) +
+           bytes(e.reference_volume) + bytes(e.density) + bytes(e.internal_energy) +
+           bytes(e.hourglass_energy) + bytes(e.plastic_energy) + bytes(e.bulk_viscosity) +
+           bytes(e.cell_index);
+  }
 } // namespace
 
 int
@@ -112,6 +151,8 @@ main(int argc, char **argv)
     }
   const unsigned int max_steps = argc > 2 ? std::atoi(argv[2]) : (name == "block" ? 1000000 : 500);
 
+  const double baseline_rss = dealii::Utilities::MPI::sum(status_bytes("VmRSS"), comm);
+
   dealii::ParameterHandler prm;
   declare_parameters(prm);
   prm.parse_input_from_string(name == "block" ? block_case : sphere_case);
@@ -124,8 +165,10 @@ main(int argc, char **argv)
   Collision::Run run;
   run.parse_parameters(prm);
 
-  auto       solver = run.make_solver(comm);
-  const auto start  = std::chrono::steady_clock::now();
+  auto         solver    = run.make_solver(comm);
+  const double setup_rss = dealii::Utilities::MPI::sum(status_bytes("VmRSS"), comm);
+  const double elements  = solver->n_active_elements();
+  const auto   start     = std::chrono::steady_clock::now();
   while (!solver->finished() && solver->get_step() < max_steps)
     solver->advance();
   const double loop =
@@ -142,6 +185,23 @@ main(int argc, char **argv)
   const double output =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
 
+  // Memory, summed over the ranks: the process as the kernel sees it, and
+  // what the main structures hold (deal.II's memory_consumption(), vector
+  // capacities).
+  const auto   sum       = [&](const double x) { return dealii::Utilities::MPI::sum(x, comm); };
+  const double end_rss   = sum(status_bytes("VmRSS"));
+  const double peak_rss  = sum(status_bytes("VmHWM"));
+  const auto & dofs      = solver->get_dof_handler();
+  const double tria_b    = sum(dofs.get_triangulation().memory_consumption());
+  const double dof_b     = sum(dofs.memory_consumption());
+  double       coarse    = 0;
+  for (const auto &body : solver->get_bodies())
+    coarse += body.mesh->memory_consumption();
+  const double coarse_b  = sum(coarse);
+  const double element_b = sum(element_array_bytes(solver->get_elements()) +
+                               bytes(solver->get_element_cells()));
+  const double nodal_b   = sum(6 * solver->get_velocity().memory_consumption());
+
   const auto & t      = solver->get_timings();
   const double cycles = dealii::Utilities::MPI::sum(solver->element_cycles(), comm);
   const unsigned int ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
@@ -151,7 +211,8 @@ main(int argc, char **argv)
     return 1e9 * dealii::Utilities::MPI::max(seconds, comm) * ranks / cycles;
   };
   const double erosion = per(t.erosion), contact = per(t.contact), update = per(t.update),
-               material = per(t.material), internal = per(t.internal_force) - material;
+               material = per(t.material), internal = per(t.internal_force) - material,
+               communication = per(t.communication);
   const double total = 1e9 * loop_max * ranks / cycles;
   const auto         energy   = solver->energies();
   const unsigned int n_active = solver->n_active_elements();
@@ -167,11 +228,27 @@ main(int argc, char **argv)
                 << "    constitutive update  " << std::setw(8) << material << '\n'
                 << "    contact              " << std::setw(8) << contact << '\n'
                 << "    erosion/redistribute " << std::setw(8) << erosion << '\n'
-                << "    nodal update + comm  " << std::setw(8) << update << '\n'
+                << "    nodal update         " << std::setw(8) << update << '\n'
+                << "    communication        " << std::setw(8) << communication << '\n'
                 << "    output (1 VTU / 1000 steps) " << std::setw(8)
                 << 1e9 * output * ranks / (cycles / solver->get_step() * 1000) << '\n'
                 << "  wall time " << std::setprecision(2) << loop_max << " s, energy balance error "
                 << std::setprecision(3) << 100 * energy.relative_error() << " %\n";
+      // Bytes per element of the initial mesh, all ranks together.
+      const auto kb = [&](const double b) { return b / elements / 1024; };
+      std::cout << std::setprecision(2)
+                << "  resident memory per element [KB], all ranks (" << elements
+                << " elements):
+"
+                << "    after setup (VmRSS)          " << std::setw(8) << kb(setup_rss) << '\n'
+                << "    at the end (VmRSS)           " << std::setw(8) << kb(end_rss) << '\n'
+                << "    peak (VmHWM)                 " << std::setw(8) << kb(peak_rss) << '\n'
+                << "    before setup (libraries, MPI)" << std::setw(8) << kb(baseline_rss) << '\n'
+                << "    of it: p4est + triangulation " << std::setw(8) << kb(tria_b) << '\n'
+                << "           DoF handler (hp)      " << std::setw(8) << kb(dof_b) << '\n'
+                << "           serial body meshes    " << std::setw(8) << kb(coarse_b) << '\n'
+                << "           element arrays        " << std::setw(8) << kb(element_b) << '\n'
+                << "           6 nodal vectors       " << std::setw(8) << kb(nodal_b) << '\n';
     }
   return 0;
 }

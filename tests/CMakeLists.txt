@@ -25,3 +25,8 @@ foreach(_test tests/validation_sphere_constant.mpirun=2.release)
     set_tests_properties(${_test} PROPERTIES LABELS long)
   endif()
 endforeach()
+
+# The sanitizer build's own tests ('ctest -L sanitize'), only there.
+if(ICE_IMPACT_SANITIZE)
+  add_subdirectory(sanitize)
+endif()

@@ -1,8 +1,9 @@
 // Bad input (doc/running.md): every file in tests/bad_input/ is malformed in one
 // way; ice-impact must reject it with a non-zero exit and a message that
 // names the file and the offending parameter (the text after "# expect:" on
-// the file's first line), before writing anything. Also: a missing file,
-// and an earlier run's results are never overwritten unless asked.
+// the file's first line), before writing anything. Other files there (a
+// malformed mesh) are copied beside them. Also: a missing file, and an
+// earlier run's results are never overwritten unless asked.
 
 #include <deal.II/base/mpi.h>
 
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <regex>
 #include <fstream>
 #include <sstream>
 
@@ -47,13 +49,16 @@ namespace
     return {code, captured.str()};
   }
 
+  // The message without what depends on the machine: the source folder and
+  // the memory available now.
   std::string
   strip_directory(std::string message)
   {
     const std::string dir = std::string(SOURCE_DIR) + "/";
     for (std::size_t at; (at = message.find(dir)) != std::string::npos;)
       message.erase(at, dir.size());
-    return message;
+    return std::regex_replace(message, std::regex("than the [0-9.e+]+ GB this machine"),
+                              "than the <available> GB this machine");
   }
 } // namespace
 
@@ -66,6 +71,8 @@ main(int argc, char **argv)
   for (const auto &entry : fs::directory_iterator(fs::path(SOURCE_DIR) / "bad_input"))
     if (entry.path().extension() == ".prm")
       files.push_back(entry.path());
+    else
+      fs::copy_file(entry.path(), entry.path().filename(), fs::copy_options::overwrite_existing);
   std::sort(files.begin(), files.end());
   check(files.size() >= 8, std::to_string(files.size()) + " malformed parameter files");
 

@@ -77,16 +77,19 @@ namespace IceImpact
         const auto a = parse_number_list(prm.get("Rotation axis"), "Rotation axis");
         translation    = Tensor<1, 3>({t[0], t[1], t[2]});
         rotation_axis  = Tensor<1, 3>({a[0], a[1], a[2]});
-        rotation_angle = prm.get_double("Rotation angle") * M_PI / 180.;
+        rotation_angle = get_number(prm, "Rotation angle") * M_PI / 180.;
         require(rotation_axis.norm() > 0 || rotation_angle == 0, "Rotation axis",
                 "must not be zero when the rotation angle is not");
       }
       {
         const ScopedSubsection shapes(prm, "Shapes");
-        shape = Geometry::ShapeRegistry::create(shape_name, prm);
+        shape    = Geometry::ShapeRegistry::create(shape_name, prm);
+        estimate = shape->estimate_elements();
+        if (!estimate.entry.empty())
+          estimate.entry = entry_path(shape_name + "/" + estimate.entry);
       }
       material = Material::create(material_name, prm);
-      profile  = TemperatureProfile::create(prm);
+      profile  = TemperatureProfile::create(prm, material->maximum_temperature());
       boundary_conditions.parse_parameters(prm);
     }
 
@@ -142,6 +145,13 @@ namespace IceImpact
                           "The bodies of the scenario, comma-separated; each is described in "
                           "subsection 'Bodies/<name>'. Bodies share no nodes: they interact "
                           "through contact interfaces ('Contact/Interfaces').");
+        prm.declare_entry("Maximum elements", "0", Patterns::Double(0),
+                          "Largest number of elements of all bodies together, checked "
+                          "before any mesh is built (from each shape's size and element "
+                          "size). 0: as many as the memory this machine has available "
+                          "holds (MemAvailable of /proc/meminfo, at the resident memory per "
+                          "element measured in doc/benchmarks.md); set it on a cluster, "
+                          "where the ranks of several machines share the mesh.");
       }
 
       std::vector<std::string>

@@ -48,6 +48,77 @@ namespace IceImpact
        * CSV columns of the contact interfaces (energy and contact nodes of
        * each) and of the components (internal, plastic, eroded energy).
        */
+      /**
+       * Resident memory of a run per element [bytes], rounded up from the
+       * figures that bench/collision_benchmark measures (doc/benchmarks.md,
+       * "Memory"): element arrays, DoF handler, p4est, contact surfaces,
+       * summed over the ranks.
+       */
+      constexpr double bytes_per_element = 3000;
+
+      /** MemAvailable of /proc/meminfo [bytes]; 0 if not known. */
+      double
+      available_memory()
+      {
+        std::ifstream in("/proc/meminfo");
+        std::string   key, unit;
+        double        kilobytes = 0;
+        while (in >> key >> kilobytes >> unit)
+          if (key == "MemAvailable:")
+            return kilobytes * 1024;
+        return 0;
+      }
+
+      std::string
+      rounded(const double x)
+      {
+        std::ostringstream s;
+        s << std::setprecision(2) << x;
+        return s.str();
+      }
+
+      /**
+       * Refuse a scenario whose meshes would not fit, before any is built
+       * (a mesh of 1e10 elements takes hours to build and then exhausts
+       * the memory): the estimate of each shape against 'Bodies/Maximum
+       * elements', or if that is 0 against the memory available. Names the
+       * entry of the largest body.
+       */
+      void
+      check_mesh_size(const std::vector<BodyDescription> &bodies, const double maximum_elements)
+      {
+        double                                  total   = 0;
+        const Geometry::Shape::ElementEstimate *largest = nullptr;
+        for (const BodyDescription &body : bodies)
+          {
+            const auto &estimate = body.element_estimate();
+            total += estimate.n_elements;
+            if (largest == nullptr || estimate.n_elements > largest->n_elements)
+              largest = &estimate;
+          }
+        if (largest == nullptr || largest->entry.empty())
+          return;
+        const double      gigabytes = total * bytes_per_element / 1e9;
+        const std::string estimate  = "makes about " + rounded(total) +
+                                     " elements (estimated before meshing), which need about " +
+                                     rounded(gigabytes) + " GB of memory";
+        if (maximum_elements > 0)
+          {
+            if (total > maximum_elements)
+              throw InputError(largest->entry, "the scenario " + estimate + ", more than the " +
+                                                 rounded(maximum_elements) +
+                                                 " of 'Bodies/Maximum elements'");
+            return;
+          }
+        const double available = available_memory();
+        if (available > 0 && total * bytes_per_element > available)
+          throw InputError(largest->entry,
+                           "the scenario " + estimate + ", more than the " +
+                             rounded(available / 1e9) +
+                             " GB this machine has available: choose a larger element size "
+                             "(or, on a cluster, set 'Bodies/Maximum elements')");
+      }
+
       std::string
       extra_columns(const Solver::ExplicitSolver &solver)
       {
@@ -91,8 +162,8 @@ namespace IceImpact
     {
       const ScopedSubsection scope(prm, "Output");
       history_interval  = prm.get_integer("Time history interval");
-      vtu_interval      = prm.get_double("VTU interval");
-      progress_interval = prm.get_double("Progress interval");
+      vtu_interval      = get_number(prm, "VTU interval");
+      progress_interval = get_number(prm, "Progress interval");
       design_curves.clear();
       std::stringstream curves(prm.get("Design curves"));
       std::string       curve;
@@ -139,6 +210,7 @@ namespace IceImpact
             bodies.emplace_back();
             bodies.back().parse_parameters(prm, name);
           }
+        check_mesh_size(bodies, get_number(prm, "Maximum elements"));
       }
       if (std::all_of(bodies.begin(), bodies.end(), [](const auto &b) { return b.is_rigid(); }))
         throw InputError("Bodies/" + names[0] + "/Material model",

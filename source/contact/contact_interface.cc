@@ -27,8 +27,8 @@ namespace IceImpact
     void
     ContactSettings::parse_parameters(dealii::ParameterHandler &prm)
     {
-      penalty_scale        = prm.get_double("Penalty scale");
-      friction_coefficient = prm.get_double("Friction coefficient");
+      penalty_scale        = get_number(prm, "Penalty scale");
+      friction_coefficient = get_number(prm, "Friction coefficient");
       require(penalty_scale > 0 && penalty_scale <= 0.5, "Penalty scale",
               "must lie in (0, 0.5]; larger values make the contact spring unstable "
               "at the stable time step");

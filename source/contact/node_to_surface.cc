@@ -160,8 +160,8 @@ namespace IceImpact
     void
     NodeToSurfaceSettings::parse_parameters(ParameterHandler &prm)
     {
-      margin_factor          = prm.get_double("Search margin");
-      max_penetration_factor = prm.get_double("Maximum penetration");
+      margin_factor          = get_number(prm, "Search margin");
+      max_penetration_factor = get_number(prm, "Maximum penetration");
       require(margin_factor > 0 && margin_factor <= 2, "Search margin", "must lie in (0, 2]");
       require(max_penetration_factor > 0 && max_penetration_factor <= 1, "Maximum penetration",
               "must lie in (0, 1]");

@@ -36,7 +36,7 @@ namespace IceImpact
       {
         const auto s = parse_number_list(prm.get("Size"), "Size");
         const auto o = parse_number_list(prm.get("Origin"), "Origin");
-        h            = prm.get_double("Element size");
+        h            = get_number(prm, "Element size");
         require(h > 0, "Element size", "must be positive");
         for (unsigned int d = 0; d < 3; ++d)
           {
@@ -46,12 +46,21 @@ namespace IceImpact
           }
       }
 
+      ElementEstimate
+      estimate_elements() const override
+      {
+        double n = 1;
+        for (unsigned int d = 0; d < 3; ++d)
+          n *= edge_elements(d);
+        return {n, "Element size"};
+      }
+
       void
       create_mesh(dealii::Triangulation<3> &tria) const override
       {
         std::vector<unsigned int> repetitions(3);
         for (unsigned int d = 0; d < 3; ++d)
-          repetitions[d] = std::max(1, static_cast<int>(std::lround(size[d] / h)));
+          repetitions[d] = static_cast<unsigned int>(edge_elements(d));
         dealii::GridGenerator::subdivided_hyper_rectangle(tria, repetitions, origin,
                                                           origin + size, /*colorize=*/true);
         // colorize also numbers the cells by octant; the block is one component.
@@ -60,6 +69,13 @@ namespace IceImpact
       }
 
     private:
+      /** Elements along edge @p d (a double: the estimate may be huge). */
+      double
+      edge_elements(const unsigned int d) const
+      {
+        return std::max(1., std::round(size[d] / h));
+      }
+
       dealii::Point<3> size{1.6, 1.6, 1.6};
       dealii::Point<3> origin;
       double           h = 0.05;

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace IceImpact
 {
@@ -36,8 +37,9 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        file  = prm.get("File");
-        scale = prm.get_double("Scale");
+        file       = prm.get("File");
+        file_entry = entry_path("File");
+        scale = get_number(prm, "Scale");
         require(!file.empty(), "File", "no mesh file given");
         require(std::filesystem::is_regular_file(file), "File",
                 "cannot open mesh file '" + file + "'");
@@ -52,7 +54,27 @@ namespace IceImpact
         dealii::GridIn<3> grid_in;
         grid_in.attach_triangulation(tria);
         std::ifstream in(file);
-        grid_in.read_msh(in);
+        // GridIn reports a malformed file by its own line and token only;
+        // the user needs the mesh file and the entry that names it.
+        try
+          {
+            grid_in.read_msh(in);
+          }
+        catch (const dealii::ExceptionBase &error)
+          {
+            std::ostringstream reason;
+            error.print_info(reason);
+            throw InputError(file_entry, "cannot read Gmsh file '" + file + "': " +
+                                           trim_message(reason.str()));
+          }
+        catch (const std::exception &error)
+          {
+            throw InputError(file_entry,
+                             "cannot read Gmsh file '" + file + "': " + error.what());
+          }
+        if (tria.n_active_cells() == 0 || !tria.all_reference_cells_are_hyper_cube())
+          throw InputError(file_entry, "Gmsh file '" + file +
+                                         "' must hold hexahedra, and hexahedra only");
         dealii::GridTools::scale(scale, tria);
         dealii::GridTools::shift(shift, tria);
         for (const auto &cell : tria.active_cell_iterators())
@@ -63,7 +85,17 @@ namespace IceImpact
       }
 
     private:
+      /** deal.II's message without its surrounding blank lines. */
+      static std::string
+      trim_message(std::string text)
+      {
+        text.erase(0, text.find_first_not_of(" \t\n"));
+        text.erase(text.find_last_not_of(" \t\n") + 1);
+        return text;
+      }
+
       std::string          file;
+      std::string          file_entry; ///< full path of 'File', for errors while meshing
       double               scale = 1;
       dealii::Tensor<1, 3> shift;
     };

@@ -48,8 +48,8 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        radius = prm.get_double("Radius");
-        h      = prm.get_double("Element size");
+        radius = get_number(prm, "Radius");
+        h      = get_number(prm, "Element size");
         require(radius > 0, "Radius", "must be positive");
         require(h > 0, "Element size", "must be positive");
         require(h <= radius, "Element size", "must not exceed the radius");
@@ -58,12 +58,23 @@ namespace IceImpact
         full         = prm.get("Portion") == "full sphere";
       }
 
+      ElementEstimate
+      estimate_elements() const override
+      {
+        // The inner cube n x n x nz, one shell of n x n x m per pole cap and
+        // four side shells of n x nz x m (see create_mesh()).
+        const double n  = cube_edge_elements();
+        const double m  = radial_layers();
+        const double nz = full ? n : n / 2;
+        return {n * n * nz + (full ? 2 : 1) * n * n * m + 4 * n * nz * m, "Element size"};
+      }
+
       void
       create_mesh(dealii::Triangulation<3> &tria) const override
       {
-        const double       a = 0.4;
-        const unsigned int n = 2 * std::max(1, static_cast<int>(std::lround(M_PI / 4 * radius / h)));
-        const unsigned int m = std::max(1, static_cast<int>(std::lround((1 - a) * radius / h)));
+        const double       a = inner_cube;
+        const unsigned int n = static_cast<unsigned int>(cube_edge_elements());
+        const unsigned int m = static_cast<unsigned int>(radial_layers());
 
         std::vector<dealii::Point<3>>    vertices;
         std::vector<dealii::CellData<3>> cells;
@@ -151,6 +162,23 @@ namespace IceImpact
       }
 
     private:
+      /** Half-width of the inner cube relative to the radius. */
+      static constexpr double inner_cube = 0.4;
+
+      /** n, even (doubles: the estimate may be huge). */
+      double
+      cube_edge_elements() const
+      {
+        return 2 * std::max(1., std::round(M_PI / 4 * radius / h));
+      }
+
+      /** m, the layers between the cube and the sphere. */
+      double
+      radial_layers() const
+      {
+        return std::max(1., std::round((1 - inner_cube) * radius / h));
+      }
+
       double           radius = 1;
       double           h      = 0.05;
       dealii::Point<3> center;

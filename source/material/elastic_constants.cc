@@ -39,9 +39,9 @@ namespace IceImpact
     void
     ElasticConstants::parse_parameters(dealii::ParameterHandler &prm)
     {
-      density        = prm.get_double("Density");
-      youngs_modulus = prm.get_double("Young's modulus");
-      poissons_ratio = prm.get_double("Poisson's ratio");
+      density        = get_number(prm, "Density");
+      youngs_modulus = get_number(prm, "Young's modulus");
+      poissons_ratio = get_number(prm, "Poisson's ratio");
       require(density > 0, "Density", "must be positive (got " + to_string(density) + ")");
       require(youngs_modulus > 0, "Young's modulus",
               "must be positive (got " + to_string(youngs_modulus) + ")");

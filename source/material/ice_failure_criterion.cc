@@ -55,10 +55,10 @@ namespace IceImpact
     {
       const ScopedSubsection scope(prm, "Failure");
       enabled                = prm.get_bool("Erosion");
-      initial_failure_strain = prm.get_double("Initial failure strain");
-      reference_pressure     = prm.get_double("Reference pressure");
-      pressure_shift         = prm.get_double("Pressure shift");
-      cutoff_pressure        = prm.get_double("Cut-off pressure");
+      initial_failure_strain = get_number(prm, "Initial failure strain");
+      reference_pressure     = get_number(prm, "Reference pressure");
+      pressure_shift         = get_number(prm, "Pressure shift");
+      cutoff_pressure        = get_number(prm, "Cut-off pressure");
       const std::string tensile = prm.get("Tensile failure");
       tensile_failure = tensile == "pressure only" ? TensileFailure::pressure_only :
                         tensile == "pressure cap"  ? TensileFailure::pressure_cap :

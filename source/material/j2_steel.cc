@@ -39,8 +39,8 @@ namespace IceImpact
       const std::string table = prm.get("Hardening table");
       if (table.find_first_not_of(" \t") == std::string::npos)
         {
-          const double yield_stress    = prm.get_double("Yield stress");
-          const double tangent_modulus = prm.get_double("Tangent modulus");
+          const double yield_stress    = get_number(prm, "Yield stress");
+          const double tangent_modulus = get_number(prm, "Tangent modulus");
           require(yield_stress > 0, "Yield stress", "must be positive");
           require(tangent_modulus >= 0, "Tangent modulus",
                   "must not be negative (softening is not supported)");
@@ -49,7 +49,7 @@ namespace IceImpact
       else
         curve = std::make_unique<HardeningCurve>(
           parse_number_table(table, "Hardening table", 2), "Hardening table");
-      failure_strain = prm.get_double("Failure strain");
+      failure_strain = get_number(prm, "Failure strain");
       erosion        = prm.get_bool("Erosion");
       require(failure_strain > 0, "Failure strain", "must be positive");
     }

@@ -16,7 +16,7 @@ namespace IceImpact
     void
     Rigid::parse_parameters(dealii::ParameterHandler &prm)
     {
-      rho = prm.get_double("Density");
+      rho = get_number(prm, "Density");
       require(rho > 0, "Density", "must be positive");
     }
 

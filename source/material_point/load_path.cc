@@ -34,7 +34,7 @@ namespace IceImpact
           for (unsigned int c = 0; c < n_components; ++c)
             {
               segment.control[c] = control[c] == 'e' ? Control::strain : Control::stress;
-              in >> segment.increment[c];
+              read_number(in, segment.increment[c]);
               require(!in.fail(), entry, where + ": needs six numbers after the control letters");
             }
           std::string extra;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace IceImpact
@@ -68,9 +69,13 @@ namespace IceImpact
     {
       output.parse_parameters(prm);
       const ScopedSubsection scope(prm, "Material point");
-      profile = TemperatureProfile::create(prm);
+      model = Material::create(prm.get("Material model"), prm);
+      // The profile only matters (and is only checked) if temperatures come
+      // from depths.
+      const bool by_depth = prm.get("Depths").find_first_not_of(" \t") != std::string::npos;
+      profile             = TemperatureProfile::create(
+        prm, by_depth ? model->maximum_temperature() : std::numeric_limits<double>::infinity());
       parse_point_parameters(prm);
-      model = Material::create(model_name, prm);
     }
 
 
@@ -89,7 +94,14 @@ namespace IceImpact
             }
         }
       else
-        temperatures = parse_number_list(prm.get("Temperatures"), "Temperatures");
+        {
+          temperatures = parse_number_list(prm.get("Temperatures"), "Temperatures");
+          for (const double t : temperatures)
+            require(t <= model->maximum_temperature(), "Temperatures",
+                    "the temperature " + dealii::Utilities::to_string(t) + " °C is above " +
+                      dealii::Utilities::to_string(model->maximum_temperature()) +
+                      " °C, the highest the material model admits (ice melts at 0 °C)");
+        }
       require(!temperatures.empty(), "Temperatures", "give at least one temperature");
 
       path_names = dealii::Utilities::split_string_list(prm.get("Load paths"), ',');

@@ -71,7 +71,7 @@ namespace IceImpact
           double             value = 0;
           if (!(in >> axis))
             continue;
-          in >> value;
+          read_number(in, value);
           require(!in.fail() && (axis == "x" || axis == "y" || axis == "z"), "Symmetry planes",
                   "each plane is 'x|y|z VALUE', got '" + plane + "'");
           symmetry_planes.emplace_back(axis[0] - 'x', value);

@@ -559,9 +559,12 @@ namespace IceImpact
               totals.add(part);
               part_eroded_internal[range.part] += part.eroded_internal;
             }
+        const auto exchange = Clock::now();
         force.compress(VectorOperation::add);
+        const double exchange_seconds = seconds_since(exchange);
+        timings.communication += exchange_seconds;
         local_element_cycles += elements.size();
-        timings.internal_force += seconds_since(start);
+        timings.internal_force += seconds_since(start) - exchange_seconds;
         timings.material += totals.material_seconds;
       }
       if (Utilities::MPI::max(totals.inverted_element, communicator) >= 0)
@@ -637,9 +640,12 @@ namespace IceImpact
           throw InstabilityError("velocity became NaN or infinite at step " +
                                  std::to_string(step_number + 1) + ", t = " + format(t_new) +
                                  " s; the run is unstable");
+        const auto exchange = Clock::now();
         velocity.update_ghost_values();
+        const double exchange_seconds = seconds_since(exchange);
+        timings.communication += exchange_seconds;
         accumulated.external_work += reaction_work + rigid_partner_work;
-        timings.update += seconds_since(start) - contact_seconds;
+        timings.update += seconds_since(start) - contact_seconds - exchange_seconds;
       }
 
       accumulated.hourglass += totals.hourglass_work;

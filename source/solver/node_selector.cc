@@ -34,9 +34,9 @@ namespace IceImpact
             {
               c.kind = Criterion::Kind::box;
               for (unsigned int d = 0; d < 3; ++d)
-                in >> c.low[d];
+                read_number(in, c.low[d]);
               for (unsigned int d = 0; d < 3; ++d)
-                in >> c.high[d];
+                read_number(in, c.high[d]);
               require(!in.fail(), entry, "'box' needs six numbers x0 y0 z0 x1 y1 z1, got '" + part + "'");
               for (unsigned int d = 0; d < 3; ++d)
                 require(c.low[d] <= c.high[d], entry, "'box' corners must be ordered: '" + part + "'");
@@ -44,7 +44,8 @@ namespace IceImpact
           else if (kind == "plane")
             {
               std::string axis;
-              in >> axis >> c.value;
+              in >> axis;
+              read_number(in, c.value);
               require(!in.fail() && (axis == "x" || axis == "y" || axis == "z"), entry,
                       "'plane' needs an axis x, y or z and a value, got '" + part + "'");
               c.kind = Criterion::Kind::plane;

@@ -37,10 +37,10 @@ namespace IceImpact
     {
       const ScopedSubsection scope(prm, "Element");
       finite_deformation       = prm.get("Kinematics") == "finite deformation";
-      hourglass_coefficient    = prm.get_double("Hourglass coefficient");
+      hourglass_coefficient    = get_number(prm, "Hourglass coefficient");
       bulk_viscosity           = prm.get_bool("Bulk viscosity");
-      bulk_viscosity_quadratic = prm.get_double("Bulk viscosity quadratic");
-      bulk_viscosity_linear    = prm.get_double("Bulk viscosity linear");
+      bulk_viscosity_quadratic = get_number(prm, "Bulk viscosity quadratic");
+      bulk_viscosity_linear    = get_number(prm, "Bulk viscosity linear");
     }
 
 
@@ -87,9 +87,9 @@ namespace IceImpact
     {
       {
         const ScopedSubsection scope(prm, "Time");
-        end_time        = prm.get_double("End time");
-        safety_factor   = prm.get_double("Safety factor");
-        fixed_time_step = prm.get_double("Fixed time step");
+        end_time        = get_number(prm, "End time");
+        safety_factor   = get_number(prm, "Safety factor");
+        fixed_time_step = get_number(prm, "Fixed time step");
         update_interval = prm.get_integer("Time step update interval");
         require(end_time > 0, "End time", "must be positive");
         require(safety_factor > 0 && safety_factor <= 1, "Safety factor", "must lie in (0, 1]");
@@ -98,7 +98,7 @@ namespace IceImpact
       erosion_interval = prm.get_integer("Removal interval");
       repartition      = prm.get_bool("Repartition");
       initially_eroded = NodeSelector(prm.get("Initially eroded"), "Initially eroded");
-      repartition_imbalance = prm.get_double("Repartition imbalance");
+      repartition_imbalance = get_number(prm, "Repartition imbalance");
     }
   } // namespace Solver
 } // namespace IceImpact

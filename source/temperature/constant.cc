@@ -19,6 +19,11 @@ namespace IceImpact
       {
         return range.surface_temperature;
       }
+      Warmest
+      warmest() const override
+      {
+        return {range.surface_temperature, "Surface temperature"};
+      }
     };
   } // namespace TemperatureProfile
 } // namespace IceImpact

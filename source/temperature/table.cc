@@ -1,6 +1,7 @@
 #include <ice_impact/temperature/temperature_profile.h>
 #include <ice_impact/utilities/input_error.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace IceImpact
@@ -48,6 +49,12 @@ namespace IceImpact
             return temperatures[i - 1] + (temperatures[i] - temperatures[i - 1]) *
                                            (depth - depths[i - 1]) / (depths[i] - depths[i - 1]);
         return temperatures.back();
+      }
+
+      Warmest
+      warmest() const override
+      {
+        return {*std::max_element(temperatures.begin(), temperatures.end()), "table/Table"};
       }
 
     private:

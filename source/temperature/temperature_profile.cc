@@ -1,3 +1,5 @@
+#include <deal.II/base/utilities.h>
+
 #include <ice_impact/temperature/temperature_profile.h>
 #include <ice_impact/utilities/input_error.h>
 
@@ -28,16 +30,21 @@ namespace IceImpact
 
 
     std::unique_ptr<Interface>
-    create(dealii::ParameterHandler &prm)
+    create(dealii::ParameterHandler &prm, const double maximum_temperature)
     {
       const ScopedSubsection scope(prm, "Temperature profile");
       Range range;
-      range.surface_temperature = prm.get_double("Surface temperature");
-      range.core_temperature    = prm.get_double("Core temperature");
-      range.profile_depth       = prm.get_double("Profile depth");
+      range.surface_temperature = get_number(prm, "Surface temperature");
+      range.core_temperature    = get_number(prm, "Core temperature");
+      range.profile_depth       = get_number(prm, "Profile depth");
       require(range.profile_depth > 0, "Profile depth", "must be positive");
       std::unique_ptr<Interface> profile = Registry::create(prm.get("Model"), prm);
       profile->set_range(range);
+      const Interface::Warmest warmest = profile->warmest();
+      require(warmest.temperature <= maximum_temperature, warmest.entry,
+              "the temperature " + dealii::Utilities::to_string(warmest.temperature) +
+                " °C is above " + dealii::Utilities::to_string(maximum_temperature) +
+                " °C, the highest the body's material model admits (ice melts at 0 °C)");
       return profile;
     }
   } // namespace TemperatureProfile

@@ -2,6 +2,7 @@
 
 #include <ice_impact/utilities/input_error.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -49,7 +50,12 @@ namespace IceImpact
       return result;
     }
 
-    // True if all of @p text (but surrounding blanks) is one number.
+    // True if all of @p text (but surrounding blanks) is one finite number.
+    // std::stod reads "nan" and "inf" too, and they would pass every
+    // range check below (a comparison with nan is false, so a
+    // 'require(x > 0)' rejects it, but 'require(!(x > 0))' forms and the
+    // many entries without a range check do not): refused here, once for
+    // every entry. Values beyond the double range (1e400) make stod throw.
     bool
     to_number(const std::string &text, double &value)
     {
@@ -63,7 +69,7 @@ namespace IceImpact
         {
           return false;
         }
-      return !t.empty() && used == t.size();
+      return !t.empty() && used == t.size() && std::isfinite(value);
     }
 
     std::vector<std::string>
@@ -193,8 +199,26 @@ namespace IceImpact
   parse_number(const std::string &text, const std::string &entry)
   {
     double value = 0;
-    require(to_number(text, value), entry, "'" + text + "' is not a number");
+    require(to_number(text, value), entry, "'" + trim(text) + "' is not a finite number");
     return value;
+  }
+
+
+  double
+  get_number(const dealii::ParameterHandler &prm, const std::string &entry)
+  {
+    return parse_number(prm.get(entry), entry);
+  }
+
+
+  bool
+  read_number(std::istream &in, double &value)
+  {
+    std::string token;
+    if (in >> token && to_number(token, value))
+      return true;
+    in.setstate(std::ios::failbit);
+    return false;
   }
 
 

@@ -48,10 +48,22 @@ namespace IceImpact
         return material->is_rigid();
       }
 
+      /**
+       * The shape's element count, estimated before meshing, with the full
+       * path of the entry that sets it ("Bodies/iceberg/Shapes/sphere/
+       * Element size").
+       */
+      const Geometry::Shape::ElementEstimate &
+      element_estimate() const
+      {
+        return estimate;
+      }
+
     private:
       std::string                                    body_name;
       std::string                                    shape_name, material_name;
       std::shared_ptr<const Geometry::Shape>         shape;
+      Geometry::Shape::ElementEstimate               estimate;
       std::shared_ptr<const Material::Interface>     material;
       std::shared_ptr<const TemperatureProfile::Interface> profile;
       std::string                                    held_ids_text;

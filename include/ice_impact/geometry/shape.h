@@ -32,6 +32,26 @@ namespace IceImpact
       virtual void
       create_mesh(dealii::Triangulation<3> &tria) const = 0;
 
+      /** The size of the mesh a shape will make, known before it is built. */
+      struct ElementEstimate
+      {
+        double      n_elements = 0; ///< 0: not known before the mesh is read
+        std::string entry;          ///< the entry that sets it, e.g. "Element size"
+      };
+
+      /**
+       * The number of elements create_mesh() will make, from the parameters
+       * alone, so that a mesh too large for the machine is refused before
+       * it is built (which would take hours or exhaust the memory). The
+       * entry is relative to the shape's subsection. Default: not known
+       * (an imported mesh has the size its file has).
+       */
+      virtual ElementEstimate
+      estimate_elements() const
+      {
+        return {};
+      }
+
       /**
        * Boundary ids of faces held by a support or driving layer (not
        * exposed to the ambient water, doc/temperature_profiles.md) unless

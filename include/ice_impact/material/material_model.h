@@ -7,6 +7,7 @@
 #include <ice_impact/material/point_state.h>
 #include <ice_impact/utilities/plugin_registry.h>
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,19 @@ namespace IceImpact
        */
       virtual double
       p_wave_modulus() const = 0;
+
+      /**
+       * Highest temperature [°C] at which the model describes its material:
+       * the melting point for ice (0 °C). A temperature profile or a
+       * material-point temperature above it is an input error, not a
+       * state to extrapolate to. Default: no limit (the model does not
+       * depend on temperature).
+       */
+      virtual double
+      maximum_temperature() const
+      {
+        return std::numeric_limits<double>::infinity();
+      }
 
       /** Rigid materials carry no stress; the solver moves them as a body. */
       virtual bool

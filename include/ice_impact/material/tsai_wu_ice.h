@@ -46,6 +46,13 @@ namespace IceImpact
         cracked_index
       };
 
+      /** Ice melts at 0 °C; the paper's ice lies between -16 and -1 °C. */
+      double
+      maximum_temperature() const override
+      {
+        return 0.;
+      }
+
       std::vector<std::string>
       history_names() const override
       {

@@ -256,8 +256,14 @@ namespace IceImpact
       /** Wall-clock seconds spent in each part of the loop on this rank. */
       struct Timings
       {
-        /** internal_force includes material (the constitutive update). */
-        double internal_force = 0, material = 0, contact = 0, erosion = 0, update = 0;
+        /**
+         * internal_force includes material (the constitutive update);
+         * communication is the ghost exchange of forces and velocities
+         * (including any wait for a slower rank), in neither
+         * internal_force nor update.
+         */
+        double internal_force = 0, material = 0, contact = 0, erosion = 0, update = 0,
+               communication = 0;
       };
       const Timings &
       get_timings() const

@@ -4,7 +4,9 @@
 
 #include <ice_impact/utilities/plugin_registry.h>
 
+#include <limits>
 #include <memory>
+#include <string>
 
 namespace IceImpact
 {
@@ -39,6 +41,26 @@ namespace IceImpact
       virtual double
       temperature(const double depth) const = 0;
 
+      /** The warmest temperature of the profile and the entry that sets it. */
+      struct Warmest
+      {
+        double      temperature;
+        std::string entry; ///< relative to subsection 'Temperature profile'
+      };
+
+      /**
+       * The warmest temperature at any depth. Default, for profiles that run
+       * monotonically from T_s at the surface to T_c below D: the larger of
+       * the two.
+       */
+      virtual Warmest
+      warmest() const
+      {
+        if (range.surface_temperature >= range.core_temperature)
+          return {range.surface_temperature, "Surface temperature"};
+        return {range.core_temperature, "Core temperature"};
+      }
+
       void
       set_range(const Range &new_range)
       {
@@ -69,9 +91,15 @@ namespace IceImpact
     void
     declare_parameters(dealii::ParameterHandler &prm);
 
-    /** The profile selected in subsection "Temperature profile". */
+    /**
+     * The profile selected in subsection "Temperature profile". An input
+     * error if it is anywhere warmer than @p maximum_temperature [°C] (the
+     * material's Material::Interface::maximum_temperature(), e.g. the
+     * melting point of ice), naming the entry that makes it so.
+     */
     std::unique_ptr<Interface>
-    create(dealii::ParameterHandler &prm);
+    create(dealii::ParameterHandler &prm,
+           const double              maximum_temperature = std::numeric_limits<double>::infinity());
   } // namespace TemperatureProfile
 } // namespace IceImpact
 

@@ -2,6 +2,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <istream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -91,10 +92,28 @@ namespace IceImpact
 
   /**
    * The number in @p text (all of it, surrounding blanks allowed); an
-   * InputError about @p entry otherwise.
+   * InputError about @p entry otherwise. Every number of the input passes
+   * through here (or read_number()), which refuses 'nan', 'inf' and values
+   * beyond the double range: no entry has a meaning for them, and a nan
+   * slips through range checks (every comparison with it is false).
    */
   double
   parse_number(const std::string &text, const std::string &entry);
+
+  /**
+   * The number of entry @p entry of the current subsection of @p prm,
+   * through parse_number(): use it instead of ParameterHandler::get_double.
+   */
+  double
+  get_number(const dealii::ParameterHandler &prm, const std::string &entry);
+
+  /**
+   * Read the next blank-separated token of @p in as a finite number (see
+   * parse_number()); if it is none, set @p in's failbit and return false.
+   * For entries that mix words and numbers ("box 0 0 0 1 1 1").
+   */
+  bool
+  read_number(std::istream &in, double &value);
 
   /** Comma-separated numbers, e.g. "-1, -16"; errors name @p entry. */
   std::vector<double>

@@ -24,7 +24,7 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        strain  = prm.get_double("Axial strain");
+        strain  = get_number(prm, "Axial strain");
         n_steps = prm.get_integer("Number of steps");
         require(strain != 0., "Axial strain", "must not be zero");
       }

@@ -21,7 +21,7 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        strain  = prm.get_double("Volumetric strain");
+        strain  = get_number(prm, "Volumetric strain");
         n_steps = prm.get_integer("Number of steps");
         require(strain != 0., "Volumetric strain", "must not be zero");
       }

@@ -24,7 +24,7 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        strain  = prm.get_double("Shear strain");
+        strain  = get_number(prm, "Shear strain");
         n_steps = prm.get_integer("Number of steps");
         require(strain != 0., "Shear strain", "must not be zero");
       }

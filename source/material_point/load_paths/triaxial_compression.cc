@@ -27,9 +27,9 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        confining        = prm.get_double("Confining pressure");
+        confining        = get_number(prm, "Confining pressure");
         confining_steps  = prm.get_integer("Confining steps");
-        strain           = prm.get_double("Axial strain");
+        strain           = get_number(prm, "Axial strain");
         n_steps          = prm.get_integer("Number of steps");
         require(strain != 0., "Axial strain", "must not be zero");
       }
