@@ -238,8 +238,7 @@ main(int argc, char **argv)
       const auto kb = [&](const double b) { return b / elements / 1024; };
       std::cout << std::setprecision(2)
                 << "  resident memory per element [KB], all ranks (" << elements
-                << " elements):
-"
+                << " elements):\n"
                 << "    after setup (VmRSS)          " << std::setw(8) << kb(setup_rss) << '\n'
                 << "    at the end (VmRSS)           " << std::setw(8) << kb(end_rss) << '\n'
                 << "    peak (VmHWM)                 " << std::setw(8) << kb(peak_rss) << '\n'
