@@ -42,9 +42,9 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        radius                 = prm.get_double("Base radius");
-        const double angle_deg = prm.get_double("Apex angle");
-        h                      = prm.get_double("Element size");
+        radius                 = get_number(prm, "Base radius");
+        const double angle_deg = get_number(prm, "Apex angle");
+        h                      = get_number(prm, "Element size");
         require(radius > 0, "Base radius", "must be positive");
         require(angle_deg > 0 && angle_deg < 180, "Apex angle", "must lie strictly between 0 and 180 degrees");
         require(h > 0, "Element size", "must be positive");
@@ -53,6 +53,14 @@ namespace IceImpact
                 "must not exceed the base radius or the height of the cone");
         const auto c = parse_number_list(prm.get("Center"), "Center");
         center       = dealii::Point<3>(c[0], c[1], c[2]);
+      }
+
+      ElementEstimate
+      estimate_elements() const override
+      {
+        return {count_star_shaped_elements(radius * height / std::hypot(radius, height),
+                                           std::max(radius, height), h, true),
+                "Element size"};
       }
 
       void

@@ -36,12 +36,19 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        edge = prm.get_double("Edge length");
-        h    = prm.get_double("Element size");
+        edge = get_number(prm, "Edge length");
+        h    = get_number(prm, "Element size");
         require(edge > 0, "Edge length", "must be positive");
         require(h > 0 && h <= edge, "Element size", "must be positive and not exceed the edge length");
         const auto c = parse_number_list(prm.get("Center"), "Center");
         center       = dealii::Point<3>(c[0], c[1], c[2]);
+      }
+
+      ElementEstimate
+      estimate_elements() const override
+      {
+        const double n = std::max(1., std::round(edge / h));
+        return {n * n * n, "Element size"};
       }
 
       void

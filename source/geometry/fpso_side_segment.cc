@@ -106,9 +106,9 @@ namespace IceImpact
         t_girder         = positive(prm, "Girder thickness");
         web_spacing      = positive(prm, "Web frame spacing");
         platform_spacing = positive(prm, "Platform spacing");
-        girder_spacing   = prm.get_double("Girder spacing");
-        girder_depth     = prm.get_double("Girder depth");
-        collision_height = prm.get_double("Collision height");
+        girder_spacing   = get_number(prm, "Girder spacing");
+        girder_depth     = get_number(prm, "Girder depth");
+        collision_height = get_number(prm, "Collision height");
         h                = positive(prm, "Element size");
         window           = prm.get_bool("Collision window");
         window_y         = positive(prm, "Window half length");
@@ -136,6 +136,24 @@ namespace IceImpact
             require(window_z < std::min(collision_height, height - collision_height), "Window half height",
                     "must keep the window inside the side");
           }
+      }
+
+      /**
+       * The plates' areas over h², one element through the thickness: a
+       * bound for the mesh within the strips under the joints (test
+       * shapes_geometry: the exact count is 8.4·10⁴ for the defaults).
+       */
+      ElementEstimate
+      estimate_elements() const override
+      {
+        const double y = window ? 2 * window_y : length;
+        const double z = window ? 2 * window_z : height;
+        const double n_webs      = std::floor(y / web_spacing) + 1;
+        const double n_platforms = std::floor(z / platform_spacing) + 1;
+        const double n_girders   = girder_spacing > 0 ? std::floor(z / girder_spacing) + 1 : 0;
+        const double area = 2 * y * z + n_webs * z * width + n_platforms * y * width +
+                            n_girders * y * girder_depth;
+        return {area / (h * h), "Element size"};
       }
 
       void
@@ -244,7 +262,7 @@ namespace IceImpact
       static double
       positive(dealii::ParameterHandler &prm, const std::string &entry)
       {
-        const double value = prm.get_double(entry);
+        const double value = get_number(prm, entry);
         require(value > 0, entry, "must be positive");
         return value;
       }

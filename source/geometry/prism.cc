@@ -47,15 +47,22 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        side   = prm.get_double("Side length");
-        length = prm.get_double("Length");
-        h      = prm.get_double("Element size");
+        side   = get_number(prm, "Side length");
+        length = get_number(prm, "Length");
+        h      = get_number(prm, "Element size");
         require(side > 0, "Side length", "must be positive");
         require(length > 0, "Length", "must be positive");
         require(h > 0 && h <= std::min(side / 2, length), "Element size",
                 "must be positive and not exceed half the side length or the length");
         const auto c = parse_number_list(prm.get("Center"), "Center");
         center       = dealii::Point<3>(c[0], c[1], c[2]);
+      }
+
+      ElementEstimate
+      estimate_elements() const override
+      {
+        const double n = std::max(1., std::round(side / (2 * h)));
+        return {3 * n * n * std::max(1., std::round(length / h)), "Element size"};
       }
 
       void

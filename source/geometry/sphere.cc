@@ -45,14 +45,20 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        radius = prm.get_double("Radius");
-        h      = prm.get_double("Element size");
+        radius = get_number(prm, "Radius");
+        h      = get_number(prm, "Element size");
         require(radius > 0, "Radius", "must be positive");
         require(h > 0, "Element size", "must be positive");
         require(h <= radius, "Element size", "must not exceed the radius");
         const auto c = parse_number_list(prm.get("Center"), "Center");
         center       = dealii::Point<3>(c[0], c[1], c[2]);
         full         = prm.get("Portion") == "full sphere";
+      }
+
+      ElementEstimate
+      estimate_elements() const override
+      {
+        return {count_star_shaped_elements(radius, radius, h, !full), "Element size"};
       }
 
       void

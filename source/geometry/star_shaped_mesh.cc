@@ -9,6 +9,22 @@ namespace IceImpact
 {
   namespace Geometry
   {
+    double
+    count_star_shaped_elements(const double smallest_distance,
+                               const double largest_distance,
+                               const double h,
+                               const bool   half)
+    {
+      // As in create_star_shaped_mesh(), in doubles.
+      const double a    = 0.4 * smallest_distance;
+      const double mean = 0.5 * (smallest_distance + largest_distance);
+      const double n    = 2 * std::max(1., std::round(M_PI / 4 * mean / h));
+      const double m    = std::max(1., std::round((largest_distance - a) / h));
+      const double nz   = half ? n / 2 : n;
+      return n * n * nz + (half ? 1 : 2) * n * n * m + 4 * n * nz * m;
+    }
+
+
     void
     create_star_shaped_mesh(dealii::Triangulation<3> &                           tria,
                             const dealii::Point<3> &                             center,

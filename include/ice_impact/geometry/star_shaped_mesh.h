@@ -31,6 +31,18 @@ namespace IceImpact
      * @p largest_distance bounds surface_distance() from above (for the
      * layer count). Used by the sphere (paper §3.1) and the cone shapes.
      */
+    /**
+     * The number of hexahedra create_star_shaped_mesh() makes for these
+     * arguments, without making them (a double: it may be huge): the inner
+     * cube n x n x nz and six (five with @p half) shells of n x nz x m or
+     * n x n x m cells.
+     */
+    double
+    count_star_shaped_elements(const double smallest_distance,
+                               const double largest_distance,
+                               const double element_size,
+                               const bool   half);
+
     void
     create_star_shaped_mesh(dealii::Triangulation<3> &                           tria,
                             const dealii::Point<3> &                             center,
