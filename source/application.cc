@@ -22,6 +22,7 @@ namespace IceImpact
     print_usage(std::ostream &out, const std::string &program)
     {
       out << "Usage: " << program << " [options] FILE.prm\n"
+          << "       " << program << " --resume DIR\n"
           << "\n"
           << "Runs the scenario described by the parameter file FILE.prm\n"
           << "(deal.II ParameterHandler format). Results go to the folder named in\n"
@@ -30,6 +31,8 @@ namespace IceImpact
           << "\n"
           << "Options:\n"
           << "  -h, --help                  show this text and exit\n"
+          << "  --resume DIR                continue the run whose results are in DIR from\n"
+          << "                              its last checkpoint, with DIR/parameters.prm\n"
           << "  --print-parameters [FILE]   write every parameter with its default and\n"
           << "                              documentation (a ready-to-edit annotated\n"
           << "                              parameter file) to FILE or standard output\n"
@@ -102,10 +105,23 @@ namespace IceImpact
     if (!root)
       set_warning_sink([](const std::string &) {});
 
-    std::string input_file;
+    std::string input_file, resume_directory;
     for (int i = 1; i < argc; ++i)
       {
         const std::string arg = argv[i];
+        if (arg == "--resume")
+          {
+            if (i + 1 >= argc || !input_file.empty())
+              {
+                if (root)
+                  std::cerr << program_name << ": --resume needs the output folder of the run "
+                            << "(and no parameter file: it uses the folder's parameters.prm)\n";
+                return 2;
+              }
+            resume_directory = argv[++i];
+            input_file       = resume_directory + "/parameters.prm";
+            continue;
+          }
         if (arg == "-h" || arg == "--help")
           {
             if (root)
@@ -136,10 +152,19 @@ namespace IceImpact
         if (!input_file.empty())
           {
             if (root)
-              std::cerr << program_name << ": only one parameter file may be given\n";
+              std::cerr << program_name
+                        << (resume_directory.empty() ? ": only one parameter file may be given\n" :
+                                                       ": --resume takes no parameter file\n");
             return 2;
           }
         input_file = arg;
+      }
+    if (!resume_directory.empty() && !std::filesystem::is_directory(resume_directory))
+      {
+        if (root)
+          std::cerr << program_name << ": --resume: '" << resume_directory
+                    << "' is not a folder of results\n";
+        return 2;
       }
     if (input_file.empty())
       {
@@ -166,11 +191,31 @@ namespace IceImpact
           }
         else
           {
+            if (!resume_directory.empty())
+              {
+                // The run continues where its results are, wherever it was
+                // told to write them first.
+                prm.enter_subsection("Output");
+                prm.set("Directory", resume_directory);
+                prm.leave_subsection();
+              }
             Collision::Run run;
             run.parse_parameters(prm);
-            run.execute(std::cout, MPI_COMM_WORLD);
+            run.execute(std::cout, MPI_COMM_WORLD, !resume_directory.empty());
           }
         return 0;
+      }
+    catch (const Collision::RunInterrupted &interrupted)
+      {
+        if (root)
+          std::cerr << program_name << ": " << interrupted.what() << '\n';
+        return 128 + interrupted.signal;
+      }
+    catch (const Solver::InstabilityError &error)
+      {
+        if (root)
+          std::cerr << program_name << ": " << error.what() << '\n';
+        return 3;
       }
     catch (const InputError &error)
       {

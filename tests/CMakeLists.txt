@@ -25,3 +25,9 @@ foreach(_test tests/validation_sphere_constant.mpirun=2.release)
     set_tests_properties(${_test} PROPERTIES LABELS long)
   endif()
 endforeach()
+
+# A run killed with SIGKILL and resumed from its checkpoint (a script: it
+# launches ice-impact as a separate process and kills it).
+add_test(NAME restart_after_sigkill
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart_after_sigkill.sh $<TARGET_FILE:ice-impact>)
+set_tests_properties(restart_after_sigkill PROPERTIES TIMEOUT 300)

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -64,6 +66,101 @@ namespace IceImpact
           }
         return columns;
       }
+
+      /**
+       * What the run keeps besides the solver, stored with each checkpoint:
+       * the output counters, so that a resumed run writes the same files.
+       */
+      struct RunState
+      {
+        unsigned int                                 vtu_counter = 0;
+        std::vector<std::pair<double, std::string>> snapshots; ///< of solution.pvd
+        double                                       next_vtu        = 0;
+        double                                       peak_force      = 0;
+        double                                       max_penetration = 0;
+        unsigned int                                 csv_rows        = 0; ///< rows of time_history.csv
+
+        std::string
+        text() const
+        {
+          std::ostringstream out;
+          out << std::setprecision(17) << "vtu_counter " << vtu_counter << "\nnext_vtu " << next_vtu
+              << "\npeak_force " << peak_force << "\nmax_penetration " << max_penetration
+              << "\ncsv_rows " << csv_rows << '\n';
+          for (const auto &[t, name] : snapshots)
+            out << "snapshot " << t << ' ' << name << '\n';
+          return out.str();
+        }
+
+        static RunState
+        parse(const std::string &text)
+        {
+          RunState           state;
+          std::istringstream in(text);
+          std::string        key;
+          while (in >> key)
+            if (key == "vtu_counter")
+              in >> state.vtu_counter;
+            else if (key == "next_vtu")
+              in >> state.next_vtu;
+            else if (key == "peak_force")
+              in >> state.peak_force;
+            else if (key == "max_penetration")
+              in >> state.max_penetration;
+            else if (key == "csv_rows")
+              in >> state.csv_rows;
+            else if (key == "snapshot")
+              {
+                std::pair<double, std::string> snapshot;
+                in >> snapshot.first >> snapshot.second;
+                state.snapshots.push_back(snapshot);
+              }
+            else
+              throw std::runtime_error("the checkpoint's run state has an unknown entry '" + key + "'");
+          return state;
+        }
+      };
+
+      volatile std::sig_atomic_t stop_signal = 0;
+
+      void
+      remember_signal(const int signal)
+      {
+        stop_signal = signal;
+      }
+
+      /**
+       * While it exists, SIGINT and SIGTERM only set a flag that the time
+       * loop checks once per step (doc/running.md, "When a run fails").
+       */
+      class StopSignals
+      {
+      public:
+        StopSignals()
+        {
+          stop_signal = 0;
+          old_interrupt = std::signal(SIGINT, remember_signal);
+          old_terminate = std::signal(SIGTERM, remember_signal);
+        }
+        ~StopSignals()
+        {
+          std::signal(SIGINT, old_interrupt);
+          std::signal(SIGTERM, old_terminate);
+        }
+        StopSignals(const StopSignals &) = delete;
+        StopSignals &
+        operator=(const StopSignals &) = delete;
+
+        int
+        received() const
+        {
+          return stop_signal;
+        }
+
+      private:
+        void (*old_interrupt)(int);
+        void (*old_terminate)(int);
+      };
     } // namespace
 
 
@@ -122,6 +219,7 @@ namespace IceImpact
       Solver::ElementSettings::declare_parameters(prm);
       Solver::TimeSettings::declare_parameters(prm);
       HistorySettings::declare_parameters(prm);
+      Solver::CheckpointSettings::declare_parameters(prm);
     }
 
 
@@ -148,6 +246,7 @@ namespace IceImpact
       time.parse_parameters(prm);
       output.parse_parameters(prm);
       history.parse_parameters(prm);
+      checkpoint.parse_parameters(prm);
 
       std::ostringstream text;
       prm.print_parameters(text, ParameterHandler::PRM);
@@ -156,7 +255,7 @@ namespace IceImpact
 
 
     std::unique_ptr<Solver::ExplicitSolver>
-    Run::make_solver(const MPI_Comm communicator) const
+    Run::create_solver(const MPI_Comm communicator) const
     {
       std::vector<Solver::Body> solver_bodies;
       std::vector<std::string>  names;
@@ -167,49 +266,75 @@ namespace IceImpact
         }
 
       // Each solver gets interfaces of its own (they keep state); parsing
-      // them again from the stored parameters keeps make_solver() const.
+      // them again from the stored parameters keeps create_solver() const.
       ParameterHandler prm;
       declare_parameters(prm, names);
       prm.parse_input_from_string(used_parameters, "", /*skip_undefined=*/true);
       std::vector<std::shared_ptr<Contact::Interface>> interfaces;
       for (auto &interface : Contact::create_interfaces(prm))
         interfaces.push_back(std::move(interface));
-      auto solver = std::make_unique<Solver::ExplicitSolver>(
-        communicator, std::move(solver_bodies), std::move(interfaces), element, time);
+      return std::make_unique<Solver::ExplicitSolver>(communicator, std::move(solver_bodies),
+                                                      std::move(interfaces), element, time);
+    }
+
+
+    std::unique_ptr<Solver::ExplicitSolver>
+    Run::make_solver(const MPI_Comm communicator) const
+    {
+      auto solver = create_solver(communicator);
       solver->setup();
       return solver;
     }
 
 
     void
-    Run::execute(std::ostream &out, const MPI_Comm communicator) const
+    Run::execute(std::ostream &out, const MPI_Comm communicator, const bool resume) const
     {
       const bool root = Utilities::MPI::this_mpi_process(communicator) == 0;
       const auto wall_start = std::chrono::steady_clock::now();
       const auto wall       = [&]() {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
       };
+      // The run's own counters, stored with each checkpoint.
+      RunState state;
       // Set up first: a scenario that cannot start leaves no output behind.
-      auto solver = make_solver(communicator);
-
-      // Rank 0 checks and creates the folder; everybody learns the verdict.
-      std::string error;
-      if (root)
-        try
-          {
-            prepare_output_directory(output);
-          }
-        catch (const InputError &e)
-          {
-            error = e.what();
-          }
-      error = Utilities::MPI::broadcast(communicator, error, 0);
-      if (!error.empty())
-        throw InputError("Output/Directory", error.substr(error.find(": ") + 2));
+      std::unique_ptr<Solver::ExplicitSolver> solver;
+      if (resume)
+        {
+          const std::string folder = Solver::find_checkpoint(output.directory);
+          if (folder.empty())
+            throw InputError("Output/Directory", "'" + output.directory +
+                                                   "' holds no checkpoint to resume from");
+          solver = create_solver(communicator);
+          state  = RunState::parse(solver->resume(folder));
+        }
+      else
+        {
+          solver = make_solver(communicator);
+          // Rank 0 checks and creates the folder; everybody learns the verdict.
+          std::string error;
+          if (root)
+            try
+              {
+                prepare_output_directory(output);
+              }
+            catch (const InputError &e)
+              {
+                error = e.what();
+              }
+          error = Utilities::MPI::broadcast(communicator, error, 0);
+          if (!error.empty())
+            throw InputError("Output/Directory", error.substr(error.find(": ") + 2));
+        }
+      const unsigned int first_step = solver->get_step();
+      const double       first_time = solver->get_time();
 
       const unsigned int n_elements = solver->n_active_elements();
       if (root)
         {
+          if (resume)
+            out << "Resuming from the checkpoint at t = " << solver->get_time() << " s, step "
+                << first_step << '\n';
           out << "Collision: " << n_elements << " elements on "
               << Utilities::MPI::n_mpi_processes(communicator) << " rank(s), time step "
               << solver->get_time_step() << " s, end time " << time.end_time << " s\n";
@@ -222,27 +347,45 @@ namespace IceImpact
         }
 
       std::ofstream csv;
+      const std::string csv_name = output.directory + "/time_history.csv";
       if (root)
         {
           // Every parameter the run used, defaults included: the run can be
           // repeated from its output folder alone.
           write_file_atomically(output.directory + "/parameters.prm", used_parameters);
-          csv.open(output.directory + "/time_history.csv");
-          csv << history_header << extra_columns(*solver) << '\n' << std::setprecision(9);
+          if (resume)
+            {
+              // The rows up to the checkpoint; later ones are written again.
+              std::ifstream     in(csv_name);
+              std::string       line, kept;
+              for (unsigned int n = 0; n <= state.csv_rows && std::getline(in, line); ++n)
+                kept += line + '\n';
+              in.close();
+              write_file_atomically(csv_name, kept);
+              csv.open(csv_name, std::ios::app);
+            }
+          else
+            {
+              csv.open(csv_name);
+              csv << history_header << extra_columns(*solver) << '\n';
+            }
+          csv << std::setprecision(9);
         }
-      std::vector<std::pair<double, std::string>> snapshots;
-      unsigned int                                 vtu_counter = 0;
-      const auto write_snapshot = [&]() {
-        const std::string name = solver->write_vtu(output.directory, "solution", vtu_counter++);
-        snapshots.emplace_back(solver->get_time(), name);
+      const auto write_snapshot = [&](const std::string &basename) {
+        const std::string name = solver->write_vtu(output.directory, basename, state.vtu_counter++);
+        state.snapshots.emplace_back(solver->get_time(), name);
         if (root)
           {
             std::ofstream pvd(output.directory + "/solution.pvd");
-            DataOutBase::write_pvd_record(pvd, snapshots);
+            DataOutBase::write_pvd_record(pvd, state.snapshots);
           }
       };
+      if (root && resume)
+        {
+          std::ofstream pvd(output.directory + "/solution.pvd");
+          DataOutBase::write_pvd_record(pvd, state.snapshots);
+        }
 
-      double peak_force = 0, max_penetration = 0;
       const auto record = [&]() {
         const Solver::EnergyBalance e = solver->energies();
         const Solver::ContactReport c = solver->contact_report();
@@ -251,8 +394,9 @@ namespace IceImpact
         std::vector<unsigned int>   interface_nodes;
         for (unsigned int k = 0; k < interface_energy.size(); ++k)
           interface_nodes.push_back(solver->interface_report(k).n_contact_nodes);
-        peak_force      = std::max(peak_force, c.normal_force);
-        max_penetration = std::max(max_penetration, c.penetration);
+        state.peak_force      = std::max(state.peak_force, c.normal_force);
+        state.max_penetration = std::max(state.max_penetration, c.penetration);
+        ++state.csv_rows;
         if (root)
           {
             const auto pressure = [&](const double area) { return area > 0 ? c.normal_force / area : 0.; };
@@ -269,13 +413,31 @@ namespace IceImpact
               csv << ',' << p.internal << ',' << p.plastic << ',' << p.eroded;
             csv << std::endl; // flushed: a killed run keeps every finished row
           }
+        solver->check_energy_balance(e);
         return e;
       };
+      const auto checkpoint_now = [&]() {
+        const auto   start = std::chrono::steady_clock::now();
+        const auto   bytes = Solver::write_checkpoint(*solver, output.directory, state.text());
+        const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (root)
+          out << "  checkpoint at t = " << solver->get_time() << " s (step " << solver->get_step()
+              << "): " << std::setprecision(3) << bytes / 1e6 << " MB in " << seconds << " s"
+              << std::endl
+              << std::setprecision(6);
+      };
 
-      record();
-      write_snapshot();
-      double next_vtu      = history.vtu_interval;
-      double next_progress = history.progress_interval;
+      if (!resume)
+        {
+          record();
+          write_snapshot("solution");
+          state.next_vtu = history.vtu_interval;
+        }
+      double                next_progress   = history.progress_interval;
+      double                last_checkpoint = 0;
+      Solver::EnergyBalance final_energy;
+      StopSignals           signals;
       try
         {
           while (!solver->finished())
@@ -283,34 +445,85 @@ namespace IceImpact
               solver->advance();
               if (solver->get_step() % history.history_interval == 0)
                 record();
-              if (history.vtu_interval > 0 && solver->get_time() >= next_vtu && !solver->finished())
+              if (history.vtu_interval > 0 && solver->get_time() >= state.next_vtu &&
+                  !solver->finished())
                 {
-                  write_snapshot();
-                  next_vtu += history.vtu_interval;
+                  write_snapshot("solution");
+                  state.next_vtu += history.vtu_interval;
+                }
+              // One collective word per step: a signal arrived on some rank,
+              // or rank 0's clock says a checkpoint is due.
+              int flags = signals.received() ? 1 : 0;
+              if (checkpoint.unit == Solver::CheckpointSettings::Unit::steps)
+                flags |= solver->get_step() % static_cast<unsigned int>(checkpoint.interval) == 0 ? 2 : 0;
+              else if (checkpoint.unit == Solver::CheckpointSettings::Unit::wall_seconds && root)
+                flags |= wall() - last_checkpoint >= checkpoint.interval ? 2 : 0;
+              flags = Utilities::MPI::max(flags, communicator);
+              if (flags & 1)
+                {
+                  checkpoint_now();
+                  const int signal = Utilities::MPI::max(signals.received(), communicator);
+                  throw RunInterrupted(signal, "stopped by signal " + std::to_string(signal) + " (" +
+                                                 strsignal(signal) + ") at t = " +
+                                                 std::to_string(solver->get_time()) +
+                                                 " s; a checkpoint was written, continue with "
+                                                 "'ice-impact --resume " + output.directory + "'");
+                }
+              if ((flags & 2) && !solver->finished())
+                {
+                  checkpoint_now();
+                  last_checkpoint = wall();
                 }
               if (root && wall() >= next_progress)
                 {
                   const double fraction = solver->get_time() / time.end_time;
+                  // Of what this session set out to do (it may be a resume).
+                  const double done = (solver->get_time() - first_time) / (time.end_time - first_time);
                   out << "  t = " << std::scientific << std::setprecision(3) << solver->get_time()
                       << " s (" << std::fixed << std::setprecision(1) << 100 * fraction << " %), step "
                       << solver->get_step() << ", " << std::setprecision(0)
-                      << solver->get_step() / wall() << " steps/s, ETA "
-                      << hms(wall() * (1 - fraction) / std::max(fraction, 1e-12)) << std::endl;
+                      << (solver->get_step() - first_step) / wall() << " steps/s, ETA "
+                      << hms(wall() * (1 - done) / std::max(done, 1e-12)) << std::endl;
                   out.unsetf(std::ios::floatfield);
                   out << std::setprecision(6);
                   next_progress += history.progress_interval;
                 }
             }
+          final_energy = record();
         }
-      catch (const Solver::InstabilityError &)
+      catch (const Solver::InstabilityError &error)
         {
-          // Keep what is known: the time history so far and the state that
-          // went wrong, for inspection in ParaView.
-          write_snapshot();
+          // Keep what is known: the state that went wrong, for inspection in
+          // ParaView, and the last good state as VTU and checkpoint, from
+          // which the run can be resumed with a smaller step. A step that
+          // failed half-way (NaN, inversion) has already overwritten part of
+          // the state; the last good one is rebuilt by replaying from the
+          // last checkpoint (or the start), which restart reproduces exactly.
+          write_snapshot("failed_state");
+          if (error.step > solver->get_step())
+            {
+              const std::string folder = Solver::find_checkpoint(output.directory);
+              solver.reset();
+              if (folder.empty())
+                solver = make_solver(communicator);
+              else
+                {
+                  solver = create_solver(communicator);
+                  solver->resume(folder);
+                }
+              while (solver->get_step() + 1 < error.step)
+                solver->advance();
+            }
+          write_snapshot("solution");
+          checkpoint_now();
+          if (root)
+            out << "The last good state (step " << solver->get_step() << ", t = " << solver->get_time()
+                << " s) is in " << output.directory << "/checkpoint and "
+                << state.snapshots.back().second << "; the failed one in "
+                << state.snapshots[state.snapshots.size() - 2].second << std::endl;
           throw;
         }
-      const Solver::EnergyBalance final_energy = record();
-      write_snapshot();
+      write_snapshot("solution");
       if (root && solver->whole_body_eroded())
         out << "Every deformable element has eroded at t = " << solver->get_time()
             << " s: the run ends before its end time.\n";
@@ -328,12 +541,12 @@ namespace IceImpact
           const double seconds = wall();
           out << "Summary\n"
               << "  wall time            " << hms(seconds) << " (" << std::setprecision(4) << seconds
-              << " s)\n"
+              << " s" << (resume ? " since the resume" : "") << ")\n"
               << "  steps                " << solver->get_step() << '\n'
               << "  element-cycles/s     " << std::setprecision(4) << cycles / seconds << " ("
               << 1e9 * seconds / cycles << " ns per element-cycle, all ranks)\n"
-              << "  peak contact force   " << peak_force / 1e6 << " MN\n"
-              << "  max penetration      " << max_penetration << " m\n"
+              << "  peak contact force   " << state.peak_force / 1e6 << " MN\n"
+              << "  max penetration      " << state.max_penetration << " m\n"
               << "  eroded elements      " << solver->n_eroded() << " (" << tension
               << " by the tensile cut-off)\n"
               << "  energy balance error " << 100 * final_energy.relative_error() << " %\n"

@@ -541,6 +541,21 @@ namespace IceImpact
     }
 
 
+    void
+    NodeToSurface::load_state(const std::vector<double> &global, const std::vector<double> &local)
+    {
+      AssertThrow(global.size() == 3 && local.size() == 1,
+                  ExcMessage("the checkpoint holds no node-to-surface contact state"));
+      // The margin was set at the last setup, in the configuration of then:
+      // search again with it, then continue the count of motion since.
+      margin = global[0];
+      search();
+      moved         = global[1];
+      searches      = static_cast<unsigned int>(global[2]);
+      friction_work = local[0];
+    }
+
+
     bool
     NodeToSurface::search_due(const double time_step)
     {
@@ -678,7 +693,7 @@ namespace IceImpact
     NodeToSurfaceInterface::setup(const SolverView &new_view, const bool initial)
     {
       view = new_view;
-      if (initial)
+      if (initial || !engine.has_pairing()) // not initial on resume
         engine.set_pairing(pairing_rule(view));
       engine.setup(view, settings, initial);
       if (initial && engine.initial_penetration() < -1e-6 * view.length_scale)

@@ -73,6 +73,21 @@ namespace IceImpact
     }
 
 
+    void
+    RigidPlateContact::save_state(std::vector<double> &global, std::vector<double> &) const
+    {
+      global = {initial_gap};
+    }
+
+
+    void
+    RigidPlateContact::load_state(const std::vector<double> &global, const std::vector<double> &)
+    {
+      AssertThrow(global.size() == 1, ExcMessage("the checkpoint holds no rigid plate state"));
+      initial_gap = global[0];
+    }
+
+
     ContactTotals
     RigidPlateContact::compute_forces(const Step &step, NodalHistory &history, VectorType &force)
     {

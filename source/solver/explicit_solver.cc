@@ -481,8 +481,10 @@ namespace IceImpact
           stable /= q + std::sqrt(1 + q * q);
         }
       if (!(std::isfinite(stable) && stable > 0))
-        throw InstabilityError("no finite stable time step: the body has no deformable "
-                               "elements left or an element is inverted");
+        throw InstabilityError("no finite stable time step (no deformable element left, or one "
+                               "is inverted)",
+                               step_number + 1, current_time, "",
+                               "reduce 'Time/Safety factor' or raise the hourglass coefficient");
       return stable;
     }
 
@@ -565,17 +567,10 @@ namespace IceImpact
         timings.material += totals.material_seconds;
       }
       if (Utilities::MPI::max(totals.inverted_element, communicator) >= 0)
-        {
-          std::ostringstream message;
-          message << "element inverted at step " << step_number + 1 << ", t = " << t_new << " s";
-          if (totals.inverted_element >= 0)
-            {
-              const Point<3> c = element_cells[totals.inverted_element]->center();
-              message << ", cell at reference position (" << c << ")";
-            }
-          message << "; reduce the time step safety factor or raise the hourglass coefficient";
-          throw InstabilityError(message.str());
-        }
+        throw InstabilityError("an element turned inside out (negative volume)", step_number + 1,
+                               t_new, describe_element(totals.inverted_element),
+                               "reduce 'Time/Safety factor' or raise 'Element/Hourglass "
+                               "coefficient'");
 
       // Penalty contact forces at u^{n+1}, interface by interface.
       const Contact::Step step{t_new, dt};
@@ -609,14 +604,15 @@ namespace IceImpact
         double *      v      = velocity.begin();
         const double *f      = force.begin();
         const double *m      = mass.begin();
-        bool          finite = true;
+        int           not_finite = -1; ///< an owned entry that became NaN or infinite
         kinetic_product      = 0;
         for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
           {
             const double v_old = v[i];
             v[i] += dt_mean * f[i] / m[i];
             kinetic_product += 0.5 * m[i] * v_old * v[i];
-            finite = finite && std::isfinite(v[i]);
+            if (!std::isfinite(v[i]))
+              not_finite = i;
           }
         // Constraint contact acts on the updated velocities.
         const auto start_contact = Clock::now();
@@ -633,10 +629,19 @@ namespace IceImpact
         const double contact_seconds = seconds_since(start_contact);
         timings.contact += contact_seconds;
         const double reaction_work = apply_prescribed_velocities(dt_mean, dt);
-        if (Utilities::MPI::min(finite ? 1 : 0, communicator) == 0)
-          throw InstabilityError("velocity became NaN or infinite at step " +
-                                 std::to_string(step_number + 1) + ", t = " + format(t_new) +
-                                 " s; the run is unstable");
+        if (Utilities::MPI::max(not_finite, communicator) >= 0)
+          {
+            // Name an element at the node: the first that holds it.
+            int at = -1;
+            for (unsigned int e = 0; e < elements.size() && not_finite >= 0 && at < 0; ++e)
+              for (const unsigned int node : elements.nodes[e])
+                if (static_cast<int>(node) <= not_finite && not_finite < static_cast<int>(node) + 3)
+                  at = e;
+            throw InstabilityError("the velocity became NaN or infinite", step_number + 1, t_new,
+                                   describe_element(at),
+                                   "check the material parameters and initial velocities, or "
+                                   "reduce 'Time/Safety factor'");
+          }
         velocity.update_ghost_values();
         accumulated.external_work += reaction_work + rigid_partner_work;
         timings.update += seconds_since(start) - contact_seconds;

@@ -60,6 +60,12 @@ namespace IceImpact
         prm.declare_entry("Time step update interval", "10", dealii::Patterns::Integer(1),
                           "Steps between estimates of the stable time step (elements "
                           "distort, so it changes during the run).");
+        prm.declare_entry("Energy error limit", "0.5", dealii::Patterns::Double(0),
+                          "The run stops (as for NaN or an inverted element) when the "
+                          "energy balance error |E_total - E_kin,0 - W_ext| / E_scale "
+                          "(doc/running.md, 'When a run fails') exceeds this, checked at "
+                          "every time-history row: a sound run stays within a few %, so "
+                          "0.5 means energy is being created, a blow-up. 0: no check.");
       }
       const ScopedSubsection scope(prm, "Erosion");
       prm.declare_entry("Removal interval", "10", dealii::Patterns::Integer(1),
@@ -91,6 +97,7 @@ namespace IceImpact
         safety_factor   = prm.get_double("Safety factor");
         fixed_time_step = prm.get_double("Fixed time step");
         update_interval = prm.get_integer("Time step update interval");
+        energy_error_limit = prm.get_double("Energy error limit");
         require(end_time > 0, "End time", "must be positive");
         require(safety_factor > 0 && safety_factor <= 1, "Safety factor", "must lie in (0, 1]");
       }

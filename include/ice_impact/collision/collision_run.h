@@ -4,10 +4,12 @@
 
 #include <ice_impact/collision/body_description.h>
 #include <ice_impact/contact/contact_interface.h>
+#include <ice_impact/solver/checkpoint.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/utilities/output_files.h>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,20 @@ namespace IceImpact
     };
 
     /**
+     * Thrown when SIGINT or SIGTERM stopped a run, after it wrote a
+     * checkpoint; the program then exits with 128 + the signal number.
+     */
+    class RunInterrupted : public std::runtime_error
+    {
+    public:
+      RunInterrupted(const int signal, const std::string &message)
+        : std::runtime_error(message)
+        , signal(signal)
+      {}
+      int signal;
+    };
+
+    /**
      * The collision mode of ice-impact: bodies (each with shape, material,
      * temperature profile, boundary conditions) and contact interfaces
      * (the rigid plate among them), run by the explicit solver, with
@@ -55,16 +71,23 @@ namespace IceImpact
       parse_parameters(dealii::ParameterHandler &prm);
 
       /**
-       * Run to the end time. Rank 0 prints progress and the summary to
-       * @p out. On instability the last state is written and the error
-       * rethrown.
+       * Run to the end time, or (@p resume) continue from the checkpoint
+       * in 'Output/Directory'. Rank 0 prints progress and the summary to
+       * @p out. Checkpoints are written as 'Checkpoint/Interval' says. On
+       * instability the state of the failed step (VTU 'failed_state') and
+       * the last good state (VTU and checkpoint) are written and the error
+       * rethrown; SIGINT/SIGTERM write a checkpoint and throw RunInterrupted.
        */
       void
-      execute(std::ostream &out, const MPI_Comm communicator) const;
+      execute(std::ostream &out, const MPI_Comm communicator, const bool resume = false) const;
 
       /** Set up a solver for this scenario (for tests and benchmarks). */
       std::unique_ptr<Solver::ExplicitSolver>
       make_solver(const MPI_Comm communicator) const;
+
+      /** The solver of this scenario before setup() or resume(). */
+      std::unique_ptr<Solver::ExplicitSolver>
+      create_solver(const MPI_Comm communicator) const;
 
       const OutputSettings &
       output_settings() const
@@ -83,6 +106,7 @@ namespace IceImpact
       Solver::TimeSettings                                 time;
       OutputSettings                                       output;
       HistorySettings                                      history;
+      Solver::CheckpointSettings                           checkpoint;
     };
   } // namespace Collision
 } // namespace IceImpact

@@ -165,6 +165,25 @@ namespace IceImpact
         return {};
       }
 
+      /**
+       * For a checkpoint: the scalars this interface keeps beyond its
+       * NodalHistory and what setup() rebuilds, split into @p global values
+       * (the same on every rank) and @p local ones (this rank's share of a
+       * sum, e.g. dissipated work). Collective.
+       */
+      virtual void
+      save_state(std::vector<double> & /*global*/, std::vector<double> & /*local*/) const
+      {}
+
+      /**
+       * Set what save_state() returned, after setup(view, false) on resume.
+       * @p local is this rank's row when the rank count is unchanged, else
+       * the sums on rank 0 and zeros elsewhere.
+       */
+      virtual void
+      load_state(const std::vector<double> & /*global*/, const std::vector<double> & /*local*/)
+      {}
+
       /** Whether this interface's force is the load on the struck body (the plate). */
       virtual bool
       reports_load() const

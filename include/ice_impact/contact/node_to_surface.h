@@ -89,6 +89,28 @@ namespace IceImpact
         return friction_work;
       }
 
+      /**
+       * What decides the searches and the friction account, for a
+       * checkpoint: global {search margin, motion since the last search,
+       * searches}, local {friction work}. The candidates themselves are
+       * searched anew on resume (doc/running.md, "Checkpoint and restart").
+       */
+      void
+      save_state(std::vector<double> &global, std::vector<double> &local) const
+      {
+        global = {margin, moved, static_cast<double>(searches)};
+        local  = {friction_work};
+      }
+      void
+      load_state(const std::vector<double> &global, const std::vector<double> &local);
+
+      /** Whether set_pairing() was called. */
+      bool
+      has_pairing() const
+      {
+        return static_cast<bool>(pairing);
+      }
+
       /** Searches done so far. */
       unsigned int
       n_searches() const
@@ -202,6 +224,17 @@ namespace IceImpact
 
       ContactTotals
       compute_forces(const Step &step, NodalHistory &history, VectorType &force) override;
+
+      void
+      save_state(std::vector<double> &global, std::vector<double> &local) const override
+      {
+        engine.save_state(global, local);
+      }
+      void
+      load_state(const std::vector<double> &global, const std::vector<double> &local) override
+      {
+        engine.load_state(global, local);
+      }
 
       /** Friction work of all steps so far, all ranks (collective) [J]. */
       double

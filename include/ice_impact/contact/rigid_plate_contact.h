@@ -57,6 +57,12 @@ namespace IceImpact
       ContactReport
       report(const double time, const NodalHistory &history, const bool with_areas) const override;
 
+      /** The plate-to-body gap at t = 0 (set by the initial setup()). */
+      void
+      save_state(std::vector<double> &global, std::vector<double> &local) const override;
+      void
+      load_state(const std::vector<double> &global, const std::vector<double> &local) override;
+
       const RigidPlate &
       get_plate() const
       {

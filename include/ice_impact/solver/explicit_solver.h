@@ -16,6 +16,7 @@
 
 #include <memory>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,8 @@ namespace IceImpact
       unsigned int erosion_interval = 10; ///< steps between removals of failed elements
       bool         repartition      = true; ///< rebalance ranks when elements are removed
       double       repartition_imbalance = 0.1; ///< ... if max/mean elements per rank exceeds 1 + this
+      /** |energy balance error| above which the run stops (0: never). */
+      double       energy_error_limit = 0.5;
       /** Cells (by centre) that start eroded: a crack or gap through the body. */
       NodeSelector initially_eroded;
 
@@ -46,11 +49,25 @@ namespace IceImpact
 
     using Contact::ContactReport;
 
-    /** Thrown when the run becomes unstable; carries step, time and cell. */
+    /**
+     * Thrown when the run becomes unstable (NaN, an inverted element, an
+     * energy blow-up): what went wrong, in which step, at what time and
+     * where. The message names all of them and a remedy.
+     */
     class InstabilityError : public std::runtime_error
     {
     public:
-      using std::runtime_error::runtime_error;
+      /**
+       * @p cell: "body 'b', component 'c', reference position (x, y, z)" or
+       * empty; @p remedy: what to change.
+       */
+      InstabilityError(const std::string &cause, const unsigned int step, const double time,
+                       const std::string &cell, const std::string &remedy);
+
+      std::string  cause;
+      unsigned int step; ///< the step that failed (the last good state is step - 1)
+      double       time; ///< its end time [s]
+      std::string  cell;
     };
 
     /**
@@ -84,9 +101,33 @@ namespace IceImpact
       void
       setup();
 
+      /**
+       * Instead of setup(): continue from the checkpoint in @p directory
+       * (written by save_checkpoint(), on any number of ranks). Returns the
+       * caller's text stored with it.
+       */
+      std::string
+      resume(const std::string &directory);
+
+      /**
+       * Write the state into the existing, empty @p directory (collective):
+       * each cell's erosion flag, element record and nodal values, in
+       * p4est's order, and a text file of the scalars and the partition
+       * with @p caller_state (solver/checkpoint.h).
+       */
+      void
+      save_checkpoint(const std::string &directory, const std::string &caller_state);
+
       /** Advance one step; throws InstabilityError on NaN or inverted cells. */
       void
       advance();
+
+      /**
+       * Throw an InstabilityError if |@p e.relative_error()| exceeds
+       * 'Time/Energy error limit' (collective; @p e from energies()).
+       */
+      void
+      check_energy_balance(const EnergyBalance &e) const;
 
       bool
       finished() const
@@ -286,6 +327,13 @@ namespace IceImpact
       set_temperatures();
       double
       estimate_stable_time_step() const;
+      /**
+       * "body 'b', component 'c', reference position (x)" of element @p e
+       * of the rank that passes e >= 0 (the lowest such rank), or empty if
+       * none does (collective).
+       */
+      std::string
+      describe_element(const int e) const;
       void
       remove_failed_elements();
       /** Set prescribed velocities; returns the reaction work of this step. */

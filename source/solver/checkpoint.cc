@@ -1,0 +1,532 @@
+// Checkpoint and restart of the explicit solver (doc/running.md,
+// "Checkpoint and restart"). The mesh is never refined, so the forest is
+// the coarse mesh the parameter file describes; what a checkpoint holds of
+// it is, per cell in p4est's tree order, its erosion flag, its element's
+// record and the values of its 8 nodes (one fixed-size record each, in one
+// file written and read with MPI-IO: any number of ranks reads its part)
+// and how many cells each rank owned. The scalars go to a text file, with
+// every rank's share of the summed accumulators, so that on the same
+// number of ranks each rank gets back exactly what it had and the run
+// continues bit for bit.
+
+#include <deal.II/base/mpi.h>
+
+#include <ice_impact/solver/checkpoint.h>
+#include <ice_impact/utilities/input_error.h>
+#include <ice_impact/utilities/warnings.h>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    using namespace dealii;
+    namespace fs = std::filesystem;
+
+    namespace
+    {
+      constexpr unsigned int active_fe = 0;
+      constexpr unsigned int eroded_fe = 1;
+      constexpr int          format_version = 1;
+
+      /** Exact text of a double (17 significant digits round-trip). */
+      std::string
+      exact(const double x)
+      {
+        char buffer[32];
+        std::snprintf(buffer, sizeof(buffer), "%.17g", x);
+        return buffer;
+      }
+
+      void
+      write_row(std::ostream &out, const std::string &key, const std::vector<double> &values)
+      {
+        out << key << ' ' << values.size();
+        for (const double v : values)
+          out << ' ' << exact(v);
+        out << '\n';
+      }
+
+      /** The scalars file: "key n v1 ... vn" lines, then the caller's text. */
+      struct ScalarFile
+      {
+        std::map<std::string, std::vector<double>> rows;
+        std::string                                caller;
+
+        static ScalarFile
+        read(const std::string &filename)
+        {
+          std::ifstream in(filename);
+          AssertThrow(in, ExcMessage("cannot read the checkpoint file '" + filename + "'"));
+          ScalarFile  file;
+          std::string line;
+          while (std::getline(in, line) && line != "caller")
+            {
+              if (line.empty() || line[0] == '#')
+                continue;
+              std::istringstream words(line);
+              std::string        key;
+              std::size_t        n = 0;
+              words >> key >> n;
+              std::vector<double> values(n);
+              for (double &v : values)
+                {
+                  std::string word;
+                  words >> word;
+                  v = std::strtod(word.c_str(), nullptr);
+                }
+              AssertThrow(words, ExcMessage("the checkpoint file '" + filename +
+                                            "' is damaged near '" + key + "'"));
+              file.rows[key] = values;
+            }
+          file.caller.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+          return file;
+        }
+
+        const std::vector<double> &
+        operator[](const std::string &key) const
+        {
+          const auto found = rows.find(key);
+          AssertThrow(found != rows.end(), ExcMessage("the checkpoint has no entry '" + key + "'"));
+          return found->second;
+        }
+
+        double
+        value(const std::string &key) const
+        {
+          AssertThrow((*this)[key].size() == 1, ExcMessage("bad checkpoint entry '" + key + "'"));
+          return (*this)[key][0];
+        }
+      };
+
+      /**
+       * Write (@p mode with MPI_MODE_WRONLY) or read @p n records of @p size
+       * bytes at record @p first of @p filename, collectively.
+       */
+      void
+      transfer_records(const MPI_Comm communicator, const std::string &filename, const int mode,
+                       const unsigned int first, const unsigned int n, const std::size_t size,
+                       char *bytes)
+      {
+        MPI_File file;
+        int      error = MPI_File_open(communicator, filename.c_str(), mode, MPI_INFO_NULL, &file);
+        AssertThrow(error == MPI_SUCCESS, ExcMessage("cannot open '" + filename + "'"));
+        MPI_Datatype record;
+        MPI_Type_contiguous(size, MPI_BYTE, &record);
+        MPI_Type_commit(&record);
+        const MPI_Offset offset = static_cast<MPI_Offset>(n > 0 ? first : 0) * size;
+        if (mode & MPI_MODE_WRONLY)
+          error = MPI_File_write_at_all(file, offset, bytes, n, record, MPI_STATUS_IGNORE);
+        else
+          error = MPI_File_read_at_all(file, offset, bytes, n, record, MPI_STATUS_IGNORE);
+        if (error == MPI_SUCCESS && (mode & MPI_MODE_WRONLY))
+          error = MPI_File_sync(file);
+        MPI_Type_free(&record);
+        MPI_File_close(&file);
+        AssertThrow(error == MPI_SUCCESS, ExcMessage("cannot " +
+                                                     std::string(mode & MPI_MODE_WRONLY ? "write" : "read") +
+                                                     " '" + filename + "'"));
+      }
+
+      /** fsync a file or folder (a checkpoint is only complete once on disk). */
+      void
+      sync(const fs::path &path)
+      {
+        const int fd = ::open(path.c_str(), O_RDONLY);
+        AssertThrow(fd >= 0, ExcMessage("cannot open '" + path.string() + "' to sync it"));
+        const int result = ::fsync(fd);
+        ::close(fd);
+        AssertThrow(result == 0, ExcMessage("cannot sync '" + path.string() + "' to disk"));
+      }
+    } // namespace
+
+
+    void
+    CheckpointSettings::declare_parameters(ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Checkpoint");
+      prm.declare_entry("Interval", "30 wall minutes", Patterns::Anything(),
+                        "How often the run writes a checkpoint to <Output/Directory>/"
+                        "checkpoint/, from which 'ice-impact --resume <Output/Directory>' "
+                        "continues: 'N steps', 'N wall seconds', 'N wall minutes' or 'N "
+                        "wall hours'; 0: never (a failed or interrupted run still writes "
+                        "one). Default 30 wall minutes: a checkpoint costs about as much "
+                        "as a few steps, and a lost half hour is cheap to redo.");
+    }
+
+
+    void
+    CheckpointSettings::parse_parameters(ParameterHandler &prm)
+    {
+      const ScopedSubsection scope(prm, "Checkpoint");
+      const std::string      text = prm.get("Interval");
+      std::istringstream     words(text);
+      std::string            unit_word, rest;
+      words >> interval;
+      require(!words.fail() && interval >= 0, "Interval",
+              "must be a number >= 0 followed by 'steps', 'wall seconds', 'wall minutes' or "
+              "'wall hours', got '" + text + "'");
+      std::getline(words, rest);
+      rest.erase(0, rest.find_first_not_of(" \t"));
+      rest.erase(rest.find_last_not_of(" \t") + 1);
+      if (interval == 0 && rest.empty())
+        unit = Unit::off;
+      else if (rest == "steps" || rest == "step")
+        {
+          unit = Unit::steps;
+          require(interval == std::floor(interval), "Interval", "a number of steps must be whole");
+        }
+      else if (rest == "wall seconds" || rest == "wall minutes" || rest == "wall hours")
+        {
+          unit = Unit::wall_seconds;
+          interval *= rest == "wall hours" ? 3600 : rest == "wall minutes" ? 60 : 1;
+        }
+      else
+        input_error("Interval", "unknown unit '" + rest +
+                                  "'; use 'steps', 'wall seconds', 'wall minutes' or 'wall hours'");
+      if (interval == 0)
+        unit = Unit::off;
+    }
+
+
+    void
+    ExplicitSolver::save_checkpoint(const std::string &directory, const std::string &caller_state)
+    {
+      const unsigned int rank = Utilities::MPI::this_mpi_process(communicator);
+      // Nodal values with current ghosts, without touching the solver's own
+      // vectors (whose ghost entries the run does not use).
+      std::vector<VectorType> fields;
+      for (VectorType *field : nodal_fields())
+        fields.emplace_back(*field); // copies the owned entries only
+      for (VectorType &field : fields)
+        field.update_ghost_values();
+      const unsigned int n_values    = 3 * fields.size();
+      const std::size_t  record_size = ElementArrays::Record::packed_size(elements.history_stride);
+      const std::size_t  size        = 1 + record_size + 8 * n_values * sizeof(double);
+      std::vector<int>   element_of(triangulation.n_active_cells(), -1);
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        element_of[element_cells[e]->active_cell_index()] = e;
+
+      // This rank's cells are trees [first, first + n) in p4est's order.
+      const auto &      tree_of = triangulation.get_coarse_cell_to_p4est_tree_permutation();
+      unsigned int      first   = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            first = std::min<unsigned int>(first, tree_of[cell->index()]);
+            ++owned_cells;
+          }
+      std::vector<char>                    bytes(owned_cells * size, 0);
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            const int e = element_of[cell->active_cell_index()];
+            AssertThrow(tree_of[cell->index()] - first < owned_cells, ExcInternalError());
+            char *record = &bytes[(tree_of[cell->index()] - first) * size];
+            if (e < 0)
+              continue;
+            record[0] = 1;
+            elements.record(e).pack(record + 1);
+            cell->get_dof_indices(dofs);
+            double *values = reinterpret_cast<double *>(record + 1 + record_size);
+            for (unsigned int v = 0; v < 8; ++v)
+              for (unsigned int k = 0; k < fields.size(); ++k)
+                for (unsigned int c = 0; c < 3; ++c)
+                  values[v * n_values + 3 * k + c] = fields[k](dofs[3 * v + c]);
+          }
+      transfer_records(communicator, directory + "/cells.data", MPI_MODE_CREATE | MPI_MODE_WRONLY,
+                       first, owned_cells, size, bytes.data());
+
+      // This rank's shares of the summed accumulators.
+      std::vector<double> local = {accumulated.kinetic,        accumulated.elastic,
+                                   accumulated.plastic,        accumulated.contact,
+                                   accumulated.hourglass,      accumulated.bulk_viscosity,
+                                   accumulated.external_work,  accumulated.eroded_kinetic,
+                                   accumulated.eroded_internal, accumulated.initial_kinetic,
+                                   kinetic_product,            mass_eroded,
+                                   static_cast<double>(failed_not_removed),
+                                   static_cast<double>(failed_in_tension)};
+      local.insert(local.end(), part_eroded_internal.begin(), part_eroded_internal.end());
+      local.insert(local.end(), interface_work.begin(), interface_work.end());
+      std::vector<std::vector<double>> interface_global(interfaces.size());
+      std::vector<double>              interface_local_sizes;
+      for (unsigned int k = 0; k < interfaces.size(); ++k)
+        {
+          std::vector<double> interface_local;
+          interfaces[k]->save_state(interface_global[k], interface_local);
+          interface_local_sizes.push_back(interface_local.size());
+          local.insert(local.end(), interface_local.begin(), interface_local.end());
+        }
+      const auto all_local = Utilities::MPI::gather(communicator, local, 0);
+      const auto all_cells = Utilities::MPI::gather(communicator, owned_cells, 0);
+      if (rank != 0)
+        return;
+
+      std::ofstream out(directory + "/solver.txt");
+      out << "# IceImpact checkpoint: key, number of values, values; then the run's state\n";
+      write_row(out, "format", {double(format_version)});
+      write_row(out, "ranks", {double(all_local.size())});
+      std::vector<double> cells(all_cells.begin(), all_cells.end());
+      write_row(out, "cells_per_rank", cells);
+      write_row(out, "record_size", {double(size)});
+      write_row(out, "history_stride", {double(elements.history_stride)});
+      write_row(out, "nodal_fields", {double(fields.size())});
+      write_row(out, "parts", {double(parts.size())});
+      write_row(out, "interfaces", {double(interfaces.size())});
+      write_row(out, "time", {current_time});
+      write_row(out, "time_step", {dt});
+      write_row(out, "safety_factor", {time.safety_factor});
+      write_row(out, "step", {double(step_number)});
+      write_row(out, "steps_since_dt_update", {double(steps_since_dt_update)});
+      write_row(out, "steps_since_removal", {double(steps_since_removal)});
+      write_row(out, "total_eroded", {double(total_eroded)});
+      write_row(out, "body_eroded", {double(body_eroded)});
+      for (unsigned int k = 0; k < interfaces.size(); ++k)
+        write_row(out, "interface_" + std::to_string(k), interface_global[k]);
+      write_row(out, "interface_local_sizes", interface_local_sizes);
+      for (unsigned int r = 0; r < all_local.size(); ++r)
+        write_row(out, "local_" + std::to_string(r), all_local[r]);
+      out << "caller\n" << caller_state;
+      out.close();
+      AssertThrow(out, ExcMessage("cannot write '" + directory + "/solver.txt'"));
+    }
+
+
+    std::string
+    ExplicitSolver::resume(const std::string &directory)
+    {
+      const ScalarFile   file    = ScalarFile::read(directory + "/solver.txt");
+      const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
+      const unsigned int rank    = Utilities::MPI::this_mpi_process(communicator);
+      AssertThrow(file.value("format") == format_version,
+                  ExcMessage("the checkpoint in '" + directory + "' was written by another "
+                             "version of IceImpact (format " + exact(file.value("format")) + ")"));
+      const auto mismatch = [&](const std::string &what) {
+        return ExcMessage("the checkpoint in '" + directory + "' does not fit the parameter "
+                          "file: " + what + " differs; resume with the parameters of the run "
+                          "that wrote it (its parameters.prm)");
+      };
+      AssertThrow(file.value("parts") == parts.size(), mismatch("the number of body components"));
+      AssertThrow(file.value("interfaces") == interfaces.size(),
+                  mismatch("the list of contact interfaces"));
+
+      interface_histories.resize(interfaces.size()); // the vectors are set up below
+      const std::vector<VectorType *> fields   = nodal_fields();
+      const unsigned int              n_values = 3 * fields.size();
+      const unsigned int              stride   = file.value("history_stride");
+      AssertThrow(file.value("nodal_fields") == fields.size(), mismatch("the nodal fields"));
+      const std::size_t record_size = ElementArrays::Record::packed_size(stride);
+      const std::size_t size        = 1 + record_size + 8 * n_values * sizeof(double);
+      AssertThrow(file.value("record_size") == size, mismatch("the size of the element history"));
+
+      create_coarse_mesh();
+      const auto &tree_of = triangulation.get_coarse_cell_to_p4est_tree_permutation();
+      AssertThrow(tree_of.size() == std::accumulate(file["cells_per_rank"].begin(),
+                                                    file["cells_per_rank"].end(), 0.),
+                  mismatch("the mesh"));
+      const unsigned int saved_ranks = file.value("ranks");
+      const auto         owned_count = [&]() {
+        unsigned int n = 0;
+        for (const auto &cell : triangulation.active_cell_iterators())
+          n += cell->is_locally_owned();
+        return n;
+      };
+      const auto partition_differs = [&]() {
+        return Utilities::MPI::max(owned_count() != file["cells_per_rank"][rank] ? 1 : 0,
+                                   communicator) > 0;
+      };
+      if (saved_ranks == n_ranks && partition_differs())
+        {
+          // The partition of the run that wrote the checkpoint (it followed
+          // the erosion): p4est cuts the tree order where the prefix sum of
+          // the weights crosses multiples of the total / ranks; weights that
+          // add up to the same S in each saved rank's range of trees put
+          // the cuts exactly at its ends.
+          std::vector<unsigned int> rank_of_tree, first_tree = {0};
+          const auto &              counts = file["cells_per_rank"];
+          const unsigned int        S = *std::max_element(counts.begin(), counts.end());
+          for (unsigned int r = 0; r < saved_ranks; ++r)
+            {
+              first_tree.push_back(first_tree.back() + static_cast<unsigned int>(counts[r]));
+              rank_of_tree.resize(first_tree.back(), r);
+            }
+          const auto weight = triangulation.signals.weight.connect(
+            [&](const typename Triangulation<3>::cell_iterator &cell,
+                const typename Triangulation<3>::CellStatus) -> unsigned int {
+              const unsigned int tree = tree_of[cell->index()];
+              const unsigned int r = rank_of_tree[tree], n = counts[r], k = tree - first_tree[r];
+              return S / n + (k < S % n ? 1 : 0);
+            });
+          triangulation.repartition();
+          weight.disconnect();
+        }
+      if (saved_ranks == n_ranks && partition_differs())
+        warn("the partition of the checkpoint could not be restored: the resumed run agrees "
+             "with the uninterrupted one to round-off only");
+
+      unsigned int first = std::numeric_limits<unsigned int>::max();
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          first = std::min<unsigned int>(first, tree_of[cell->index()]);
+      std::vector<char> bytes(owned_count() * size);
+      transfer_records(communicator, directory + "/cells.data", MPI_MODE_RDONLY, first, owned_count(),
+                       size, bytes.data());
+      const auto record_of = [&](const auto &cell) { return &bytes[(tree_of[cell->index()] - first) * size]; };
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          cell->set_active_fe_index(record_of(cell)[0] ? active_fe : eroded_fe);
+      interface_work.assign(interfaces.size(), 0.);
+      distribute_and_build();
+
+      ElementArrays     previous;
+      previous.history_stride = stride;
+      std::vector<int>                     previous_index(triangulation.n_active_cells(), -1);
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
+          {
+            const char *  record = record_of(cell);
+            const double *values = reinterpret_cast<const double *>(record + 1 + record_size);
+            cell->get_dof_indices(dofs);
+            for (unsigned int v = 0; v < 8; ++v)
+              for (unsigned int k = 0; k < fields.size(); ++k)
+                for (unsigned int c = 0; c < 3; ++c)
+                  (*fields[k])(dofs[3 * v + c]) = values[v * n_values + 3 * k + c];
+            const unsigned int e = previous.size();
+            previous.resize(e + 1);
+            previous.assign(e, ElementArrays::Record::unpack(record + 1, stride));
+            previous_index[cell->active_cell_index()] = e;
+          }
+      // Entries of ghost nodes were written from this rank's cells; the
+      // owners' values are the ones that count.
+      for (VectorType *field : fields)
+        field->update_ghost_values();
+      build_elements(&previous, previous_index);
+      compute_mass();
+      build_node_sets();
+
+      // On the same number of ranks each rank takes back its own shares;
+      // otherwise rank 0 takes the sums (the totals are what matter).
+      std::vector<double> local;
+      if (saved_ranks == n_ranks)
+        local = file["local_" + std::to_string(rank)];
+      else
+        {
+          local = file["local_0"];
+          for (unsigned int r = 1; r < saved_ranks; ++r)
+            {
+              const auto &row = file["local_" + std::to_string(r)];
+              AssertThrow(row.size() == local.size(), mismatch("the saved rank data"));
+              for (unsigned int i = 0; i < local.size(); ++i)
+                local[i] += row[i];
+            }
+          if (rank != 0)
+            std::fill(local.begin(), local.end(), 0.);
+        }
+      unsigned int i = 0;
+      for (double *x : {&accumulated.kinetic, &accumulated.elastic, &accumulated.plastic,
+                        &accumulated.contact, &accumulated.hourglass, &accumulated.bulk_viscosity,
+                        &accumulated.external_work, &accumulated.eroded_kinetic,
+                        &accumulated.eroded_internal, &accumulated.initial_kinetic, &kinetic_product,
+                        &mass_eroded})
+        *x = local.at(i++);
+      failed_not_removed = local.at(i++);
+      failed_in_tension  = local.at(i++);
+      for (double &x : part_eroded_internal)
+        x = local.at(i++);
+      for (double &x : interface_work)
+        x = local.at(i++);
+      for (unsigned int k = 0; k < interfaces.size(); ++k)
+        {
+          const unsigned int        n = file["interface_local_sizes"].at(k);
+          const std::vector<double> interface_local(local.begin() + i, local.begin() + i + n);
+          i += n;
+          interfaces[k]->setup(contact_view(), false);
+          interfaces[k]->load_state(file["interface_" + std::to_string(k)], interface_local);
+        }
+
+      current_time          = file.value("time");
+      dt                    = file.value("time_step");
+      step_number           = file.value("step");
+      steps_since_dt_update = file.value("steps_since_dt_update");
+      steps_since_removal   = file.value("steps_since_removal");
+      total_eroded          = file.value("total_eroded");
+      body_eroded           = file.value("body_eroded") != 0;
+      // A resume after a failure may ask for a smaller step.
+      if (time.fixed_time_step > 0)
+        dt = time.fixed_time_step;
+      else if (time.safety_factor < file.value("safety_factor"))
+        dt *= time.safety_factor / file.value("safety_factor");
+      return file.caller;
+    }
+
+
+    std::uintmax_t
+    write_checkpoint(ExplicitSolver &solver, const std::string &output_directory,
+                     const std::string &caller_state)
+    {
+      const MPI_Comm communicator = solver.get_communicator();
+      const bool     root         = Utilities::MPI::this_mpi_process(communicator) == 0;
+      const fs::path output(output_directory);
+      const fs::path temporary = output / "checkpoint.tmp", current = output / "checkpoint",
+                     old = output / "checkpoint.old";
+      if (root)
+        {
+          fs::remove_all(temporary);
+          fs::create_directories(temporary);
+        }
+      MPI_Barrier(communicator);
+      solver.save_checkpoint(temporary.string(), caller_state);
+      MPI_Barrier(communicator);
+      std::uintmax_t bytes = 0;
+      if (root)
+        {
+          for (const auto &entry : fs::directory_iterator(temporary))
+            {
+              sync(entry.path());
+              bytes += fs::file_size(entry.path());
+            }
+          sync(temporary);
+          // checkpoint -> checkpoint.old, checkpoint.tmp -> checkpoint: at
+          // every moment one of them is complete (find_checkpoint()).
+          if (fs::exists(current))
+            {
+              fs::remove_all(old);
+              fs::rename(current, old);
+            }
+          fs::rename(temporary, current);
+          sync(output);
+          fs::remove_all(old);
+        }
+      MPI_Barrier(communicator);
+      return Utilities::MPI::broadcast(communicator, bytes, 0);
+    }
+
+
+    std::string
+    find_checkpoint(const std::string &output_directory)
+    {
+      for (const char *name : {"checkpoint", "checkpoint.old"})
+        {
+          const fs::path folder = fs::path(output_directory) / name;
+          if (fs::exists(folder / "solver.txt"))
+            return folder.string();
+        }
+      return "";
+    }
+  } // namespace Solver
+} // namespace IceImpact

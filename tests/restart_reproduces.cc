@@ -1,0 +1,233 @@
+// Checkpoint and restart (doc/running.md, "Checkpoint and restart"). The
+// spherical iceberg struck by the rigid plate, with eroding single-surface
+// contact and elements eroding before and after the checkpoint (the
+// partition rebalanced after every removal, so history moves between
+// ranks): run A writes a checkpoint at step 250 and goes on to step 500; run
+// B resumes from that checkpoint. Reference: run A itself -- every
+// quantity of time_history.csv (energies, contact force and areas, per
+// interface and per component) must agree at every 5th step to 1e-12
+// relative. On 2 ranks also a changed rank count: the 2-rank checkpoint
+// resumed on 1 rank, and a 1-rank checkpoint resumed on 2 ranks, each
+// compared with the run that wrote it within 1e-6 of each column's peak
+// (normal force, kinetic, elastic, plastic energy, external work:
+// summation order differs between rank counts; this is the tolerance of
+// the rank-count test mpi_contact_erosion).
+
+#include <deal.II/base/mpi.h>
+
+#include <ice_impact/application.h>
+#include <ice_impact/collision/collision_run.h>
+#include <ice_impact/solver/checkpoint.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "tests.h"
+
+using namespace IceImpact;
+using testing::fmt;
+
+namespace
+{
+  constexpr unsigned int checkpoint_step = 250, last_step = 500;
+
+  Collision::Run
+  scenario()
+  {
+    dealii::ParameterHandler prm;
+    declare_parameters(prm);
+    prm.parse_input_from_string(R"(
+      set Mode = collision
+      subsection Bodies
+        subsection iceberg
+          set Shape = sphere
+          subsection Shapes
+            subsection sphere
+              set Radius = 1
+              set Element size = 0.2
+            end
+          end
+          subsection Material models
+            subsection tsai-wu ice
+              subsection Failure
+                set Initial failure strain = 0.005
+              end
+            end
+          end
+          subsection Temperature profile
+            set Model = linear
+            set Surface temperature = -1
+            set Core temperature = -16
+          end
+          subsection Boundary conditions
+            set Fixed nodes = boundary 1
+          end
+        end
+      end
+      subsection Contact
+        set Interfaces = rigid plate, single surface
+        subsection rigid plate
+          set Point = 0, 0, -1
+          set Velocity = 0, 0, 4
+        end
+      end
+      subsection Time
+        set End time = 1
+      end
+      subsection Erosion
+        set Repartition imbalance = 0
+      end
+    )");
+    Collision::Run run;
+    run.parse_parameters(prm);
+    return run;
+  }
+
+  /** Every quantity of a time-history row, from the solver. */
+  std::vector<double>
+  row(const Solver::ExplicitSolver &solver)
+  {
+    const auto          e = solver.energies();
+    const auto          c = solver.contact_report();
+    std::vector<double> r = {solver.get_time(), solver.get_time_step(), c.penetration, c.force[0],
+                             c.force[1],        c.force[2],             c.normal_force, c.nominal_area,
+                             c.actual_area,     e.kinetic,              e.elastic,      e.plastic,
+                             e.contact,         e.hourglass,            e.bulk_viscosity,
+                             e.external_work,   e.eroded_kinetic,       e.eroded_internal,
+                             e.relative_error(), double(solver.n_eroded()),
+                             double(c.n_contact_nodes)};
+    const auto interface_energy = solver.interface_energies();
+    for (unsigned int k = 0; k < interface_energy.size(); ++k)
+      {
+        r.push_back(interface_energy[k]);
+        r.push_back(solver.interface_report(k).n_contact_nodes);
+      }
+    for (const auto &p : solver.part_energies())
+      r.insert(r.end(), {p.internal, p.plastic, p.eroded});
+    return r;
+  }
+
+  using History = std::vector<std::vector<double>>;
+
+  /** Advance to last_step, a row every 5 steps; a checkpoint on the way if asked. */
+  History
+  advance(Solver::ExplicitSolver &solver, const std::string &checkpoint_folder = "")
+  {
+    History h;
+    while (solver.get_step() < last_step)
+      {
+        solver.advance();
+        if (solver.get_step() % 5 == 0)
+          h.push_back(row(solver));
+        if (solver.get_step() == checkpoint_step && !checkpoint_folder.empty())
+          Solver::write_checkpoint(solver, checkpoint_folder, "caller state\nline 2\n");
+      }
+    return h;
+  }
+
+  /**
+   * Largest |a - b| / scale over the rows after the checkpoint, scale per
+   * column: |a| or, if @p relative_to_peak, the column's peak; then only the
+   * columns that carry the physics (normal force; kinetic, elastic, plastic
+   * energy; external work), not those that are round-off noise (transverse
+   * forces) or differences of large numbers (the balance error).
+   */
+  double
+  worst_difference(const History &reference, const History &resumed, const bool relative_to_peak)
+  {
+    const std::size_t offset = checkpoint_step / 5;
+    if (resumed.size() + offset != reference.size())
+      return 1e300;
+    double worst = 0;
+    for (unsigned int j = 0; j < reference[0].size(); ++j)
+      {
+        if (relative_to_peak && j != 6 && j != 9 && j != 10 && j != 11 && j != 15)
+          continue;
+        double peak = 0;
+        for (const auto &r : reference)
+          peak = std::max(peak, std::abs(r[j]));
+        for (unsigned int i = 0; i < resumed.size(); ++i)
+          {
+            const double a = reference[i + offset][j], b = resumed[i][j];
+            const double scale = relative_to_peak ? peak : std::max(std::abs(a), std::abs(b));
+            if (a != b)
+              worst = std::max(worst, std::abs(a - b) / scale);
+
+          }
+      }
+    return worst;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  const Collision::Run run = scenario();
+  // Every rank computes, rank 0 writes the log (deal.II test convention).
+  const auto check = [&](const bool ok, const std::string &what) {
+    if (rank == 0)
+      testing::check(ok, what);
+  };
+
+  // A: uninterrupted, writing a checkpoint at checkpoint_step.
+  auto               a              = run.make_solver(MPI_COMM_WORLD);
+  const History      reference      = advance(*a, "restart_a");
+  const unsigned int eroded_at_end  = a->n_eroded();
+  const unsigned int eroded_at_save = reference[checkpoint_step / 5 - 1][19];
+  check(eroded_at_save > 0 && eroded_at_end > eroded_at_save,
+        "elements erode before and after the checkpoint");
+
+  // B: resumed from A's checkpoint on the same ranks.
+  auto              b      = run.create_solver(MPI_COMM_WORLD);
+  const std::string caller = b->resume(Solver::find_checkpoint("restart_a"));
+  check(caller == "caller state\nline 2\n", "the caller's state comes back verbatim");
+  check(b->get_step() == checkpoint_step, "resumed at the checkpoint's step");
+  const History resumed = advance(*b);
+  const double  worst   = worst_difference(reference, resumed, false);
+  check(worst <= 1e-12, "resumed run reproduces every time-history column to 1e-12 relative (" +
+                          std::string(worst == 0 ? "bitwise" : "worst " + fmt(worst, 2)) + ")");
+  check(b->n_eroded() == eroded_at_end, "same eroded elements at the end");
+
+  if (n_ranks == 2)
+    {
+      // A 1-rank run with its own checkpoint, on rank 0 alone.
+      MPI_Comm self;
+      MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &self);
+      History serial;
+      if (rank == 0)
+        {
+          auto s = run.make_solver(self);
+          serial = advance(*s, "restart_serial");
+          // The 2-rank checkpoint on 1 rank.
+          auto c = run.create_solver(self);
+          c->resume(Solver::find_checkpoint("restart_a"));
+
+          const double d = worst_difference(reference, advance(*c), true);
+          check(d <= 1e-6, "2-rank checkpoint resumed on 1 rank agrees within 1e-6 (" +
+                             std::string(d < 1e-9 ? "< 1e-9" : fmt(d, 2)) + ")");
+          MPI_Comm_free(&self);
+        }
+      MPI_Barrier(MPI_COMM_WORLD);
+      // The 1-rank checkpoint on 2 ranks.
+      auto d = run.create_solver(MPI_COMM_WORLD);
+      d->resume(Solver::find_checkpoint("restart_serial"));
+      const History two   = advance(*d);
+      double        worst = 0;
+      if (rank == 0)
+        worst = worst_difference(serial, two, true);
+      worst = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, worst, 0);
+      check(worst <= 1e-6, "1-rank checkpoint resumed on 2 ranks agrees within 1e-6 (" +
+                             std::string(worst < 1e-9 ? "< 1e-9" : fmt(worst, 2)) + ")");
+    }
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (rank == 0)
+    {
+      std::filesystem::remove_all("restart_a");
+      std::filesystem::remove_all("restart_serial");
+      return testing::finish();
+    }
+  return 0;
+}
