@@ -4,8 +4,9 @@
 // component, reference position) and the cause, after writing the failed
 // state and the last good one (VTU and checkpoint), and that the
 // checkpoint resumes:
-//  - NaN: a gravity of 1e308 m/s^2 overflows the first velocity update;
-//    resumed with a sane gravity the run finishes;
+//  - NaN (solver level: the input checks keep every parameter finite): a
+//    NaN put into one element's hourglass forces is reported in the next
+//    step, as a non-finite velocity, with the element's body and component;
 //  - an inverted element: an initial velocity of 1e5 m/s towards the held
 //    face crushes the first layer in one step; resumed unchanged it fails
 //    again in the same step (the checkpoint is the state before it);
@@ -17,11 +18,15 @@
 #include <deal.II/base/mpi.h>
 
 #include <ice_impact/application.h>
+#include <ice_impact/collision/collision_run.h>
 
+#include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <sstream>
 #include <thread>
@@ -147,18 +152,32 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
 
   {
-    const auto file = write_prm("failure_nan", R"(
-      subsection Bodies
-        subsection iceberg
-          subsection Boundary conditions
-            set Gravity = 0, 0, -1e308
-          end
-        end
-      end)");
-    check_failure("failure_nan", ice_impact({file}), "the velocity became NaN or infinite");
-    edit_parameters("failure_nan", "-1e\\+?308", "-9.81");
-    check(ice_impact({"--resume", "failure_nan"}).first == 0,
-          "failure_nan: resumed with a sane gravity, the run finishes");
+    // NaN: parameter checks keep every input finite, so the NaN is put
+    // into one element's hourglass forces; the solver must name it.
+    dealii::ParameterHandler prm;
+    IceImpact::read_parameters(prm, write_prm("failure_nan", ""), true);
+    IceImpact::Collision::Run run;
+    run.parse_parameters(prm);
+    auto solver = run.make_solver(MPI_COMM_WORLD);
+    solver->advance();
+    auto &elements = solver->get_elements();
+    elements.hourglass[elements.size() / 2][0] = std::numeric_limits<double>::quiet_NaN();
+    std::string message;
+    try
+      {
+        solver->advance();
+      }
+    catch (const IceImpact::Solver::InstabilityError &error)
+      {
+        message = error.what();
+        check(error.step == 2 && error.cause == "the velocity became NaN or infinite",
+              "failure_nan: InstabilityError of step 2, cause 'the velocity became NaN or infinite'");
+      }
+    check(message.find("in step 2 (t = ") != std::string::npos &&
+            message.find("body 'iceberg', component '") != std::string::npos &&
+            message.find("reference position (") != std::string::npos,
+          "failure_nan: message names step, time, body, component and position");
+    testing::log() << "  failure_nan: " << message.substr(0, message.find(';')) << '\n';
   }
   {
     const auto file = write_prm("failure_inverted", R"(
@@ -202,15 +221,18 @@ main(int argc, char **argv)
         end
       end
       subsection Time
-        set End time = 2e-2
+        set End time = 0.1
       end)";
     check(ice_impact({write_prm("uninterrupted", longer)}).first == 0, "sigterm: reference run");
     const auto file = write_prm("failure_sigterm", longer);
-    // The signal arrives when the run is well under way.
+    // The signal arrives when the run is well under way (200 rows of 5 steps).
     std::thread sender([]() {
-      while (!fs::exists("failure_sigterm/time_history.csv"))
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      const auto rows = []() {
+        std::ifstream in("failure_sigterm/time_history.csv");
+        return std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n');
+      };
+      while (rows() < 200)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
       std::raise(SIGTERM);
     });
     const auto [code, message] = ice_impact({file});

@@ -428,18 +428,18 @@ namespace IceImpact
               << std::setprecision(6);
       };
 
-      if (!resume)
-        {
-          record();
-          write_snapshot("solution");
-          state.next_vtu = history.vtu_interval;
-        }
       double                next_progress   = history.progress_interval;
       double                last_checkpoint = 0;
       Solver::EnergyBalance final_energy;
       StopSignals           signals;
       try
         {
+          if (!resume)
+            {
+              write_snapshot("solution");
+              record();
+              state.next_vtu = history.vtu_interval;
+            }
           while (!solver->finished())
             {
               solver->advance();

@@ -83,8 +83,11 @@ namespace IceImpact
       const double global_most = Utilities::MPI::max(std::isfinite(most) ? most : 1e300, communicator);
       const bool   mine        = worst >= 0 && (std::isfinite(most) ? most : 1e300) == global_most;
       std::ostringstream cause;
-      cause << "the energy balance error reached " << 100 * error << " % (limit "
-            << 100 * time.energy_error_limit << " %: energy is being created)";
+      if (std::isfinite(error))
+        cause << "the energy balance error reached " << 100 * error << " % (limit "
+              << 100 * time.energy_error_limit << " %: energy is being created)";
+      else
+        cause << "the energy account became NaN or infinite";
       std::string cell = describe_element(mine ? worst : -1);
       if (!cell.empty())
         cell += " (the largest internal energy per unit mass)";
