@@ -79,6 +79,7 @@ namespace IceImpact
         double                                       peak_force      = 0;
         double                                       max_penetration = 0;
         unsigned int                                 csv_rows        = 0; ///< rows of time_history.csv
+        double travel_at_contact = -1; ///< of the structure response (-1: no contact yet)
 
         std::string
         text() const
@@ -86,7 +87,7 @@ namespace IceImpact
           std::ostringstream out;
           out << std::setprecision(17) << "vtu_counter " << vtu_counter << "\nnext_vtu " << next_vtu
               << "\npeak_force " << peak_force << "\nmax_penetration " << max_penetration
-              << "\ncsv_rows " << csv_rows << '\n';
+              << "\ncsv_rows " << csv_rows << "\ntravel_at_contact " << travel_at_contact << '\n';
           for (const auto &[t, name] : snapshots)
             out << "snapshot " << t << ' ' << name << '\n';
           return out.str();
@@ -109,6 +110,8 @@ namespace IceImpact
               in >> state.max_penetration;
             else if (key == "csv_rows")
               in >> state.csv_rows;
+            else if (key == "travel_at_contact")
+              in >> state.travel_at_contact;
             else if (key == "snapshot")
               {
                 std::pair<double, std::string> snapshot;
@@ -180,6 +183,7 @@ namespace IceImpact
                         "on the pressure-area plot, 'name: C, e' separated by ';'. "
                         "Default: the ISO 19906 abnormal-level ice event curve of Masterson "
                         "et al. (2007), p = 7.40 A^-0.70, as commonly cited.");
+      StructureResponse::declare_parameters(prm);
     }
 
 
@@ -247,6 +251,10 @@ namespace IceImpact
       output.parse_parameters(prm);
       history.parse_parameters(prm);
       checkpoint.parse_parameters(prm);
+      {
+        const ScopedSubsection scope(prm, "Output");
+        response.parse_parameters(prm, names);
+      }
 
       std::ostringstream text;
       prm.print_parameters(text, ParameterHandler::PRM);
@@ -326,6 +334,7 @@ namespace IceImpact
           if (!error.empty())
             throw InputError("Output/Directory", error.substr(error.find(": ") + 2));
         }
+      response.check_reach(*solver, time.end_time);
       const unsigned int first_step = solver->get_step();
       const double       first_time = solver->get_time();
 
@@ -367,7 +376,8 @@ namespace IceImpact
           else
             {
               csv.open(csv_name);
-              csv << history_header << extra_columns(*solver) << '\n';
+              csv << history_header << extra_columns(*solver)
+                  << (response.enabled() ? StructureResponse::header() : "") << '\n';
             }
           csv << std::setprecision(9);
         }
@@ -386,6 +396,9 @@ namespace IceImpact
           DataOutBase::write_pvd_record(pvd, state.snapshots);
         }
 
+      StructureResponse structure = response;
+      if (resume)
+        structure.set_travel_at_contact(state.travel_at_contact);
       const auto record = [&]() {
         const Solver::EnergyBalance e = solver->energies();
         const Solver::ContactReport c = solver->contact_report();
@@ -394,6 +407,13 @@ namespace IceImpact
         std::vector<unsigned int>   interface_nodes;
         for (unsigned int k = 0; k < interface_energy.size(); ++k)
           interface_nodes.push_back(solver->interface_report(k).n_contact_nodes);
+        StructureResponse::Values r;
+        if (structure.enabled())
+          {
+            r = structure.evaluate(*solver, std::any_of(interface_nodes.begin(), interface_nodes.end(),
+                                                        [](const unsigned int n) { return n > 0; }));
+            state.travel_at_contact = structure.travel_at_contact_so_far();
+          }
         state.peak_force      = std::max(state.peak_force, c.normal_force);
         state.max_penetration = std::max(state.max_penetration, c.penetration);
         ++state.csv_rows;
@@ -411,6 +431,9 @@ namespace IceImpact
               csv << ',' << interface_energy[k] << ',' << interface_nodes[k];
             for (const auto &p : part_energy)
               csv << ',' << p.internal << ',' << p.plastic << ',' << p.eroded;
+            if (structure.enabled())
+              csv << ',' << r.deformation << ',' << r.travel << ',' << r.penetration << ','
+                  << r.ice_ratio;
             csv << std::endl; // flushed: a killed run keeps every finished row
           }
         solver->check_energy_balance(e);

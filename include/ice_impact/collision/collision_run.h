@@ -3,6 +3,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <ice_impact/collision/body_description.h>
+#include <ice_impact/collision/structure_response.h>
 #include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/solver/checkpoint.h>
 #include <ice_impact/solver/explicit_solver.h>
@@ -107,6 +108,7 @@ namespace IceImpact
       OutputSettings                                       output;
       HistorySettings                                      history;
       Solver::CheckpointSettings                           checkpoint;
+      StructureResponse                                    response;
     };
   } // namespace Collision
 } // namespace IceImpact
