@@ -319,6 +319,7 @@ namespace IceImpact
       else
         {
           solver = make_solver(communicator);
+          response.check_reach(*solver, time.end_time);
           // Rank 0 checks and creates the folder; everybody learns the verdict.
           std::string error;
           if (root)
@@ -334,7 +335,6 @@ namespace IceImpact
           if (!error.empty())
             throw InputError("Output/Directory", error.substr(error.find(": ") + 2));
         }
-      response.check_reach(*solver, time.end_time);
       const unsigned int first_step = solver->get_step();
       const double       first_time = solver->get_time();
 
