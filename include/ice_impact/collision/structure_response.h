@@ -66,6 +66,19 @@ namespace IceImpact
       Values
       evaluate(const Solver::ExplicitSolver &solver, const bool in_contact);
 
+      /** Travel at the first contact, -1 before it (for a checkpoint). */
+      double
+      travel_at_contact_so_far() const
+      {
+        return travel_at_contact;
+      }
+      /** Continue from a checkpoint's travel_at_contact_so_far(). */
+      void
+      set_travel_at_contact(const double travel)
+      {
+        travel_at_contact = travel;
+      }
+
     private:
       std::string          structure, striking;
       Solver::NodeSelector struck_surface;
