@@ -199,7 +199,8 @@ main(int argc, char **argv)
                                        "Bodies/iceberg/Components",
                                        "Contact/single surface/Bodies",
                                        "Contact/two surface/Bodies",
-                                       "Output/Directory"};
+                                       "Output/Directory",
+                                       "Output/Structure response/Striking body"};
 
   bool clean = true;
   {

@@ -36,8 +36,9 @@ namespace IceImpact
     StructureResponse::parse_parameters(ParameterHandler &prm, const std::vector<std::string> &body_names)
     {
       const ScopedSubsection scope(prm, "Structure response");
-      structure = prm.get("Structure");
-      striking  = prm.get("Striking body");
+      structure      = prm.get("Structure");
+      striking       = prm.get("Striking body");
+      struck_surface = Solver::NodeSelector(prm.get("Struck surface"), "Struck surface");
       if (structure.empty())
         return;
       const auto known = [&](const std::string &name) {
@@ -46,7 +47,6 @@ namespace IceImpact
       require(known(structure), "Structure", "'" + structure + "' is not one of 'Bodies/Names'");
       require(known(striking), "Striking body", "'" + striking + "' is not one of 'Bodies/Names'");
       require(striking != structure, "Striking body", "must differ from 'Structure'");
-      struck_surface = Solver::NodeSelector(prm.get("Struck surface"), "Struck surface");
     }
 
 
