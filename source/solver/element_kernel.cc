@@ -18,14 +18,6 @@ namespace IceImpact
       /** Elements handled together: one virtual material call per batch. */
       constexpr unsigned int batch_size = 64;
 
-      void
-      gather(const double *values, const std::array<unsigned int, 8> &nodes, double (&out)[8][3])
-      {
-        for (unsigned int I = 0; I < 8; ++I)
-          for (unsigned int c = 0; c < 3; ++c)
-            out[I][c] = values[nodes[I] + c];
-      }
-
       /** Per-element quantities carried from the kinematic stage to the force stage. */
       struct Scratch
       {
@@ -334,15 +326,7 @@ namespace IceImpact
           if (elements.states[e].failed)
             continue;
           double x[8][3];
-          gather(nodal.reference_position, elements.nodes[e], x);
-          if (current_configuration)
-            {
-              double u[8][3];
-              gather(nodal.displacement, elements.nodes[e], u);
-              for (unsigned int I = 0; I < 8; ++I)
-                for (unsigned int c = 0; c < 3; ++c)
-                  x[I][c] += u[I][c];
-            }
+          gather_positions(nodal, elements.nodes[e], current_configuration, x);
           double a[8][3], g[8][3];
           Hexahedron::to_modes(x, a);
           const double V = Hexahedron::volume_gradient(a, g);

@@ -21,14 +21,6 @@ namespace IceImpact
       /** Stored hourglass measures (doc/formulation.md, "Solid-shell element"). */
       constexpr unsigned int n_hourglass = 7;
 
-      void
-      gather(const double *values, const std::array<unsigned int, 8> &nodes, double (&out)[8][3])
-      {
-        for (unsigned int I = 0; I < 8; ++I)
-          for (unsigned int c = 0; c < 3; ++c)
-            out[I][c] = values[nodes[I] + c];
-      }
-
       double
       norm(const double (&v)[3])
       {
@@ -692,15 +684,7 @@ namespace IceImpact
           if (elements.states[e].failed)
             continue;
           double x[8][3];
-          gather(nodal.reference_position, elements.nodes[e], x);
-          if (current_configuration)
-            {
-              double u[8][3];
-              gather(nodal.displacement, elements.nodes[e], u);
-              for (unsigned int I = 0; I < 8; ++I)
-                for (unsigned int c = 0; c < 3; ++c)
-                  x[I][c] += u[I][c];
-            }
+          gather_positions(nodal, elements.nodes[e], current_configuration, x);
           const SolidShell::Lengths l = SolidShell::lengths(x, mass_scaled ? minimum_in_plane : 0.);
           const double              V = l.volume;
           const double length = mass_scaled ? l.in_plane : *std::min_element(l.across.begin(), l.across.end());

@@ -4,6 +4,8 @@
 
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/element_arrays.h>
+
+#include <array>
 #include <ice_impact/solver/solid_shell_settings.h>
 
 namespace IceImpact
@@ -42,6 +44,27 @@ namespace IceImpact
       const double *velocity;           ///< v^{n+½} (Δu = Δt v)
       double *      force;              ///< f (internal forces are subtracted)
     };
+
+    /** The values at the 8 nodes of an element (local vector storage). */
+    inline void
+    gather(const double *values, const std::array<unsigned int, 8> &nodes, double (&out)[8][3])
+    {
+      for (unsigned int I = 0; I < 8; ++I)
+        for (unsigned int c = 0; c < 3; ++c)
+          out[I][c] = values[nodes[I] + c];
+    }
+
+    /** Node positions of an element: reference, or current (X + u) if @p current. */
+    inline void
+    gather_positions(const NodalView &nodal, const std::array<unsigned int, 8> &nodes,
+                     const bool current, double (&x)[8][3])
+    {
+      gather(nodal.reference_position, nodes, x);
+      if (current)
+        for (unsigned int I = 0; I < 8; ++I)
+          for (unsigned int c = 0; c < 3; ++c)
+            x[I][c] += nodal.displacement[nodes[I] + c];
+    }
 
     /** What one kernel sweep adds up. */
     struct KernelTotals
