@@ -11,10 +11,11 @@ Run matrix (14 runs):
 
 Resolutions:
   paper    the whole 35 m x 26 m segment, 50 mm ice elements (paper §3.1-3.2)
-  reduced  the hull's collision window, 0.1 m ice elements
+  reduced  a collision window of the hull (two web frames, two platforms),
+           0.15 m ice elements; about 1 h for the 14 runs on 2 cores
 
 Usage (from anywhere):
-  fpso_study.py [--resolution reduced|paper] [--ranks 2] [--only CASE,...]
+  fpso_study.py [--resolution reduced|paper] [--ranks 1] [--jobs 2] [--only CASE,...]
                 [--study-dir DIR] [--end-time T] [--report-only]
 Writes DIR/<case>.prm, DIR/<case>/ (the run), DIR/<case>.log,
 DIR/summary.csv, DIR/table3.md and DIR/*.png; default DIR is
@@ -28,7 +29,7 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PRM = os.path.join(ROOT, "prm", "fpso", "study")
-SHAPES = ("prism", "cube", "cone", "sphere")
+SHAPES = ("prism", "cube", "sphere", "cone")
 
 # name -> (model, surface T, core T, exponential rate)
 PROFILES = {
@@ -43,8 +44,16 @@ PROFILES = {
 PAPER_TABLE3 = {"transverse_web_frame": (24.94, 16.44), "outer_plating": (45.94, 56.61),
                 "longitudinal_girder": (25.4, 16.16), "platform": (3.72, 10.79)}
 
-RESOLUTIONS = {"paper": {"window": "false", "ice_size": 0.05},
-               "reduced": {"window": "true", "ice_size": 0.1}}
+# paper: the whole segment and the paper's 50 mm ice. reduced: the two web
+# frames, two platforms and three girders nearest the impact (cut edges
+# fixed 1.75 m beyond the webs and 0.65 m beyond the platforms), 0.15 m
+# ice, and the shells mass-scaled up to 0.16 m so that the ice's step
+# (16.6 us for the prism) sets the run's step (doc/validation_fpso.md,
+# "Reduced resolution").
+RESOLUTIONS = {"paper": {"window": "false", "ice_size": 0.05, "window_y": 7, "window_z": 5.2,
+                         "mass_scaling_length": 0.1},
+               "reduced": {"window": "true", "ice_size": 0.15, "window_y": 3.5, "window_z": 3.25,
+                           "mass_scaling_length": 0.16}}
 
 
 def cases():
@@ -85,9 +94,16 @@ subsection Bodies
   subsection hull
     subsection Shapes
       subsection fpso side segment
-        set Collision window = {res['window']}
+        set Collision window   = {res['window']}
+        set Window half length = {res['window_y']}
+        set Window half height = {res['window_z']}
       end
     end
+  end
+end
+subsection Element
+  subsection Solid shell
+    set Mass scaling length = {res['mass_scaling_length']}
   end
 end
 subsection Output
@@ -232,7 +248,10 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--resolution", choices=sorted(RESOLUTIONS), default="reduced")
-    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--ranks", type=int, default=1, help="MPI ranks of each run")
+    parser.add_argument("--jobs", type=int, default=2,
+                        help="runs at once (ranks x jobs = cores; independent runs scale "
+                             "better than ranks of one run)")
     parser.add_argument("--only", default="", help="comma-separated case names")
     parser.add_argument("--study-dir", default="")
     parser.add_argument("--end-time", type=float, default=0,
@@ -250,8 +269,13 @@ def main():
     ok = True
     if not args.report_only:
         print(f"FPSO study, {args.resolution} resolution, {len(selected)} run(s) in {args.study_dir}")
-        for name, shape, profile in selected:
-            ok = run_case(args, name, shape, profile) and ok
+        start = time.time()
+        from concurrent.futures import ThreadPoolExecutor
+        with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            results = list(pool.map(lambda c: run_case(args, *c), selected))
+        ok = all(results)
+        print(f"study wall time {time.time() - start:.0f} s ({args.jobs} run(s) at once, "
+              f"{args.ranks} rank(s) each)")
     report(args)
     sys.exit(0 if ok else 1)
 
