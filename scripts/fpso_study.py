@@ -127,7 +127,9 @@ def run_case(args, name, shape, profile):
     with open(prm + ".part", "w") as f:
         f.write(text)
     os.replace(prm + ".part", prm)
-    command = ["mpirun", "-n", str(args.ranks), args.executable]
+    # Open MPI binds the ranks of every job to the first cores: side-by-side
+    # runs would share one core.
+    command = ["mpirun", "--bind-to", "none", "-n", str(args.ranks), args.executable]
     checkpoint = os.path.join(run_dir, "checkpoint")
     if os.path.isdir(checkpoint):
         command += ["--resume", run_dir]
