@@ -65,6 +65,8 @@ endif()
 # The explicit loop lives in the library: optimise it fully in Release.
 target_compile_options(ice_impact PRIVATE $<$<CONFIG:Release>:-O3>)
 deal_ii_setup_target(ice_impact)
+# dlopen() of the 'Additional shared libraries' plugins.
+target_link_libraries(ice_impact ${CMAKE_DL_LIBS})
 
 foreach(_app ice-impact ice-impact-material)
   string(REPLACE "-" "_" _source ${_app})
@@ -77,3 +79,4 @@ add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(cookbooks)

@@ -8,6 +8,7 @@
 #include <ice_impact/temperature/temperature_profile.h>
 #include <ice_impact/utilities/input_error.h>
 #include <ice_impact/utilities/output_files.h>
+#include <ice_impact/utilities/shared_libraries.h>
 #include <ice_impact/utilities/warnings.h>
 
 #include <filesystem>
@@ -78,6 +79,7 @@ namespace IceImpact
                       "'Contact', ...). "
                       "'material point': one material point along prescribed "
                       "stress/strain paths (subsection 'Material point').");
+    declare_shared_libraries(prm);
     OutputSettings::declare_parameters(prm, "output");
     MaterialPoint::Run::declare_parameters(prm);
     Collision::Run::declare_parameters(prm, body_names);
@@ -87,6 +89,8 @@ namespace IceImpact
   void
   read_parameters(dealii::ParameterHandler &prm, const std::string &input, const bool is_file)
   {
+    // Plugins register on loading, so before anything is declared.
+    load_shared_libraries(input, is_file);
     declare_parameters(prm, Collision::body_names(input, is_file));
     if (is_file)
       prm.parse_input(input, "", /*skip_undefined=*/false, /*assert_mandatory=*/true);
