@@ -2,8 +2,8 @@
 // entry 'Additional shared libraries', yields in triaxial compression at
 // the Mohr-Coulomb strength sigma_1 = 2 c cos(phi) / (1 - sin(phi)) +
 // p_conf (1 + sin(phi)) / (1 - sin(phi)) (independent closed form), keeps
-// it (no failure, residual strength), and a missing library is refused
-// with the entry and the file named.
+// it (no failure, residual strength), and a missing or broken library is
+// refused with the entry and the file named.
 #include <deal.II/base/parameter_handler.h>
 
 #include <ice_impact/material/material_model.h>
@@ -13,6 +13,7 @@
 #include <ice_impact/utilities/shared_libraries.h>
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -44,6 +45,23 @@ main(int argc, char **argv)
             "a missing library is refused, naming the entry and the file: " +
               std::string(error.reason()));
     }
+
+  {
+    std::ofstream("libbroken.so") << "not a shared library\n";
+    try
+      {
+        load_shared_libraries("set Additional shared libraries = libbroken.so\n", false);
+        check(false, "a broken library is refused");
+      }
+    catch (const InputError &error)
+      {
+        check(error.entry_path() == "Additional shared libraries" &&
+                error.reason().find("cannot load") != std::string::npos &&
+                error.reason().find("libbroken.so") != std::string::npos,
+              "a broken library is refused, naming the entry, the file and the loader's reason: " +
+                error.reason());
+      }
+  }
 
   check(!Material::Registry::has("crushed ice"), "'crushed ice' is not known before loading");
   load_shared_libraries(std::string("set Additional shared libraries = ") + argv[1] + "\n", false);
