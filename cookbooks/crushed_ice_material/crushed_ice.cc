@@ -15,8 +15,8 @@ namespace CrushedIce
 
   /**
    * Drucker-Prager plasticity fitted to the Mohr-Coulomb compression
-   * meridian (Chen & Mizuno 1990, "Nonlinear analysis in soil mechanics",
-   * §5.4): with p = -tr σ / 3 (compression positive) and J2 of the
+   * meridian (Chen & Mizuno 1990, "Nonlinear analysis in soil mechanics"):
+   * with p = -tr σ / 3 (compression positive) and J2 of the
    * deviator s,
    *   f = sqrt(J2) - (k + 3 α p),
    *   α = 2 sin φ / (sqrt(3) (3 - sin φ)),  k = 6 c cos φ / (sqrt(3) (3 - sin φ)),
