@@ -2,3 +2,4 @@
 # program, their tests labelled 'cookbook' (ctest -L cookbook).
 add_subdirectory(crushed_ice_material)
 add_subdirectory(ellipsoidal_iceberg)
+add_subdirectory(temperature_study)
