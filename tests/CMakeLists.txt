@@ -36,3 +36,10 @@ set_tests_properties(restart_after_sigkill PROPERTIES TIMEOUT 300)
 if(ICE_IMPACT_SANITIZE)
   add_subdirectory(sanitize)
 endif()
+
+# The FPSO study runner end to end on one shortened case (a script: it runs
+# scripts/fpso_study.py, which launches ice-impact).
+add_test(NAME fpso_study_runner
+         COMMAND ${ICE_IMPACT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fpso_study_runner.py
+                 $<TARGET_FILE:ice-impact> ${CMAKE_SOURCE_DIR})
+set_tests_properties(fpso_study_runner PROPERTIES TIMEOUT 600)
