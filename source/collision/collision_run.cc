@@ -642,16 +642,22 @@ namespace IceImpact
             curves << c.name << ',' << c.coefficient << ',' << c.exponent << '\n';
           curves.close();
 
+          // The force and penetration columns belong to the rigid plate.
+          const auto &interfaces      = solver->get_contact_interfaces();
+          const bool  has_rigid_plate = std::any_of(interfaces.begin(), interfaces.end(), [](const auto &i) {
+            return i->name() == "rigid plate";
+          });
           const double seconds = wall();
           out << "Summary\n"
               << "  wall time            " << hms(seconds) << " (" << std::setprecision(4) << seconds
               << " s" << (resume ? " since the resume" : "") << ")\n"
               << "  steps                " << solver->get_step() << '\n'
               << "  element-cycles/s     " << std::setprecision(4) << cycles / seconds << " ("
-              << 1e9 * seconds / cycles << " ns per element-cycle, all ranks)\n"
-              << "  peak contact force   " << state.peak_force / 1e6 << " MN\n"
-              << "  max penetration      " << state.max_penetration << " m\n"
-              << "  eroded elements      " << solver->n_eroded() << " (" << tension
+              << 1e9 * seconds / cycles << " ns per element-cycle, all ranks)\n";
+          if (has_rigid_plate)
+            out << "  peak contact force   " << state.peak_force / 1e6 << " MN (rigid plate)\n"
+                << "  max penetration      " << state.max_penetration << " m\n";
+          out << "  eroded elements      " << solver->n_eroded() << " (" << tension
               << " by the tensile cut-off)\n"
               << "  energy balance error " << 100 * final_energy.relative_error() << " %\n"
               << "Results in " << output.directory << "/ (time_history.csv, solution.pvd)\n";
