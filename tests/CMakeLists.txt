@@ -42,4 +42,4 @@ endif()
 add_test(NAME fpso_study_runner
          COMMAND ${ICE_IMPACT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fpso_study_runner.py
                  $<TARGET_FILE:ice-impact> ${CMAKE_SOURCE_DIR})
-set_tests_properties(fpso_study_runner PROPERTIES TIMEOUT 600)
+set_tests_properties(fpso_study_runner PROPERTIES TIMEOUT 600 LABELS cookbook)

@@ -10,7 +10,10 @@ Checks, each against a value computed here from the run's own CSV columns
   same sum over all components, at every row (to the CSV's 1e-6);
 - the hull deformation is positive once contact has started;
 - a second invocation skips the complete run and leaves its results;
-- table3.md lists the paper's four components.
+- table3.md lists the paper's four components;
+- the cookbook's cookbooks/fpso_collision/prm file is this case's parameter
+  file (comments and the output folder aside), so the cookbook cannot
+  drift from the study.
 
     fpso_study_runner.py ICE_IMPACT SOURCE_DIR"""
 import csv
@@ -70,4 +73,22 @@ check(second.returncode == 0 and "complete, skipped" in second.stdout,
 table = open(os.path.join(study, "table3.md")).read()
 check(all(c in table for c in ("transverse web frame", "outer plating", "longitudinal girder",
                                "platform")), "table3.md lists the paper's four components")
+
+
+def entries(path):
+    """The prm file's statements, without comments, blank lines and the output folder."""
+    kept = []
+    for line in open(path):
+        line = line.split("#", 1)[0].strip()
+        if line and not line.startswith("set Directory"):
+            kept.append(line)
+    return kept
+
+
+cookbook = os.path.join(root, "cookbooks", "fpso_collision", "prism_cold.prm")
+generated = entries(os.path.join(study, case + ".prm"))
+# The runner appends the shortened end time as a last block: drop it.
+if generated[-3:] == ["subsection Time", "set End time = 0.06", "end"]:
+    generated = generated[:-3]
+check(entries(cookbook) == generated, "the cookbook's prism_cold.prm is the study's " + case)
 sys.exit(0 if ok else 1)
