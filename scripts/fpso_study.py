@@ -17,6 +17,7 @@ Resolutions:
 Usage (from anywhere):
   fpso_study.py [--resolution reduced|paper] [--ranks 1] [--jobs 2] [--only CASE,...]
                 [--study-dir DIR] [--end-time T] [--report-only]
+                [--tensile-failure 'pressure cap']
 Writes DIR/<case>.prm, DIR/<case>/ (the run), DIR/<case>.log,
 DIR/summary.csv, DIR/table3.md and DIR/*.png; default DIR is
 output/fpso_study_<resolution>."""
@@ -68,7 +69,7 @@ def cases():
     return unique
 
 
-def case_prm(shape, profile, resolution, run_dir, end_time):
+def case_prm(shape, profile, resolution, run_dir, end_time, tensile_failure=""):
     model, surface, core, rate = PROFILES[profile]
     res = RESOLUTIONS[resolution]
     parts = [open(os.path.join(PRM, "base.prm")).read(),
@@ -111,6 +112,20 @@ subsection Output
   set Overwrite existing output = true
 end
 """)
+    if tensile_failure:
+        parts.append(f"""# --tensile-failure: the ice's response to the tensile cut-off (doc/ice_model.md).
+subsection Bodies
+  subsection iceberg
+    subsection Material models
+      subsection tsai-wu ice
+        subsection Failure
+          set Tensile failure = {tensile_failure}
+        end
+      end
+    end
+  end
+end
+""")
     if end_time:
         parts.append(f"subsection Time\n  set End time = {end_time}\nend\n")
     return "\n".join(parts)
@@ -123,7 +138,7 @@ def run_case(args, name, shape, profile):
     if os.path.exists(marker):
         print(f"  {name}: complete, skipped")
         return True
-    text = case_prm(shape, profile, args.resolution, run_dir, args.end_time)
+    text = case_prm(shape, profile, args.resolution, run_dir, args.end_time, args.tensile_failure)
     with open(prm + ".part", "w") as f:
         f.write(text)
     os.replace(prm + ".part", prm)
@@ -260,9 +275,14 @@ def main():
                         help="override the 1 s of the paper (for smoke runs)")
     parser.add_argument("--executable", default=os.path.join(ROOT, "build", "ice-impact"))
     parser.add_argument("--report-only", action="store_true")
+    parser.add_argument("--tensile-failure", default="",
+                        help="the ice's 'Failure/Tensile failure' (default: the model's "
+                             "'erode'); e.g. 'pressure cap' for the sensitivity run of "
+                             "doc/validation_fpso.md (its own default study folder)")
     args = parser.parse_args()
     if not args.study_dir:
-        args.study_dir = os.path.join(ROOT, "output", f"fpso_study_{args.resolution}")
+        suffix = "_" + args.tensile_failure.replace(" ", "_") if args.tensile_failure else ""
+        args.study_dir = os.path.join(ROOT, "output", f"fpso_study_{args.resolution}{suffix}")
     args.study_dir = os.path.abspath(args.study_dir)
     os.makedirs(args.study_dir, exist_ok=True)
     selected = [c for c in cases() if not args.only or c[0] in args.only.split(",")]
