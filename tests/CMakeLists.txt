@@ -39,7 +39,12 @@ endif()
 
 # The FPSO study runner end to end on one shortened case (a script: it runs
 # scripts/fpso_study.py, which launches ice-impact).
+if(ICE_IMPACT_PYTHON)
+  set(_python ${ICE_IMPACT_PYTHON})
+else()
+  set(_python ${Python3_EXECUTABLE})
+endif()
 add_test(NAME fpso_study_runner
-         COMMAND ${ICE_IMPACT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fpso_study_runner.py
+         COMMAND ${_python} ${CMAKE_CURRENT_SOURCE_DIR}/fpso_study_runner.py
                  $<TARGET_FILE:ice-impact> ${CMAKE_SOURCE_DIR})
 set_tests_properties(fpso_study_runner PROPERTIES TIMEOUT 600 LABELS cookbook)
