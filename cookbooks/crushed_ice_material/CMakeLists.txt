@@ -33,11 +33,6 @@ if(TARGET ice-impact)
   set_tests_properties(cookbook_crushed_ice_strength PROPERTIES LABELS cookbook TIMEOUT 120)
 endif()
 if(TARGET ice-impact)
-  execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(_preflags "--oversubscribe")
-  if(_uid STREQUAL "0")
-    set(_preflags "--allow-run-as-root --oversubscribe")
-  endif()
   add_test(NAME cookbook_crushed_ice_run
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_run.sh $<TARGET_FILE:ice-impact>
                    $<TARGET_FILE:crushed_ice> ${CMAKE_CURRENT_SOURCE_DIR})

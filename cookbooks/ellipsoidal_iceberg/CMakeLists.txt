@@ -27,14 +27,9 @@ if(TARGET ice-impact)
   add_executable(ellipsoid_depth ellipsoid_depth.cc)
   target_link_libraries(ellipsoid_depth ice_impact)
   deal_ii_setup_target(ellipsoid_depth)
-  execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESPACE)
-  set(_preflags --oversubscribe)
-  if(_uid STREQUAL "0")
-    set(_preflags --allow-run-as-root --oversubscribe)
-  endif()
   foreach(_n 1 2)
     add_test(NAME cookbook_ellipsoid_depth.mpirun=${_n}
-             COMMAND mpirun ${_preflags} -n ${_n} $<TARGET_FILE:ellipsoid_depth>
+             COMMAND mpirun ${ICE_IMPACT_MPIEXEC_LIST} -n ${_n} $<TARGET_FILE:ellipsoid_depth>
                      $<TARGET_FILE:ellipsoid_shape>)
     set_tests_properties(cookbook_ellipsoid_depth.mpirun=${_n} PROPERTIES LABELS cookbook TIMEOUT 120)
   endforeach()

@@ -1,9 +1,4 @@
 # The cookbook's check: the README's default run to 60 mm of crushing.
-execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(_preflags "--oversubscribe")
-if(_uid STREQUAL "0")
-  set(_preflags "--allow-run-as-root --oversubscribe")
-endif()
 add_test(NAME cookbook_first_run
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_run.sh $<TARGET_FILE:ice-impact> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cookbook_first_run PROPERTIES LABELS cookbook TIMEOUT 300

@@ -5,11 +5,6 @@ if(ICE_IMPACT_PYTHON)
 else()
   set(_python ${Python3_EXECUTABLE})
 endif()
-execute_process(COMMAND id -u OUTPUT_VARIABLE _uid OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(_preflags "--oversubscribe")
-if(_uid STREQUAL "0")
-  set(_preflags "--allow-run-as-root --oversubscribe")
-endif()
 add_test(NAME cookbook_temperature_study
          COMMAND ${_python} ${CMAKE_CURRENT_SOURCE_DIR}/temperature_study.py --end-time 0.03
                  --dir ${CMAKE_CURRENT_BINARY_DIR}/cookbook_temperature_study --fresh --check
