@@ -7,15 +7,9 @@
 #   make
 if(NOT TARGET ice_impact)
   cmake_minimum_required(VERSION 3.13)
-  find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
-  deal_ii_initialize_cached_variables()
+  include(${ICE_IMPACT_DIR}/cookbooks/outside_the_tree.cmake)
   project(ellipsoid_shape CXX)
-  set(ICE_IMPACT_DIR "" CACHE PATH "IceImpact source folder")
-  set(ICE_IMPACT_BUILD_DIR "" CACHE PATH "IceImpact build folder (holds libice_impact.so)")
-  add_library(ice_impact SHARED IMPORTED)
-  set_target_properties(ice_impact PROPERTIES
-    IMPORTED_LOCATION ${ICE_IMPACT_BUILD_DIR}/libice_impact.so
-    INTERFACE_INCLUDE_DIRECTORIES "${ICE_IMPACT_DIR}/include;${ICE_IMPACT_BUILD_DIR}/include")
+  ice_impact_import_library()
 endif()
 
 add_library(ellipsoid_shape SHARED ellipsoid.cc)

@@ -642,11 +642,12 @@ namespace IceImpact
             curves << c.name << ',' << c.coefficient << ',' << c.exponent << '\n';
           curves.close();
 
-          // The force and penetration columns belong to the rigid plate.
-          const auto &interfaces      = solver->get_contact_interfaces();
-          const bool  has_rigid_plate = std::any_of(interfaces.begin(), interfaces.end(), [](const auto &i) {
-            return i->name() == "rigid plate";
-          });
+          // The force and penetration columns belong to the interface that
+          // reports the load (the rigid plate, or a plugin such as a rigid
+          // sphere), if there is one.
+          const auto &interfaces = solver->get_contact_interfaces();
+          const auto  load_interface =
+            std::find_if(interfaces.begin(), interfaces.end(), [](const auto &i) { return i->reports_load(); });
           const double seconds = wall();
           out << "Summary\n"
               << "  wall time            " << hms(seconds) << " (" << std::setprecision(4) << seconds
@@ -654,8 +655,9 @@ namespace IceImpact
               << "  steps                " << solver->get_step() << '\n'
               << "  element-cycles/s     " << std::setprecision(4) << cycles / seconds << " ("
               << 1e9 * seconds / cycles << " ns per element-cycle, all ranks)\n";
-          if (has_rigid_plate)
-            out << "  peak contact force   " << state.peak_force / 1e6 << " MN (rigid plate)\n"
+          if (load_interface != interfaces.end())
+            out << "  peak contact force   " << state.peak_force / 1e6 << " MN (" << (*load_interface)->name()
+                << ")\n"
                 << "  max penetration      " << state.max_penetration << " m\n";
           out << "  eroded elements      " << solver->n_eroded() << " (" << tension
               << " by the tensile cut-off)\n"
