@@ -15,13 +15,12 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <ice_impact/application.h>
-#include <ice_impact/collision/collision_run.h>
 #include <ice_impact/solver/checkpoint.h>
 
 #include <cmath>
 #include <filesystem>
 
+#include "eroding_sphere.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -30,82 +29,6 @@ using testing::fmt;
 namespace
 {
   constexpr unsigned int checkpoint_step = 250, last_step = 500;
-
-  Collision::Run
-  scenario()
-  {
-    dealii::ParameterHandler prm;
-    declare_parameters(prm);
-    prm.parse_input_from_string(R"(
-      set Mode = collision
-      subsection Bodies
-        subsection iceberg
-          set Shape = sphere
-          subsection Shapes
-            subsection sphere
-              set Radius = 1
-              set Element size = 0.2
-            end
-          end
-          subsection Material models
-            subsection tsai-wu ice
-              subsection Failure
-                set Initial failure strain = 0.005
-              end
-            end
-          end
-          subsection Temperature profile
-            set Model = linear
-            set Surface temperature = -1
-            set Core temperature = -16
-          end
-          subsection Boundary conditions
-            set Fixed nodes = boundary 1
-          end
-        end
-      end
-      subsection Contact
-        set Interfaces = rigid plate, single surface
-        subsection rigid plate
-          set Point = 0, 0, -1
-          set Velocity = 0, 0, 4
-        end
-      end
-      subsection Time
-        set End time = 1
-      end
-      subsection Erosion
-        set Repartition imbalance = 0
-      end
-    )");
-    Collision::Run run;
-    run.parse_parameters(prm);
-    return run;
-  }
-
-  /** Every quantity of a time-history row, from the solver. */
-  std::vector<double>
-  row(const Solver::ExplicitSolver &solver)
-  {
-    const auto          e = solver.energies();
-    const auto          c = solver.contact_report();
-    std::vector<double> r = {solver.get_time(), solver.get_time_step(), c.penetration, c.force[0],
-                             c.force[1],        c.force[2],             c.normal_force, c.nominal_area,
-                             c.actual_area,     e.kinetic,              e.elastic,      e.plastic,
-                             e.contact,         e.hourglass,            e.bulk_viscosity,
-                             e.external_work,   e.eroded_kinetic,       e.eroded_internal,
-                             e.relative_error(), double(solver.n_eroded()),
-                             double(c.n_contact_nodes)};
-    const auto interface_energy = solver.interface_energies();
-    for (unsigned int k = 0; k < interface_energy.size(); ++k)
-      {
-        r.push_back(interface_energy[k]);
-        r.push_back(solver.interface_report(k).n_contact_nodes);
-      }
-    for (const auto &p : solver.part_energies())
-      r.insert(r.end(), {p.internal, p.plastic, p.eroded});
-    return r;
-  }
 
   using History = std::vector<std::vector<double>>;
 
@@ -118,7 +41,7 @@ namespace
       {
         solver.advance();
         if (solver.get_step() % 5 == 0)
-          h.push_back(row(solver));
+          h.push_back(testing::time_history_row(solver));
         if (solver.get_step() == checkpoint_step && !checkpoint_folder.empty())
           Solver::write_checkpoint(solver, checkpoint_folder, "caller state\nline 2\n");
       }
@@ -165,7 +88,7 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
-  const Collision::Run run = scenario();
+  const Collision::Run run = testing::eroding_sphere();
   // Every rank computes, rank 0 writes the log (deal.II test convention).
   const auto check = [&](const bool ok, const std::string &what) {
     if (rank == 0)

@@ -8,9 +8,25 @@ namespace IceImpact
   {
     using namespace dealii;
 
+    FaceNeighbors
+    find_face_neighbors(const DoFHandler<3> &dof_handler)
+    {
+      FaceNeighbors neighbors(dof_handler.get_triangulation().n_active_cells());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        for (const unsigned int f : GeometryInfo<3>::face_indices())
+          neighbors[cell->active_cell_index()][f] =
+            cell->is_artificial()         ? -2 :
+            cell->face(f)->at_boundary()  ? -1 :
+            cell->neighbor(f)->is_artificial() ? -2 :
+                                            static_cast<int>(cell->neighbor(f)->active_cell_index());
+      return neighbors;
+    }
+
+
     ExteriorSurface
     extract_exterior_surface(const DoFHandler<3> &              dof_handler,
-                             const unsigned int                 active_fe_index,
+                             const std::vector<char> &          has_element,
+                             const FaceNeighbors &              neighbors,
                              const Utilities::MPI::Partitioner &partitioner,
                              const std::vector<unsigned int> &  body_of_part)
     {
@@ -22,11 +38,21 @@ namespace IceImpact
       constexpr unsigned int cyclic[4] = {0, 1, 3, 2};
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
-          if (cell->is_artificial() || cell->active_fe_index() != active_fe_index)
+          if (cell->is_artificial() || !has_element[cell->active_cell_index()])
+            continue;
+          // Exposed faces: at the boundary or next to a cell without element.
+          const auto &next    = neighbors[cell->active_cell_index()];
+          const auto  exposed = [&](const unsigned int f) { return next[f] == -1 || (next[f] >= 0 && !has_element[next[f]]); };
+          bool        any     = false;
+          for (const unsigned int f : GeometryInfo<3>::face_indices())
+            any = any || exposed(f);
+          if (!any)
             continue;
           cell->get_dof_indices(dofs);
           for (const unsigned int f : GeometryInfo<3>::face_indices())
             {
+              if (!exposed(f))
+                continue;
               std::array<types::global_dof_index, 4> nodes;
               bool                                   has_owned_node = false;
               for (unsigned int k = 0; k < 4; ++k)
@@ -36,11 +62,8 @@ namespace IceImpact
                 }
               // A ghost cell's neighbour across a face with an owned node
               // contains that node, so it is owned or ghost, never
-              // artificial: its FE index is known.
+              // artificial: whether it carries an element is known.
               if (!cell->is_locally_owned() && !has_owned_node)
-                continue;
-              if (!cell->face(f)->at_boundary() &&
-                  cell->neighbor(f)->active_fe_index() == active_fe_index)
                 continue;
 
               for (const auto node : nodes)

@@ -189,13 +189,13 @@ namespace IceImpact
       double                               actual = 0;
       for (const auto &cell : view.dof_handler->active_cell_iterators())
         {
-          if (!cell->is_locally_owned() || cell->active_fe_index() != view.active_fe_index)
+          if (!cell->is_locally_owned() || !(*view.has_element)[cell->active_cell_index()])
             continue;
           cell->get_dof_indices(dofs);
           for (const unsigned int f : GeometryInfo<3>::face_indices())
             {
               const bool exposed = cell->face(f)->at_boundary() ||
-                                   cell->neighbor(f)->active_fe_index() != view.active_fe_index;
+                                   !(*view.has_element)[cell->neighbor(f)->active_cell_index()];
               if (!exposed)
                 continue;
               Point<3>     x[4];

@@ -238,8 +238,12 @@ namespace IceImpact
             const int e = element_of[cell->active_cell_index()];
             AssertThrow(tree_of[cell->index()] - first < owned_cells, ExcInternalError());
             char *record = &bytes[(tree_of[cell->index()] - first) * size];
+            // 2: a departed cell, which keeps its DoFs until compaction.
             if (e < 0)
-              continue;
+              {
+                record[0] = cell->active_fe_index() == active_fe ? 2 : 0;
+                continue;
+              }
             record[0] = 1;
             elements.record(e).pack(record + 1);
             cell->get_dof_indices(dofs);
@@ -400,8 +404,19 @@ namespace IceImpact
       previous.max_points     = points;
       std::vector<int>                     previous_index(triangulation.n_active_cells(), -1);
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      // Departed cells keep their DoFs, as in the run that wrote the
+      // checkpoint, so that the next compaction comes at the same step.
+      unsigned int departed = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
+        if (cell->is_locally_owned())
+          {
+            has_element[cell->active_cell_index()] = record_of(cell)[0] == 1;
+            departed += record_of(cell)[0] == 2;
+          }
+      exchange_element_flags();
+      departed_cells = Utilities::MPI::sum(departed, communicator);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && has_element[cell->active_cell_index()])
           {
             const char *  record = record_of(cell);
             const double *values = reinterpret_cast<const double *>(record + 1 + record_size);

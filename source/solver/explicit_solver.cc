@@ -245,6 +245,48 @@ namespace IceImpact
             for (unsigned int k = 0; k < dofs.size(); ++k)
               reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
           }
+      reset_element_flags();
+    }
+
+
+    void
+    ExplicitSolver::reset_element_flags()
+    {
+      // Boundary ids of the faces touching each vertex, from every cell this
+      // rank sees (an owned node's cells are all owned or ghost); they change
+      // only when the ranks' cells do.
+      face_neighbors = Contact::find_face_neighbors(dof_handler);
+      vertex_boundary_ids.assign(triangulation.n_vertices(), {});
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (!cell->is_artificial())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              for (const unsigned int k : cell->face(f)->vertex_indices())
+                vertex_boundary_ids[cell->face(f)->vertex_index(k)].insert(cell->face(f)->boundary_id());
+
+      // deal.II keeps the FE indices of ghost cells current.
+      has_element.assign(triangulation.n_active_cells(), 0);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial())
+          has_element[cell->active_cell_index()] = cell->active_fe_index() == active_fe;
+      departed_cells = 0;
+    }
+
+
+    void
+    ExplicitSolver::exchange_element_flags()
+    {
+      if (Utilities::MPI::n_mpi_processes(communicator) == 1)
+        return;
+      using Iterator = DoFHandler<3>::active_cell_iterator;
+      GridTools::exchange_cell_data_to_ghosts<unsigned int, DoFHandler<3>>(
+        dof_handler,
+        [&](const Iterator &cell) -> std_cxx17::optional<unsigned int> {
+          return static_cast<unsigned int>(has_element[cell->active_cell_index()]);
+        },
+        [&](const Iterator &cell, const unsigned int flag) {
+          has_element[cell->active_cell_index()] = static_cast<char>(flag);
+        });
     }
 
 
@@ -254,7 +296,7 @@ namespace IceImpact
     {
       std::vector<typename DoFHandler<3>::active_cell_iterator> cells;
       for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
+        if (cell->is_locally_owned() && has_element[cell->active_cell_index()])
           cells.push_back(cell);
       // Each part (so each material) one contiguous range for the kernel.
       std::stable_sort(cells.begin(), cells.end(), [](const auto &a, const auto &b) {
@@ -359,16 +401,7 @@ namespace IceImpact
     void
     ExplicitSolver::build_node_sets()
     {
-      // Boundary ids of the faces touching each vertex, from every cell this
-      // rank sees (an owned node's cells are all owned or ghost).
-      std::vector<std::set<types::boundary_id>> vertex_ids(triangulation.n_vertices());
-      for (const auto &cell : triangulation.active_cell_iterators())
-        if (!cell->is_artificial())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary())
-              for (const unsigned int k : cell->face(f)->vertex_indices())
-                vertex_ids[cell->face(f)->vertex_index(k)].insert(cell->face(f)->boundary_id());
-
+      const auto &vertex_ids = vertex_boundary_ids;
       prescribed.clear();
       prescribed_is_driven.clear();
       owned_nodes.clear();
@@ -377,7 +410,7 @@ namespace IceImpact
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       const auto &                         partitioner = *displacement.get_partitioner();
       for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+        if (!cell->is_artificial() && has_element[cell->active_cell_index()])
           {
             cell->get_dof_indices(dofs);
             for (const unsigned int v : cell->vertex_indices())
@@ -397,7 +430,7 @@ namespace IceImpact
       std::vector<unsigned int> body_of_part;
       for (const Part &part : parts)
         body_of_part.push_back(part.body);
-      surface = Contact::extract_exterior_surface(dof_handler, active_fe,
+      surface = Contact::extract_exterior_surface(dof_handler, has_element, face_neighbors,
                                                   *displacement.get_partitioner(), body_of_part);
     }
 
@@ -441,7 +474,7 @@ namespace IceImpact
       Contact::SolverView view;
       view.communicator       = communicator;
       view.dof_handler        = &dof_handler;
-      view.active_fe_index    = active_fe;
+      view.has_element        = &has_element;
       view.reference_position = &reference_position;
       view.displacement       = &displacement;
       view.velocity           = &velocity;
@@ -659,6 +692,13 @@ namespace IceImpact
         kinetic_product      = 0;
         for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
           {
+            // A node whose elements have all departed (its cells await
+            // compaction) has no mass: it stays where it is.
+            if (m[i] == 0)
+              {
+                v[i] = 0;
+                continue;
+              }
             const double v_old = v[i];
             v[i] += dt_mean * f[i] / m[i];
             kinetic_product += 0.5 * m[i] * v_old * v[i];
@@ -741,6 +781,74 @@ namespace IceImpact
     void
     ExplicitSolver::remove_failed_elements()
     {
+      const double kinetic_half_before    = sum(local_kinetic_energy(), communicator);
+      const double kinetic_product_before = sum(kinetic_product, communicator);
+
+      // The failed elements depart: their cells no longer carry elements.
+      std::vector<int> previous_index(triangulation.n_active_cells(), -1);
+      unsigned int     removed = 0;
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        {
+          const unsigned int c = element_cells[e]->active_cell_index();
+          previous_index[c]    = e;
+          if (elements.states[e].failed)
+            {
+              has_element[c] = 0;
+              mass_eroded += elements.density[e] * elements.reference_volume[e];
+              ++removed;
+            }
+        }
+      const unsigned int n_removed = Utilities::MPI::sum(removed, communicator);
+      departed_cells += n_removed;
+      const unsigned int n_ranks   = Utilities::MPI::n_mpi_processes(communicator);
+      const unsigned int remaining = elements.size() - removed;
+      const unsigned int n_remaining = Utilities::MPI::sum(remaining, communicator);
+      const bool rebalance =
+        time.repartition && n_ranks > 1 &&
+        Utilities::MPI::max(remaining, communicator) >
+          (1 + time.repartition_imbalance) * n_remaining / n_ranks;
+      ElementArrays previous = std::move(elements);
+      element_cells.clear();
+
+      // Switching cells to FE_Nothing costs a DoF redistribution (most of
+      // a removal's cost); departed cells without it differ only in that
+      // their nodes stay in the vectors, massless and at rest.
+      if (rebalance || departed_cells >= time.compaction_fraction * n_remaining)
+        compact_departed_cells(rebalance, std::move(previous), std::move(previous_index));
+      else
+        {
+          exchange_element_flags();
+          build_elements(&previous, previous_index);
+        }
+      compute_mass();
+      build_node_sets();
+      setup_mass_scaling();
+      for (const auto &interface : interfaces)
+        interface->setup(contact_view(), false);
+
+      // Nodes left without elements are gone, and nodes keep their velocity
+      // but lose the mass of their eroded neighbours: the difference is the
+      // eroded kinetic energy. The kinetic energy product (recomputed next
+      // step) is carried over globally, as ownership may have moved.
+      const double kinetic_loss = kinetic_half_before - sum(local_kinetic_energy(), communicator);
+      const bool   root         = Utilities::MPI::this_mpi_process(communicator) == 0;
+      accumulated.eroded_kinetic += root ? kinetic_loss : 0.;
+      kinetic_product = root ? kinetic_product_before - kinetic_loss : 0.;
+      total_eroded += n_removed;
+      failed_not_removed = 0;
+      unsigned int deformable = 0;
+      for (const ElementRange &range : ranges)
+        if (!material_of(range).is_rigid())
+          deformable += range.end - range.begin;
+      body_eroded = Utilities::MPI::sum(deformable, communicator) == 0;
+    }
+
+
+    void
+    ExplicitSolver::compact_departed_cells(const bool       rebalance,
+                                           ElementArrays    previous,
+                                           std::vector<int> previous_index)
+    {
       // Nodal values by vertex, for every node this rank stores.
       const std::vector<VectorType *> fields = nodal_fields();
       const unsigned int              n_values = 3 * fields.size();
@@ -758,38 +866,16 @@ namespace IceImpact
           for_each_value(cell, [&](const unsigned int v, const unsigned int j, const double value) {
             saved[cell->vertex_index(v) * n_values + j] = value;
           });
-      const double kinetic_half_before    = sum(local_kinetic_energy(), communicator);
-      const double kinetic_product_before = sum(kinetic_product, communicator);
-
-      std::vector<int> previous_index(triangulation.n_active_cells(), -1);
-      unsigned int     removed = 0;
-      for (unsigned int e = 0; e < elements.size(); ++e)
-        {
-          previous_index[element_cells[e]->active_cell_index()] = e;
-          if (elements.states[e].failed)
-            {
-              element_cells[e]->set_active_fe_index(eroded_fe);
-              mass_eroded += elements.density[e] * elements.reference_volume[e];
-              ++removed;
-            }
-        }
-      const unsigned int n_ranks   = Utilities::MPI::n_mpi_processes(communicator);
-      const unsigned int remaining = elements.size() - removed;
-      const bool rebalance =
-        time.repartition && n_ranks > 1 &&
-        Utilities::MPI::max(remaining, communicator) >
-          (1 + time.repartition_imbalance) * Utilities::MPI::sum(remaining, communicator) / n_ranks;
-      ElementArrays previous = std::move(elements);
-      element_cells.clear();
-
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->active_fe_index() == active_fe &&
+            !has_element[cell->active_cell_index()])
+          cell->set_active_fe_index(eroded_fe);
       if (rebalance)
         {
           // Rebalance: cells with elements weigh 1000, eroded ones 1. Each
           // cell carries one record: a flag, its element's entries and its
           // nodes' values.
-          const auto is_element = [&](const unsigned int c) {
-            return previous_index[c] >= 0 && !previous.states[previous_index[c]].failed;
-          };
+          const auto is_element = [&](const unsigned int c) { return has_element[c] != 0; };
           using Record                  = ElementArrays::Record;
           const std::size_t record_size =
             Record::packed_size(previous.history_stride, previous.max_points);
@@ -861,27 +947,6 @@ namespace IceImpact
               });
         }
       build_elements(&previous, previous_index);
-      compute_mass();
-      build_node_sets();
-      setup_mass_scaling();
-      for (const auto &interface : interfaces)
-        interface->setup(contact_view(), false);
-
-      // Nodes left without elements are gone, and nodes keep their velocity
-      // but lose the mass of their eroded neighbours: the difference is the
-      // eroded kinetic energy. The kinetic energy product (recomputed next
-      // step) is carried over globally, as ownership may have moved.
-      const double kinetic_loss = kinetic_half_before - sum(local_kinetic_energy(), communicator);
-      const bool   root         = Utilities::MPI::this_mpi_process(communicator) == 0;
-      accumulated.eroded_kinetic += root ? kinetic_loss : 0.;
-      kinetic_product = root ? kinetic_product_before - kinetic_loss : 0.;
-      total_eroded += Utilities::MPI::sum(removed, communicator);
-      failed_not_removed = 0;
-      unsigned int deformable = 0;
-      for (const ElementRange &range : ranges)
-        if (!material_of(range).is_rigid())
-          deformable += range.end - range.begin;
-      body_eroded = Utilities::MPI::sum(deformable, communicator) == 0;
     }
 
 
@@ -1016,7 +1081,7 @@ namespace IceImpact
       const auto &                         partitioner = *displacement.get_partitioner();
       if (shell.mass_scaling)
         for (const auto &cell : dof_handler.active_cell_iterators())
-          if (!cell->is_artificial() && cell->active_fe_index() == active_fe &&
+          if (!cell->is_artificial() && has_element[cell->active_cell_index()] &&
               bodies[parts[cell->material_id()].body].technology == ElementTechnology::solid_shell &&
               !bodies[parts[cell->material_id()].body].is_rigid())
             {

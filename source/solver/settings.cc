@@ -123,8 +123,16 @@ namespace IceImpact
       const ScopedSubsection scope(prm, "Erosion");
       prm.declare_entry("Removal interval", "10", dealii::Patterns::Integer(1),
                         "Failed elements carry no stress at once; every this many steps "
-                        "they are removed from the mesh (switched to FE_Nothing, DoFs "
-                        "redistributed) in one batch.");
+                        "they leave the model in one batch: out of the element arrays, "
+                        "their mass off their nodes, their faces off the contact "
+                        "surfaces.");
+      prm.declare_entry("Compaction fraction", "0.1", dealii::Patterns::Double(0),
+                        "Cells of departed elements keep their DoFs until this fraction "
+                        "of the active elements has departed since the last compaction; "
+                        "then they are switched to FE_Nothing and the DoFs redistributed "
+                        "(as also when the ranks need rebalancing). "
+                        "Results do not depend on it beyond round-off. 0: compact at "
+                        "every removal.");
       prm.declare_entry("Initially eroded", "", dealii::Patterns::Anything(),
                         "Cells whose centre this selector picks ('box x0 y0 z0 x1 y1 z1' "
                         "or 'plane x|y|z VALUE' criteria separated by ';', reference "
@@ -159,6 +167,7 @@ namespace IceImpact
       repartition      = prm.get_bool("Repartition");
       initially_eroded = NodeSelector(prm.get("Initially eroded"), "Initially eroded");
       repartition_imbalance = get_number(prm, "Repartition imbalance");
+      compaction_fraction   = get_number(prm, "Compaction fraction");
     }
   } // namespace Solver
 } // namespace IceImpact

@@ -47,8 +47,11 @@ namespace IceImpact
     {
       MPI_Comm                     communicator;
       const dealii::DoFHandler<3> *dof_handler;
-      /** FE index of the cells that carry elements (others are eroded). */
-      unsigned int                 active_fe_index;
+      /**
+       * Whether each active cell (by active cell index; owned and ghost
+       * cells) carries an element; the others have eroded.
+       */
+      const std::vector<char> *    has_element;
       const VectorType *           reference_position;
       const VectorType *           displacement; ///< u^{n+1} when forces are computed
       const VectorType *           velocity;     ///< v^{n+½}

@@ -54,15 +54,28 @@ namespace IceImpact
     };
 
     /**
-     * Extract the exterior surface of the cells with FE index
-     * @p active_fe_index (the others have eroded), in the numbering of
-     * @p partitioner (the solver's vectors). Faces are oriented with the
-     * reference positions of their vertices. A cell's material id indexes
-     * @p body_of_part, which gives its body.
+     * For each active cell this rank sees (by active cell index), the active
+     * cell index of its neighbour across each face, -1 at the boundary of
+     * the mesh, -2 where the neighbour is artificial or the cell itself is.
+     * It changes only when the ranks' cells do; looking neighbours up in it
+     * is much cheaper than through the triangulation.
+     */
+    using FaceNeighbors = std::vector<std::array<int, 6>>;
+    FaceNeighbors
+    find_face_neighbors(const dealii::DoFHandler<3> &dof_handler);
+
+    /**
+     * Extract the exterior surface of the cells that carry an element,
+     * @p has_element[active cell index] != 0 for owned and ghost cells (the
+     * others have eroded), in the numbering of @p partitioner (the solver's
+     * vectors). Faces are oriented with the reference positions of their
+     * vertices. A cell's material id indexes @p body_of_part, which gives
+     * its body.
      */
     ExteriorSurface
     extract_exterior_surface(const dealii::DoFHandler<3> &              dof_handler,
-                             const unsigned int                         active_fe_index,
+                             const std::vector<char> &                  has_element,
+                             const FaceNeighbors &                      neighbors,
                              const dealii::Utilities::MPI::Partitioner &partitioner,
                              const std::vector<unsigned int> &          body_of_part);
   } // namespace Contact

@@ -37,6 +37,8 @@ namespace IceImpact
       unsigned int erosion_interval = 10; ///< steps between removals of failed elements
       bool         repartition      = true; ///< rebalance ranks when elements are removed
       double       repartition_imbalance = 0.1; ///< ... if max/mean elements per rank exceeds 1 + this
+      /** Switch departed cells to FE_Nothing once this share of the elements has departed. */
+      double       compaction_fraction = 0.1;
       /** |energy balance error| above which the run stops (0: never). */
       double       energy_error_limit = 0.5;
       /** Cells (by centre) that start eroded: a crack or gap through the body. */
@@ -355,8 +357,28 @@ namespace IceImpact
        */
       std::string
       describe_element(const int e) const;
+      /**
+       * Failed elements leave the model: out of the element arrays, their
+       * mass off the nodes, their faces off the contact surfaces. Their
+       * cells keep their DoFs ("departed") until compact_departed_cells()
+       * is worth its cost ('Erosion/Compaction fraction') or the ranks need
+       * rebalancing.
+       */
       void
       remove_failed_elements();
+      /** Switch departed cells to FE_Nothing, redistribute DoFs, maybe repartition. */
+      void
+      compact_departed_cells(const bool rebalance, ElementArrays previous,
+                             std::vector<int> previous_index);
+      /**
+       * has_element from the FE indices; face_neighbors, vertex_boundary_ids
+       * (after distribute_dofs).
+       */
+      void
+      reset_element_flags();
+      /** Send the owners' has_element of each cell to the ranks that see it as a ghost. */
+      void
+      exchange_element_flags();
       /** Set prescribed velocities; returns the reaction work of this step. */
       double
       apply_prescribed_velocities(const double time_step_mean, const double previous_step);
@@ -408,6 +430,16 @@ namespace IceImpact
       /** The elements of each part that has any on this rank, in order. */
       std::vector<ElementRange>                                          ranges;
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>  element_cells;
+      /**
+       * Whether each active cell (active cell index; owned and ghost) carries
+       * an element: FE_Q and not departed.
+       */
+      std::vector<char> has_element;
+      unsigned int      departed_cells = 0; ///< global, since the last compaction
+      /** Face neighbours of the cells this rank sees (for the exterior surface). */
+      Contact::FaceNeighbors face_neighbors;
+      /** Boundary ids of the faces at each vertex of the cells this rank sees. */
+      std::vector<std::set<dealii::types::boundary_id>> vertex_boundary_ids;
       /** Owned node indices (local, component 0) of the active cells. */
       std::vector<unsigned int> owned_nodes;
       /** Body of each of owned_nodes. */
