@@ -211,6 +211,9 @@ namespace IceImpact
             }
           first_part += b.component_names.size();
         }
+      // p4est's connectivity needs consistently oriented cells; the shapes'
+      // vertex lists need not be (deal.II's Debug library checks this).
+      GridTools::consistently_order_cells(cells);
       triangulation.create_triangulation(vertices, cells, faces);
       const BoundingBox<3> box(vertices);
       length_scale = box.get_boundary_points().first.distance(box.get_boundary_points().second);
