@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "eroding_sphere.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -31,56 +32,13 @@ namespace
   History
   run(const MPI_Comm communicator)
   {
-    dealii::ParameterHandler prm;
-    declare_parameters(prm);
-    prm.parse_input_from_string(R"(
-      set Mode = collision
-      subsection Bodies
-        subsection iceberg
-          set Shape = sphere
-          subsection Shapes
-            subsection sphere
-              set Radius = 1
-              set Element size = 0.2
-            end
-          end
-
-          subsection Material models
-            subsection tsai-wu ice
-              subsection Failure
-                set Initial failure strain = 0.005
-              end
-            end
-          end
-
-          subsection Temperature profile
-            set Model = linear
-            set Surface temperature = -1
-            set Core temperature = -16
-          end
-
-          subsection Boundary conditions
-            set Fixed nodes = boundary 1
-          end
-        end
-      end
-
+    // The shared eroding sphere with the plate alone; rebalanced after
+    // every removal, so that history moves between ranks.
+    const Collision::Run run = testing::eroding_sphere(R"(
       subsection Contact
-        subsection rigid plate
-          set Point = 0, 0, -1
-          set Velocity = 0, 0, 4
-        end
-      end
-      subsection Time
-        set End time = 1
-      end
-      subsection Erosion
-        # Rebalance after every removal, so that history moves between ranks.
-        set Repartition imbalance = 0
+        set Interfaces = rigid plate
       end
     )");
-    Collision::Run run;
-    run.parse_parameters(prm);
     auto               solver = run.make_solver(communicator);
     History            h;
     const auto owned = [&]() {
