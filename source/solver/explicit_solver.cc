@@ -255,9 +255,10 @@ namespace IceImpact
     void
     ExplicitSolver::reset_element_flags()
     {
-      // Boundary ids of the faces touching each vertex, from every cell this
-      // rank sees (an owned node's cells are all owned or ghost); they change
-      // only when the ranks' cells do.
+      // The tables below change only when the ranks' cells do: the face
+      // neighbours (for the exterior surface), and the boundary ids of the
+      // faces touching each vertex, from every cell this rank sees (an owned
+      // node's cells are all owned or ghost).
       face_neighbors = Contact::find_face_neighbors(dof_handler);
       vertex_boundary_ids.assign(triangulation.n_vertices(), {});
       for (const auto &cell : triangulation.active_cell_iterators())
@@ -404,7 +405,6 @@ namespace IceImpact
     void
     ExplicitSolver::build_node_sets()
     {
-      const auto &vertex_ids = vertex_boundary_ids;
       prescribed.clear();
       prescribed_is_driven.clear();
       owned_nodes.clear();
@@ -427,7 +427,7 @@ namespace IceImpact
                 owned_nodes.push_back(node);
 
                 owned_node_bodies.push_back(parts[cell->material_id()].body);
-                add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_ids[vertex]);
+                add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_boundary_ids[vertex]);
               }
           }
       std::vector<unsigned int> body_of_part;
