@@ -62,6 +62,10 @@ target_include_directories(ice_impact PUBLIC
 if(ICE_IMPACT_NATIVE)
   target_compile_options(ice_impact PRIVATE -march=native)
 endif()
+# GCC 12 warns about its own AVX-512 sqrt intrinsic (_mm512_undefined_pd,
+# GCC bug 105593) where the vectorised kernel takes square roots.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/solver/element_kernel.cc
+  PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 # The explicit loop lives in the library: optimise it fully in Release.
 target_compile_options(ice_impact PRIVATE $<$<CONFIG:Release>:-O3>)
 deal_ii_setup_target(ice_impact)

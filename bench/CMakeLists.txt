@@ -16,8 +16,15 @@ add_executable(solid-shell-benchmark EXCLUDE_FROM_ALL solid_shell_benchmark.cc)
 target_link_libraries(solid-shell-benchmark ice_impact)
 deal_ii_setup_target(solid-shell-benchmark)
 
+# The roof of the kernel's roofline: one core's memory bandwidth (STREAM).
+add_executable(memory-bandwidth EXCLUDE_FROM_ALL memory_bandwidth.cc)
+target_compile_options(memory-bandwidth PRIVATE -O3)
+if(ICE_IMPACT_NATIVE)
+  target_compile_options(memory-bandwidth PRIVATE -march=native)
+endif()
+
 add_custom_target(benchmarks DEPENDS material-point-benchmark collision-benchmark
-                                     solid-shell-benchmark)
+                                     solid-shell-benchmark memory-bandwidth)
 
 # Study tool of doc/ice_model.md ("Temperature-gradient cube: tensile erosion").
 add_executable(gradient-cube-study EXCLUDE_FROM_ALL gradient_cube_study.cc)

@@ -14,8 +14,11 @@
 //           paper's contact set-up, Contact/Interfaces = rigid plate, single
 //           surface)
 //
+// 'scalar' after the steps runs the one-point hexahedra one at a time
+// (Element/Vectorized kernel = false), the reference of the vectorised kernel.
+//
 //   cmake --build build --target collision-benchmark
-//   mpirun -n N build/bench/collision-benchmark block|sphere|sphere-self [steps]
+//   mpirun -n N build/bench/collision-benchmark block|sphere|sphere-self [steps] [scalar]
 
 #include <deal.II/base/mpi.h>
 
@@ -143,13 +146,16 @@ main(int argc, char **argv)
   const MPI_Comm                           comm = MPI_COMM_WORLD;
   const bool        root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
   const std::string name = argc > 1 ? argv[1] : "block";
-  if (name != "block" && name != "sphere" && name != "sphere-self")
+  const bool        scalar = argc > 3 && std::string(argv[3]) == "scalar";
+  if ((name != "block" && name != "sphere" && name != "sphere-self") ||
+      (argc > 3 && !scalar) || argc > 4)
     {
       if (root)
-        std::cerr << "usage: collision-benchmark block|sphere|sphere-self [steps]\n";
+        std::cerr << "usage: collision-benchmark block|sphere|sphere-self [steps] [scalar]\n";
       return 2;
     }
-  const unsigned int max_steps = argc > 2 ? std::atoi(argv[2]) : (name == "block" ? 1000000 : 500);
+  const unsigned int max_steps =
+    argc > 2 && std::atoi(argv[2]) > 0 ? std::atoi(argv[2]) : (name == "block" ? 1000000 : 500);
 
   const double baseline_rss = dealii::Utilities::MPI::sum(status_bytes("VmRSS"), comm);
 
@@ -160,6 +166,12 @@ main(int argc, char **argv)
     {
       prm.enter_subsection("Contact");
       prm.set("Interfaces", "rigid plate, single surface");
+      prm.leave_subsection();
+    }
+  if (scalar)
+    {
+      prm.enter_subsection("Element");
+      prm.set("Vectorized kernel", false);
       prm.leave_subsection();
     }
   Collision::Run run;
@@ -220,7 +232,8 @@ main(int argc, char **argv)
     {
       std::cout << "Case '" << name << "': " << n_active << " active elements, "
                 << solver->get_step() << " steps to t = " << solver->get_time() << " s, " << ranks
-                << " rank(s), " << solver->n_eroded() << " eroded\n"
+                << " rank(s), " << solver->n_eroded() << " eroded, "
+                << (scalar ? "scalar kernel" : "vectorised kernel") << '\n'
                 << std::fixed << std::setprecision(1)
                 << "  ns per element-cycle per core (wall x ranks / element-cycles):\n"
                 << "    total                " << std::setw(8) << total << '\n'

@@ -1,5 +1,6 @@
 #include <ice_impact/kinematics/objective_rotation.h>
 #include <ice_impact/solver/element_kernel.h>
+#include <ice_impact/solver/element_lanes.h>
 #include <ice_impact/solver/hexahedron.h>
 
 #include <algorithm>
@@ -13,26 +14,446 @@ namespace IceImpact
     namespace
     {
       using dealii::SymmetricTensor;
-      using dealii::Tensor;
 
-      /** Elements handled together: one virtual material call per batch. */
+      /**
+       * Elements handled together: one virtual material call per batch. A
+       * multiple of every lane count.
+       */
       constexpr unsigned int batch_size = 64;
 
-      /** Per-element quantities carried from the kinematic stage to the force stage. */
+      /** Component k of a SymmetricTensor<2, 3> is (i, j) = (row[k], column[k]). */
+      constexpr unsigned int row[6]    = {0, 1, 2, 0, 0, 1};
+      constexpr unsigned int column[6] = {0, 1, 2, 1, 2, 2};
+
+      /**
+       * σ:τ of two symmetric tensors stored as their 6 components, in the
+       * order of deal.II's own contraction (off-diagonal part doubled
+       * first), so that the one-lane kernel does the scalar arithmetic.
+       */
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline Number
+      contract(const Number (&a)[6], const Number (&b)[6])
+      {
+        Number sum = a[3] * b[3];
+        sum += a[4] * b[4];
+        sum += a[5] * b[5];
+        sum += sum;
+        sum += a[0] * b[0];
+        sum += a[1] * b[1];
+        sum += a[2] * b[2];
+        return sum;
+      }
+
+      /**
+       * Per-lane quantities carried from the kinematic stage to the force
+       * stage, for Lanes<Number>::size elements at once.
+       */
+      template <typename Number>
       struct Scratch
       {
-        SymmetricTensor<2, 3> strain_increment;
-        SymmetricTensor<2, 3> rotated_old_stress;
-        SymmetricTensor<2, 3> rotated_old_plastic_strain;
-        bool                  had_released_stress;
-        double                rotation[3][3];
-        double                end_modes[8][3];
-        double                hourglass_increment[4][3];
-        double                mid_volume;
-        double                hourglass_stiffness;
-        double                bulk_viscosity;
-        bool                  active;
+        static constexpr unsigned int lanes = Lanes<Number>::size;
+
+        Number strain_increment[6];
+        Number rotated_old_stress[6];
+        Number rotated_old_plastic_strain[6];
+        Number rotation[3][3];
+        Number end_modes[8][3];
+        Number hourglass_increment[4][3];
+        Number mid_volume;
+        Number hourglass_stiffness;
+        Number bulk_viscosity;
+        /** The lane's element; a lane past the range repeats lane 0's (never written). */
+        unsigned int element[lanes];
+        /** Offsets of the lane's entries in the arrays of states and hourglass forces. */
+        unsigned int state_offset[lanes];
+        unsigned int hourglass_offset[lanes];
+        bool         active[lanes];
+        bool         had_released_stress[lanes];
+        bool         any_active;
       };
+
+      /**
+       * The kernel of compute_internal_forces() for Lanes<Number>::size
+       * elements at a time: Number is double (the scalar reference) or
+       * ElementLanes (one element per SIMD lane). Every lane does the
+       * same arithmetic as the scalar kernel; what differs per element --
+       * failure, inversion, the nodes its forces go to -- is decided lane
+       * by lane, so elastic, plastic and failing elements share a batch.
+       */
+      template <typename Number>
+      KernelTotals
+      compute_in_lanes(const Material::Interface &model,
+                       const ElementSettings &    settings,
+                       const double               dt,
+                       const NodalView &          nodal,
+                       ElementArrays &            elements,
+                       const unsigned int         begin,
+                       const unsigned int         end)
+      {
+        using Lane                = Lanes<Number>;
+        constexpr unsigned int W  = Lane::size;
+        static_assert(batch_size % W == 0, "a batch holds whole lane groups");
+
+        KernelTotals          totals;
+        Scratch<Number>       scratch[batch_size / W];
+        SymmetricTensor<2, 3> increments[batch_size];
+        const double          wave_modulus = model.p_wave_modulus();
+        const bool            finite       = settings.finite_deformation;
+        // The model's crack flag, if it has one (a virtual call per range, not per point).
+        const unsigned int release_flag   = model.stress_release_flag();
+        const bool         tracks_release = release_flag != dealii::numbers::invalid_unsigned_int;
+        const auto &       states         = elements.states;
+        // The element arrays as flat arrays of doubles, for gathers by offset.
+        static_assert(sizeof(Material::PointState) % sizeof(double) == 0 &&
+                        sizeof(std::array<double, 12>) == 12 * sizeof(double),
+                      "element entries are whole doubles");
+        constexpr unsigned int state_stride = sizeof(Material::PointState) / sizeof(double);
+        const double *const    stress_base  = &states[begin].stress.access_raw_entry(0);
+        const double *const    plastic_base = &states[begin].plastic_strain.access_raw_entry(0);
+        const double *const    hourglass_base = elements.hourglass[begin].data();
+
+        for (unsigned int first = begin; first < end; first += batch_size)
+          {
+            const unsigned int n = std::min(batch_size, end - first);
+
+            // Stage 1: kinematics on the mid-step configuration.
+            for (unsigned int b0 = 0; b0 < n; b0 += W)
+              {
+                Scratch<Number> &s = scratch[b0 / W];
+                s.any_active        = false;
+                for (unsigned int l = 0; l < W; ++l)
+                  {
+                    const bool present = b0 + l < n;
+                    s.element[l]       = first + b0 + (present ? l : 0);
+                    s.state_offset[l]     = (s.element[l] - begin) * state_stride;
+                    s.hourglass_offset[l] = (s.element[l] - begin) * 12;
+                    s.active[l]        = present && !states[s.element[l]].failed;
+                    s.any_active       = s.any_active || s.active[l];
+                    increments[b0 + l] = SymmetricTensor<2, 3>();
+                  }
+                if (!s.any_active)
+                  continue;
+
+                unsigned int node[8][W];
+                for (unsigned int I = 0; I < 8; ++I)
+                  for (unsigned int l = 0; l < W; ++l)
+                    node[I][l] = elements.nodes[s.element[l]][I];
+                Number du[8][3], x_mid[8][3];
+                for (unsigned int I = 0; I < 8; ++I)
+                  for (unsigned int c = 0; c < 3; ++c)
+                    {
+                      const Number X = Lane::gather(nodal.reference_position + c, node[I]);
+                      du[I][c]       = Lane::gather(nodal.velocity + c, node[I]);
+                      du[I][c] *= dt;
+                      x_mid[I][c] =
+                        finite ? X + Lane::gather(nodal.displacement + c, node[I]) - 0.5 * du[I][c] : X;
+                    }
+
+                Number a_mid[8][3], du_modes[8][3], g[8][3];
+                Hexahedron::to_modes(x_mid, a_mid);
+                Hexahedron::to_modes(du, du_modes);
+                const Number V_mid = Hexahedron::volume_gradient(a_mid, g);
+                s.mid_volume       = V_mid;
+                for (unsigned int l = 0; l < W; ++l)
+                  if (s.active[l] && !(Lane::get(V_mid, l) > 0))
+                    {
+                      if (totals.inverted_element < 0)
+                        totals.inverted_element = s.element[l];
+                      s.active[l] = false;
+                    }
+
+                // L = ∂Δu/∂x_mid = (1/V) Σ_p Δũ_p ⊗ g_p.
+                Number L[3][3];
+                for (unsigned int i = 0; i < 3; ++i)
+                  for (unsigned int j = 0; j < 3; ++j)
+                    L[i][j] = 0.;
+                for (const unsigned int p : Hexahedron::gradient_modes)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    for (unsigned int j = 0; j < 3; ++j)
+                      L[i][j] += du_modes[p][i] * g[p][j];
+                const Number inverse_volume = 1. / V_mid;
+                for (unsigned int i = 0; i < 3; ++i)
+                  for (unsigned int j = 0; j < 3; ++j)
+                    L[i][j] *= inverse_volume;
+                for (unsigned int k = 0; k < 6; ++k)
+                  s.strain_increment[k] = 0.5 * (L[row[k]][column[k]] + L[column[k]][row[k]]);
+
+                // The old stress and plastic strain, rotated with the material.
+                Number stress[3][3], plastic_strain[3][3];
+                for (unsigned int k = 0; k < 6; ++k)
+                  {
+                    stress[row[k]][column[k]] = stress[column[k]][row[k]] =
+                      Lane::gather(stress_base + k, s.state_offset);
+                    plastic_strain[row[k]][column[k]] = plastic_strain[column[k]][row[k]] =
+                      Lane::gather(plastic_base + k, s.state_offset);
+                  }
+                if (finite)
+                  {
+                    Kinematics::cayley_rotation(L, s.rotation);
+                    Kinematics::rotate_in_place(stress, s.rotation);
+                    Kinematics::rotate_in_place(plastic_strain, s.rotation);
+                  }
+                else
+                  for (unsigned int i = 0; i < 3; ++i)
+                    for (unsigned int j = 0; j < 3; ++j)
+                      s.rotation[i][j] = (i == j ? 1. : 0.);
+                double stress_lanes[6][W], plastic_lanes[6][W], increment_lanes[6][W];
+                for (unsigned int k = 0; k < 6; ++k)
+                  {
+                    s.rotated_old_stress[k]         = stress[row[k]][column[k]];
+                    s.rotated_old_plastic_strain[k] = plastic_strain[row[k]][column[k]];
+                    Lane::store(s.rotated_old_stress[k], stress_lanes[k]);
+                    Lane::store(s.rotated_old_plastic_strain[k], plastic_lanes[k]);
+                    Lane::store(s.strain_increment[k], increment_lanes[k]);
+                  }
+                for (unsigned int l = 0; l < W; ++l)
+                  if (s.active[l])
+                    {
+                      const unsigned int    e     = s.element[l];
+                      Material::PointState &state = elements.states[e];
+                      for (unsigned int k = 0; k < 6; ++k)
+                        {
+                          state.stress.access_raw_entry(k)         = stress_lanes[k][l];
+                          state.plastic_strain.access_raw_entry(k) = plastic_lanes[k][l];
+                          increments[b0 + l].access_raw_entry(k)   = increment_lanes[k][l];
+                        }
+                      s.had_released_stress[l] =
+                        tracks_release && elements.history_row(e)[release_flag] != 0.;
+                    }
+
+                // Hourglass increments Δq_α = 8 (Δũ_α - L a_α): orthogonal to
+                // every linear field, so they vanish in the patch test.
+                Number gg = 0.;
+                for (const unsigned int p : Hexahedron::gradient_modes)
+                  gg += g[p][0] * g[p][0] + g[p][1] * g[p][1] + g[p][2] * g[p][2];
+                s.hourglass_stiffness =
+                  settings.hourglass_coefficient * wave_modulus * gg * inverse_volume / 64.;
+                for (unsigned int m = 0; m < 4; ++m)
+                  {
+                    const unsigned int p = Hexahedron::hourglass_modes[m];
+                    for (unsigned int i = 0; i < 3; ++i)
+                      s.hourglass_increment[m][i] =
+                        8. * (du_modes[p][i] -
+                              (L[i][0] * a_mid[p][0] + L[i][1] * a_mid[p][1] + L[i][2] * a_mid[p][2]));
+                  }
+
+                // End-of-step geometry: modes are linear, a_end = a_mid + ½ Δũ.
+                for (unsigned int p = 0; p < 8; ++p)
+                  for (unsigned int c = 0; c < 3; ++c)
+                    s.end_modes[p][c] = finite ? a_mid[p][c] + 0.5 * du_modes[p][c] : a_mid[p][c];
+
+                // Bulk viscosity from the volumetric strain rate (compression only).
+                s.bulk_viscosity = 0.;
+                if (settings.bulk_viscosity)
+                  {
+                    const Number rate =
+                      (s.strain_increment[0] + s.strain_increment[1] + s.strain_increment[2]) / dt;
+                    const Number rho = Lane::gather(elements.density.data(), s.element) *
+                                       Lane::gather(elements.reference_volume.data(), s.element) / V_mid;
+                    // Length across the thinnest direction, V / (largest face
+                    // area), the length of the stable time step: with V^(1/3)
+                    // a thin element would be damped beyond the limit that
+                    // the time step allows for (LS-DYNA's Q = C_l c term).
+                    // For the linear modes p = ξ, η, ζ, |∂V/∂a_p| is twice the
+                    // area of the mid-section normal to p (exact for a
+                    // parallelepiped).
+                    Number largest_section = 0.;
+                    for (const unsigned int p : {1u, 2u, 4u})
+                      largest_section =
+                        lane_max(largest_section, g[p][0] * g[p][0] + g[p][1] * g[p][1] + g[p][2] * g[p][2]);
+                    const Number length = 2. * V_mid / lane_sqrt(largest_section);
+                    const Number c      = lane_sqrt(wave_modulus / rho);
+                    s.bulk_viscosity    = where_negative(
+                      rate,
+                      rho * length *
+                        (settings.bulk_viscosity_quadratic * length * rate * rate -
+                         settings.bulk_viscosity_linear * c * rate));
+                  }
+              }
+
+            // Stage 2: the material update, one call for the batch.
+            const auto start = std::chrono::steady_clock::now();
+            model.update_stresses(dealii::make_array_view(increments, increments + n),
+                                  dealii::make_array_view(&elements.states[first],
+                                                          &elements.states[first] + n),
+                                  elements.history_view(first));
+            totals.material_seconds +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+            // Stage 3: failure, hourglass forces, nodal forces, energies.
+            for (unsigned int b0 = 0; b0 < n; b0 += W)
+              {
+                Scratch<Number> &s = scratch[b0 / W];
+                if (!s.any_active)
+                  continue;
+
+                Material::FailureMode failure[W];
+                bool                  fails[W];
+                for (unsigned int l = 0; l < W; ++l)
+                  {
+                    const Material::PointState &state = states[s.element[l]];
+                    failure[l] = s.active[l] ? model.failure_mode(Material::pressure(state.stress),
+                                                                  model.failure_strain_measure(state)) :
+                                               Material::FailureMode::none;
+                    fails[l]   = failure[l] != Material::FailureMode::none;
+                  }
+                // 0 in a lane whose element fails now, else 1: a failing
+                // element exerts no end-of-step force.
+                double keep_lanes[W];
+                for (unsigned int l = 0; l < W; ++l)
+                  keep_lanes[l] = fails[l] ? 0. : 1.;
+                const Number keep = Lane::load(keep_lanes);
+
+                Number stress[6], plastic_strain_change[6], end_stress_sum[6];
+                for (unsigned int k = 0; k < 6; ++k)
+                  {
+                    stress[k] = Lane::gather(stress_base + k, s.state_offset);
+                    plastic_strain_change[k] =
+                      Lane::gather(plastic_base + k, s.state_offset) - s.rotated_old_plastic_strain[k];
+                    end_stress_sum[k] = (s.mid_volume * 0.5) * (s.rotated_old_stress[k] + keep * stress[k]);
+                  }
+                // Trapezoidal work over the step of the stress, the hourglass
+                // forces Q_α and the bulk viscosity q: each acted with its old
+                // value in the forces at the start of the step and acts with its
+                // new value at the end -- except in an element failing now,
+                // which exerts no end-of-step force (so only the old values work,
+                // consistent with the nodal forces actually applied).
+                const Number stress_work = contract(end_stress_sum, s.strain_increment);
+                // Q_α ← R Q_α + k Δq_α (rotated with the material, Hughes-Winget).
+                Number Q[4][3];
+                Number hourglass_work = 0.;
+                for (unsigned int m = 0; m < 4; ++m)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    {
+                      Number rotated = 0.;
+                      for (unsigned int j = 0; j < 3; ++j)
+                        rotated +=
+                          s.rotation[i][j] * Lane::gather(hourglass_base + 3 * m + j, s.hourglass_offset);
+                      Q[m][i] = keep * (rotated + s.hourglass_stiffness * s.hourglass_increment[m][i]);
+                      hourglass_work += 0.5 * (rotated + Q[m][i]) * s.hourglass_increment[m][i];
+                    }
+                const Number q_new = keep * s.bulk_viscosity;
+                const Number bulk_work =
+                  -0.5 *
+                  (Lane::gather(elements.bulk_viscosity.data(), s.element) + q_new) *
+                  (s.strain_increment[0] + s.strain_increment[1] + s.strain_increment[2]) * s.mid_volume;
+                // Plastic dissipation: V σ_{n+1}:Δεp with the model's plastic
+                // strain increment (backward Euler, like the return mappings),
+                // so that an elastic material dissipates exactly nothing and
+                // the rest of the stress work -- including the small mismatch
+                // between the hypoelastic rate update and ½ σ:C⁻¹:σ -- stays
+                // elastic (doc/formulation.md, "Energy account"). Ice that
+                // cracks now (Tensile failure = pressure only) releases its
+                // stress without plastic strain (the model's stress release
+                // flag, Material::Interface::stress_release_flag()): its whole
+                // elastic energy is dissipated by the crack.
+                const Number plastic_work = s.mid_volume * contract(stress, plastic_strain_change);
+
+                double stress_work_lanes[W], hourglass_work_lanes[W], bulk_work_lanes[W],
+                  plastic_work_lanes[W], q_lanes[W], Q_lanes[4][3][W];
+                Lane::store(stress_work, stress_work_lanes);
+                Lane::store(hourglass_work, hourglass_work_lanes);
+                Lane::store(bulk_work, bulk_work_lanes);
+                Lane::store(plastic_work, plastic_work_lanes);
+                Lane::store(q_new, q_lanes);
+                for (unsigned int m = 0; m < 4; ++m)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    Lane::store(Q[m][i], Q_lanes[m][i]);
+                for (unsigned int l = 0; l < W; ++l)
+                  {
+                    if (!s.active[l])
+                      continue;
+                    const unsigned int e = s.element[l];
+                    elements.internal_energy[e] += stress_work_lanes[l];
+                    for (unsigned int m = 0; m < 4; ++m)
+                      for (unsigned int i = 0; i < 3; ++i)
+                        elements.hourglass[e][3 * m + i] = Q_lanes[m][i][l];
+                    elements.bulk_viscosity[e] = q_lanes[l];
+                    elements.plastic_energy[e] += plastic_work_lanes[l];
+                    if (tracks_release && elements.history_row(e)[release_flag] != 0. &&
+                        !s.had_released_stress[l])
+                      elements.plastic_energy[e] = elements.internal_energy[e];
+                    elements.hourglass_energy[e] += hourglass_work_lanes[l];
+                    totals.hourglass_work += hourglass_work_lanes[l];
+                    totals.bulk_viscosity_work += bulk_work_lanes[l];
+
+                    if (fails[l])
+                      {
+                        totals.failed_in_tension += failure[l] == Material::FailureMode::tension;
+                        // A failed element carries no stress from now on; its
+                        // internal and hourglass energy leave the active balance for
+                        // the eroded term.
+                        Material::PointState &state = elements.states[e];
+                        state.failed                = true;
+                        state.stress                = SymmetricTensor<2, 3>();
+                        totals.eroded_internal += elements.internal_energy[e] + elements.hourglass_energy[e];
+                        totals.hourglass_work -= elements.hourglass_energy[e];
+                        elements.internal_energy[e]  = 0;
+                        elements.hourglass_energy[e] = 0;
+                        elements.plastic_energy[e]   = 0;
+                        ++totals.newly_failed;
+                      }
+                  }
+
+                // Nodal forces of the lanes that still carry stress.
+                Number       g[8][3];
+                const Number V = Hexahedron::volume_gradient(s.end_modes, g);
+                bool         pushes[W];
+                bool         any_pushes = false;
+                for (unsigned int l = 0; l < W; ++l)
+                  {
+                    pushes[l] = s.active[l] && !fails[l];
+                    if (pushes[l] && !(Lane::get(V, l) > 0))
+                      {
+                        if (totals.inverted_element < 0)
+                          totals.inverted_element = s.element[l];
+                        pushes[l] = false;
+                      }
+                    any_pushes = any_pushes || pushes[l];
+                  }
+                if (!any_pushes)
+                  continue;
+                // Stress used for the forces: σ - q I; hourglass part enters as
+                // T = Σ_α Q_α ⊗ a_α (F_p = (σ - 8T/V) g_p) plus 8 Q_α on mode α.
+                Number S[3][3];
+                for (unsigned int k = 0; k < 6; ++k)
+                  S[row[k]][column[k]] = S[column[k]][row[k]] = stress[k];
+                for (unsigned int i = 0; i < 3; ++i)
+                  S[i][i] -= s.bulk_viscosity;
+                const Number hourglass_factor = 8. / V;
+                for (unsigned int m = 0; m < 4; ++m)
+                  {
+                    const unsigned int p = Hexahedron::hourglass_modes[m];
+                    for (unsigned int i = 0; i < 3; ++i)
+                      for (unsigned int j = 0; j < 3; ++j)
+                        S[i][j] -= hourglass_factor * Q[m][i] * s.end_modes[p][j];
+                  }
+                Number F[8][3];
+                for (unsigned int p = 0; p < 8; ++p)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    F[p][i] = 0.;
+                for (const unsigned int p : Hexahedron::gradient_modes)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    F[p][i] = S[i][0] * g[p][0] + S[i][1] * g[p][1] + S[i][2] * g[p][2];
+                for (unsigned int m = 0; m < 4; ++m)
+                  for (unsigned int i = 0; i < 3; ++i)
+                    F[Hexahedron::hourglass_modes[m]][i] += 8. * Q[m][i];
+                Number f[8][3];
+                Hexahedron::from_modes(F, f);
+                double f_lanes[8][3][W];
+                for (unsigned int I = 0; I < 8; ++I)
+                  for (unsigned int c = 0; c < 3; ++c)
+                    Lane::store(f[I][c], f_lanes[I][c]);
+                // Lane by lane: elements of one group may share nodes.
+                for (unsigned int l = 0; l < W; ++l)
+                  if (pushes[l])
+                    for (unsigned int I = 0; I < 8; ++I)
+                      for (unsigned int c = 0; c < 3; ++c)
+                        nodal.force[elements.nodes[s.element[l]][I] + c] -= f_lanes[I][c][l];
+              }
+          }
+        return totals;
+      }
     } // namespace
 
 
@@ -45,264 +466,9 @@ namespace IceImpact
                             const unsigned int         begin,
                             const unsigned int         end)
     {
-      KernelTotals                                 totals;
-      Scratch                                      scratch[batch_size];
-      SymmetricTensor<2, 3>                        increments[batch_size];
-      const double                                 wave_modulus = model.p_wave_modulus();
-      const bool                                   finite       = settings.finite_deformation;
-      // The model's crack flag, if it has one (a virtual call per range, not per point).
-      const unsigned int release_flag   = model.stress_release_flag();
-      const bool         tracks_release = release_flag != dealii::numbers::invalid_unsigned_int;
-
-      for (unsigned int first = begin; first < end; first += batch_size)
-        {
-          const unsigned int n = std::min(batch_size, end - first);
-
-          // Stage 1: kinematics on the mid-step configuration.
-          for (unsigned int b = 0; b < n; ++b)
-            {
-              const unsigned int e  = first + b;
-              Scratch &          s  = scratch[b];
-              Material::PointState &state = elements.states[e];
-              s.active = !state.failed;
-              increments[b] = SymmetricTensor<2, 3>();
-              if (!s.active)
-                continue;
-
-              double X[8][3], du[8][3];
-              gather(nodal.reference_position, elements.nodes[e], X);
-              gather(nodal.velocity, elements.nodes[e], du);
-              double x_mid[8][3];
-              if (finite)
-                {
-                  double u[8][3];
-                  gather(nodal.displacement, elements.nodes[e], u);
-                  for (unsigned int I = 0; I < 8; ++I)
-                    for (unsigned int c = 0; c < 3; ++c)
-                      {
-                        du[I][c] *= dt;
-                        x_mid[I][c] = X[I][c] + u[I][c] - 0.5 * du[I][c];
-                      }
-                }
-              else
-                for (unsigned int I = 0; I < 8; ++I)
-                  for (unsigned int c = 0; c < 3; ++c)
-                    {
-                      du[I][c] *= dt;
-                      x_mid[I][c] = X[I][c];
-                    }
-
-              double a_mid[8][3], du_modes[8][3], g[8][3];
-              Hexahedron::to_modes(x_mid, a_mid);
-              Hexahedron::to_modes(du, du_modes);
-              const double V_mid = Hexahedron::volume_gradient(a_mid, g);
-              s.mid_volume       = V_mid;
-              if (!(V_mid > 0))
-                {
-                  if (totals.inverted_element < 0)
-                    totals.inverted_element = e;
-                  s.active = false;
-                  continue;
-                }
-
-              // L = ∂Δu/∂x_mid = (1/V) Σ_p Δũ_p ⊗ g_p.
-              double L[3][3] = {};
-              for (const unsigned int p : Hexahedron::gradient_modes)
-                for (unsigned int i = 0; i < 3; ++i)
-                  for (unsigned int j = 0; j < 3; ++j)
-                    L[i][j] += du_modes[p][i] * g[p][j];
-              const double inverse_volume = 1. / V_mid;
-              for (unsigned int i = 0; i < 3; ++i)
-                for (unsigned int j = 0; j < 3; ++j)
-                  L[i][j] *= inverse_volume;
-
-              for (unsigned int i = 0; i < 3; ++i)
-                for (unsigned int j = i; j < 3; ++j)
-                  s.strain_increment[i][j] = 0.5 * (L[i][j] + L[j][i]);
-              if (finite)
-                {
-                  Kinematics::cayley_rotation(L, s.rotation);
-                  Kinematics::rotate_in_place(state.stress, s.rotation);
-                  Kinematics::rotate_in_place(state.plastic_strain, s.rotation);
-                }
-              else
-                for (unsigned int i = 0; i < 3; ++i)
-                  for (unsigned int j = 0; j < 3; ++j)
-                    s.rotation[i][j] = (i == j);
-              s.rotated_old_stress         = state.stress;
-              s.rotated_old_plastic_strain = state.plastic_strain;
-              s.had_released_stress =
-                tracks_release && elements.history_row(e)[release_flag] != 0.;
-              increments[b]        = s.strain_increment;
-
-              // Hourglass increments Δq_α = 8 (Δũ_α - L a_α): orthogonal to
-              // every linear field, so they vanish in the patch test.
-              double gg = 0;
-              for (const unsigned int p : Hexahedron::gradient_modes)
-                gg += g[p][0] * g[p][0] + g[p][1] * g[p][1] + g[p][2] * g[p][2];
-              s.hourglass_stiffness = settings.hourglass_coefficient * wave_modulus * gg * inverse_volume / 64.;
-              for (unsigned int m = 0; m < 4; ++m)
-                {
-                  const unsigned int p = Hexahedron::hourglass_modes[m];
-                  for (unsigned int i = 0; i < 3; ++i)
-                    s.hourglass_increment[m][i] =
-                      8. * (du_modes[p][i] -
-                            (L[i][0] * a_mid[p][0] + L[i][1] * a_mid[p][1] + L[i][2] * a_mid[p][2]));
-                }
-
-              // End-of-step geometry: modes are linear, a_end = a_mid + ½ Δũ.
-              for (unsigned int p = 0; p < 8; ++p)
-                for (unsigned int c = 0; c < 3; ++c)
-                  s.end_modes[p][c] = finite ? a_mid[p][c] + 0.5 * du_modes[p][c] : a_mid[p][c];
-
-              // Bulk viscosity from the volumetric strain rate (compression only).
-              s.bulk_viscosity = 0;
-              const double rate = dealii::trace(s.strain_increment) / dt;
-              if (settings.bulk_viscosity && rate < 0)
-                {
-                  const double rho = elements.density[e] * elements.reference_volume[e] / V_mid;
-                  // Length across the thinnest direction, V / (largest face
-                  // area), the length of the stable time step: with V^(1/3)
-                  // a thin element would be damped beyond the limit that
-                  // the time step allows for (LS-DYNA's Q = C_l c term).
-                  // For the linear modes p = ξ, η, ζ, |∂V/∂a_p| is twice the
-                  // area of the mid-section normal to p (exact for a
-                  // parallelepiped).
-                  double largest_section = 0;
-                  for (const unsigned int p : {1u, 2u, 4u})
-                    largest_section = std::max(largest_section,
-                                               g[p][0] * g[p][0] + g[p][1] * g[p][1] + g[p][2] * g[p][2]);
-                  const double l   = 2 * V_mid / std::sqrt(largest_section);
-                  const double c   = std::sqrt(wave_modulus / rho);
-                  s.bulk_viscosity = rho * l *
-                                     (settings.bulk_viscosity_quadratic * l * rate * rate -
-                                      settings.bulk_viscosity_linear * c * rate);
-                }
-            }
-
-          // Stage 2: the material update, one call for the batch.
-          const auto start = std::chrono::steady_clock::now();
-          model.update_stresses(dealii::make_array_view(increments, increments + n),
-                                dealii::make_array_view(&elements.states[first],
-                                                        &elements.states[first] + n),
-                                elements.history_view(first));
-          totals.material_seconds +=
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-          // Stage 3: failure, hourglass forces, nodal forces, energies.
-          for (unsigned int b = 0; b < n; ++b)
-            {
-              const unsigned int    e     = first + b;
-              Scratch &             s     = scratch[b];
-              Material::PointState &state = elements.states[e];
-              if (!s.active)
-                continue;
-
-              const Material::FailureMode failure =
-                model.failure_mode(Material::pressure(state.stress),
-                                   model.failure_strain_measure(state));
-              const bool fails = failure != Material::FailureMode::none;
-              // Trapezoidal work over the step of the stress, the hourglass
-              // forces Q_α and the bulk viscosity q: each acted with its old
-              // value in the forces at the start of the step and acts with its
-              // new value at the end -- except in an element failing now,
-              // which exerts no end-of-step force (so only the old values work,
-              // consistent with the nodal forces actually applied).
-              elements.internal_energy[e] +=
-                s.mid_volume * 0.5 *
-                (s.rotated_old_stress + (fails ? SymmetricTensor<2, 3>() : state.stress)) *
-                s.strain_increment;
-              // Q_α ← R Q_α + k Δq_α (rotated with the material, Hughes-Winget).
-              double Q[4][3];
-              auto & stored = elements.hourglass[e];
-              double hourglass_work = 0;
-              for (unsigned int m = 0; m < 4; ++m)
-                for (unsigned int i = 0; i < 3; ++i)
-                  {
-                    double rotated = 0;
-                    for (unsigned int j = 0; j < 3; ++j)
-                      rotated += s.rotation[i][j] * stored[3 * m + j];
-                    Q[m][i] = fails ? 0. : rotated + s.hourglass_stiffness * s.hourglass_increment[m][i];
-                    hourglass_work += 0.5 * (rotated + Q[m][i]) * s.hourglass_increment[m][i];
-                    stored[3 * m + i] = Q[m][i];
-                  }
-              const double q_new = fails ? 0. : s.bulk_viscosity;
-              const double bulk_work = -0.5 * (elements.bulk_viscosity[e] + q_new) *
-                                       dealii::trace(s.strain_increment) * s.mid_volume;
-              elements.bulk_viscosity[e] = q_new;
-              // Plastic dissipation: V σ_{n+1}:Δεp with the model's plastic
-              // strain increment (backward Euler, like the return mappings),
-              // so that an elastic material dissipates exactly nothing and
-              // the rest of the stress work -- including the small mismatch
-              // between the hypoelastic rate update and ½ σ:C⁻¹:σ -- stays
-              // elastic (doc/formulation.md, "Energy account"). Ice that
-              // cracks now (Tensile failure = pressure only) releases its
-              // stress without plastic strain (the model's stress release
-              // flag, Material::Interface::stress_release_flag()): its whole
-              // elastic energy is dissipated by the crack.
-              elements.plastic_energy[e] +=
-                s.mid_volume * (state.stress * (state.plastic_strain - s.rotated_old_plastic_strain));
-              if (tracks_release && elements.history_row(e)[release_flag] != 0. &&
-                  !s.had_released_stress)
-                elements.plastic_energy[e] = elements.internal_energy[e];
-              elements.hourglass_energy[e] += hourglass_work;
-              totals.hourglass_work += hourglass_work;
-              totals.bulk_viscosity_work += bulk_work;
-
-              if (fails)
-                {
-                  totals.failed_in_tension += failure == Material::FailureMode::tension;
-                  // A failed element carries no stress from now on; its
-                  // internal and hourglass energy leave the active balance for
-                  // the eroded term.
-                  state.failed = true;
-                  state.stress = SymmetricTensor<2, 3>();
-                  totals.eroded_internal += elements.internal_energy[e] + elements.hourglass_energy[e];
-                  totals.hourglass_work -= elements.hourglass_energy[e];
-                  elements.internal_energy[e]  = 0;
-                  elements.hourglass_energy[e] = 0;
-                  elements.plastic_energy[e]   = 0;
-                  ++totals.newly_failed;
-                  continue;
-                }
-
-              double g[8][3];
-              const double V = Hexahedron::volume_gradient(s.end_modes, g);
-              if (!(V > 0))
-                {
-                  if (totals.inverted_element < 0)
-                    totals.inverted_element = e;
-                  continue;
-                }
-              // Stress used for the forces: σ - q I; hourglass part enters as
-              // T = Σ_α Q_α ⊗ a_α (F_p = (σ - 8T/V) g_p) plus 8 Q_α on mode α.
-              double S[3][3];
-              for (unsigned int i = 0; i < 3; ++i)
-                for (unsigned int j = 0; j < 3; ++j)
-                  S[i][j] = state.stress[i][j] - (i == j ? s.bulk_viscosity : 0.);
-              const double hourglass_factor = 8. / V;
-              for (unsigned int m = 0; m < 4; ++m)
-                {
-                  const unsigned int p = Hexahedron::hourglass_modes[m];
-                  for (unsigned int i = 0; i < 3; ++i)
-                    for (unsigned int j = 0; j < 3; ++j)
-                      S[i][j] -= hourglass_factor * Q[m][i] * s.end_modes[p][j];
-                }
-              double F[8][3] = {};
-              for (const unsigned int p : Hexahedron::gradient_modes)
-                for (unsigned int i = 0; i < 3; ++i)
-                  F[p][i] = S[i][0] * g[p][0] + S[i][1] * g[p][1] + S[i][2] * g[p][2];
-              for (unsigned int m = 0; m < 4; ++m)
-                for (unsigned int i = 0; i < 3; ++i)
-                  F[Hexahedron::hourglass_modes[m]][i] += 8. * Q[m][i];
-              double f[8][3];
-              Hexahedron::from_modes(F, f);
-              for (unsigned int I = 0; I < 8; ++I)
-                for (unsigned int c = 0; c < 3; ++c)
-                  nodal.force[elements.nodes[e][I] + c] -= f[I][c];
-            }
-        }
-      return totals;
+      return settings.vectorized ?
+               compute_in_lanes<ElementLanes>(model, settings, dt, nodal, elements, begin, end) :
+               compute_in_lanes<double>(model, settings, dt, nodal, elements, begin, end);
     }
 
 

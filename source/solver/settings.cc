@@ -22,6 +22,12 @@ namespace IceImpact
                         "sum_I b_I.b_I / 8. kappa about 0.14 reproduces the mode stiffness "
                         "of a fully integrated cube; 0.05 (our default, LS-DYNA recommends "
                         "0.03-0.05 for stiffness forms) keeps bending soft.");
+      prm.declare_entry("Vectorized kernel", "true", dealii::Patterns::Bool(),
+                        "true: the one-point hexahedra are computed as many at a time as "
+                        "the CPU has SIMD lanes for doubles (8 with AVX-512, 4 with AVX2), "
+                        "one element per lane. false: one at a time with the same "
+                        "arithmetic, the reference the vectorised kernel is tested against; "
+                        "results agree to round-off.");
       prm.declare_entry("Bulk viscosity", "true", dealii::Patterns::Bool(),
                         "Linear + quadratic bulk viscosity to damp shock noise; its work is "
                         "reported as an energy term.");
@@ -90,6 +96,7 @@ namespace IceImpact
       const ScopedSubsection scope(prm, "Element");
       finite_deformation       = prm.get("Kinematics") == "finite deformation";
       hourglass_coefficient    = get_number(prm, "Hourglass coefficient");
+      vectorized               = prm.get_bool("Vectorized kernel");
       bulk_viscosity           = prm.get_bool("Bulk viscosity");
       bulk_viscosity_quadratic = get_number(prm, "Bulk viscosity quadratic");
       bulk_viscosity_linear    = get_number(prm, "Bulk viscosity linear");

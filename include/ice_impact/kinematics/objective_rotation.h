@@ -49,34 +49,56 @@ namespace IceImpact
 
     /**
      * The Hughes-Winget rotation in closed form on plain arrays, for the
-     * element kernel: with W = skew L = [ω]ₓ and h = ω/2, the Cayley
-     * transform is R = I + 2/(1 + h·h) ([h]ₓ + [h]ₓ²).
+     * element kernels (@p Number: double, or several elements in SIMD
+     * lanes): with W = skew L = [ω]ₓ and h = ω/2, the Cayley transform is
+     * R = I + 2/(1 + h·h) ([h]ₓ + [h]ₓ²).
      */
-    inline void
-    cayley_rotation(const double (&L)[3][3], double (&R)[3][3])
+    template <typename Number>
+    DEAL_II_ALWAYS_INLINE inline void
+    cayley_rotation(const Number (&L)[3][3], Number (&R)[3][3])
     {
       // [h]ₓ = W/2, W = (L - Lᵀ)/2.
-      const double h0 = 0.25 * (L[2][1] - L[1][2]);
-      const double h1 = 0.25 * (L[0][2] - L[2][0]);
-      const double h2 = 0.25 * (L[1][0] - L[0][1]);
-      const double c  = 2. / (1. + h0 * h0 + h1 * h1 + h2 * h2);
-      const double H[3][3] = {{0, -h2, h1}, {h2, 0, -h0}, {-h1, h0, 0}};
+      const Number h0      = 0.25 * (L[2][1] - L[1][2]);
+      const Number h1      = 0.25 * (L[0][2] - L[2][0]);
+      const Number h2      = 0.25 * (L[1][0] - L[0][1]);
+      const Number c       = 2. / (1. + h0 * h0 + h1 * h1 + h2 * h2);
+      const Number zero    = 0.;
+      const Number H[3][3] = {{zero, -h2, h1}, {h2, zero, -h0}, {-h1, h0, zero}};
       for (unsigned int i = 0; i < 3; ++i)
         for (unsigned int j = 0; j < 3; ++j)
-          R[i][j] = (i == j) + c * (H[i][j] + H[i][0] * H[0][j] + H[i][1] * H[1][j] + H[i][2] * H[2][j]);
+          R[i][j] = (i == j ? 1. : 0.) +
+                    c * (H[i][j] + H[i][0] * H[0][j] + H[i][1] * H[1][j] + H[i][2] * H[2][j]);
     }
 
-    /** t ← R t Rᵀ for a symmetric tensor, on plain arrays. */
-    inline void
-    rotate_in_place(SymmetricTensor<2, 3> &t, const double (&R)[3][3])
+    /**
+     * t ← R t Rᵀ for a symmetric tensor held as a full 3 x 3 array (both
+     * halves are read and written).
+     */
+    template <typename Number>
+    DEAL_II_ALWAYS_INLINE inline void
+    rotate_in_place(Number (&t)[3][3], const Number (&R)[3][3])
     {
-      double A[3][3]; // R t
+      Number A[3][3]; // R t
       for (unsigned int i = 0; i < 3; ++i)
         for (unsigned int j = 0; j < 3; ++j)
           A[i][j] = R[i][0] * t[0][j] + R[i][1] * t[1][j] + R[i][2] * t[2][j];
       for (unsigned int i = 0; i < 3; ++i)
         for (unsigned int j = i; j < 3; ++j)
-          t[i][j] = A[i][0] * R[j][0] + A[i][1] * R[j][1] + A[i][2] * R[j][2];
+          t[i][j] = t[j][i] = A[i][0] * R[j][0] + A[i][1] * R[j][1] + A[i][2] * R[j][2];
+    }
+
+    /** t ← R t Rᵀ for a SymmetricTensor. */
+    inline void
+    rotate_in_place(SymmetricTensor<2, 3> &t, const double (&R)[3][3])
+    {
+      double full[3][3];
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = 0; j < 3; ++j)
+          full[i][j] = t[i][j];
+      rotate_in_place(full, R);
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int j = i; j < 3; ++j)
+          t[i][j] = full[i][j];
     }
 
     /** Rotation by @p angle [rad] about the unit vector @p axis (Rodrigues). */

@@ -23,6 +23,12 @@ namespace IceImpact
        * stiffness a fully integrated cube gives the mode.
        */
       double hourglass_coefficient = 0.05;
+      /**
+       * One-point hexahedra computed several at a time, one per SIMD lane
+       * (element_lanes.h); false: one at a time, the same arithmetic (the
+       * reference the vectorised kernel is tested against).
+       */
+      bool vectorized = true;
       /** LS-DYNA-style bulk viscosity q = ρ l (C_q l ε̇_v² - C_l c ε̇_v), ε̇_v < 0. */
       bool   bulk_viscosity = true;
       double bulk_viscosity_quadratic = 1.5;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <deal.II/base/config.h>
+
 namespace IceImpact
 {
   namespace Solver
@@ -25,6 +27,9 @@ namespace IceImpact
      * arbitrary hexahedra. Then the velocity gradient is
      * L = (1/V) Σ_p ṽ_p ⊗ g_p and the nodal forces of a stress σ are
      * f_I = (1/8) Σ_p Λ_pI (σ g_p).
+     *
+     * The transforms take any number type with double arithmetic: double,
+     * or ElementLanes (element_lanes.h), one element per SIMD lane.
      */
     namespace Hexahedron
     {
@@ -38,17 +43,18 @@ namespace IceImpact
        * along ξ, η, ζ, kept in registers (storing and re-reading partial
        * results stalls store forwarding).
        */
-      inline void
-      to_modes(const double (&x)[8][3], double (&a)[8][3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline void
+      to_modes(const Number (&x)[8][3], Number (&a)[8][3])
       {
         for (unsigned int c = 0; c < 3; ++c)
           {
-            const double s01 = x[0][c] + x[1][c], d01 = x[1][c] - x[0][c];
-            const double s23 = x[2][c] + x[3][c], d23 = x[3][c] - x[2][c];
-            const double s45 = x[4][c] + x[5][c], d45 = x[5][c] - x[4][c];
-            const double s67 = x[6][c] + x[7][c], d67 = x[7][c] - x[6][c];
-            const double p0 = s01 + s23, p2 = s23 - s01, p1 = d01 + d23, p3 = d23 - d01;
-            const double p4 = s45 + s67, p6 = s67 - s45, p5 = d45 + d67, p7 = d67 - d45;
+            const Number s01 = x[0][c] + x[1][c], d01 = x[1][c] - x[0][c];
+            const Number s23 = x[2][c] + x[3][c], d23 = x[3][c] - x[2][c];
+            const Number s45 = x[4][c] + x[5][c], d45 = x[5][c] - x[4][c];
+            const Number s67 = x[6][c] + x[7][c], d67 = x[7][c] - x[6][c];
+            const Number p0 = s01 + s23, p2 = s23 - s01, p1 = d01 + d23, p3 = d23 - d01;
+            const Number p4 = s45 + s67, p6 = s67 - s45, p5 = d45 + d67, p7 = d67 - d45;
             a[0][c] = 0.125 * (p0 + p4);
             a[4][c] = 0.125 * (p4 - p0);
             a[1][c] = 0.125 * (p1 + p5);
@@ -61,18 +67,19 @@ namespace IceImpact
       }
 
       /** f_I = (1/8) Σ_p Λ_pI F_p (the transpose butterfly, scaled). */
-      inline void
-      from_modes(const double (&F)[8][3], double (&f)[8][3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline void
+      from_modes(const Number (&F)[8][3], Number (&f)[8][3])
       {
         for (unsigned int c = 0; c < 3; ++c)
           {
             // ζ, then η, then ξ (transposes of the forward stages).
-            const double q0 = F[0][c] - F[4][c], q4 = F[0][c] + F[4][c];
-            const double q1 = F[1][c] - F[5][c], q5 = F[1][c] + F[5][c];
-            const double q2 = F[2][c] - F[6][c], q6 = F[2][c] + F[6][c];
-            const double q3 = F[3][c] - F[7][c], q7 = F[3][c] + F[7][c];
-            const double r0 = q0 - q2, r2 = q0 + q2, r1 = q1 - q3, r3 = q1 + q3;
-            const double r4 = q4 - q6, r6 = q4 + q6, r5 = q5 - q7, r7 = q5 + q7;
+            const Number q0 = F[0][c] - F[4][c], q4 = F[0][c] + F[4][c];
+            const Number q1 = F[1][c] - F[5][c], q5 = F[1][c] + F[5][c];
+            const Number q2 = F[2][c] - F[6][c], q6 = F[2][c] + F[6][c];
+            const Number q3 = F[3][c] - F[7][c], q7 = F[3][c] + F[7][c];
+            const Number r0 = q0 - q2, r2 = q0 + q2, r1 = q1 - q3, r3 = q1 + q3;
+            const Number r4 = q4 - q6, r6 = q4 + q6, r5 = q5 - q7, r7 = q5 + q7;
             f[0][c] = 0.125 * (r0 - r1);
             f[1][c] = 0.125 * (r0 + r1);
             f[2][c] = 0.125 * (r2 - r3);
@@ -97,19 +104,20 @@ namespace IceImpact
        * of the hexahedron with modal coordinates @p a. Written out on local
        * variables so that the compiler keeps everything in registers.
        */
-      inline double
-      volume_gradient(const double (&a)[8][3], double (&g)[8][3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline Number
+      volume_gradient(const Number (&a)[8][3], Number (&g)[8][3])
       {
         constexpr double e = 8. / 3.;
         // A = a1 (ξ), B = a2 (η), C = a4 (ζ), F = a3 (ξη), E = a5 (ξζ), D = a6 (ηζ).
-        const double A0 = a[1][0], A1 = a[1][1], A2 = a[1][2];
-        const double B0 = a[2][0], B1 = a[2][1], B2 = a[2][2];
-        const double C0 = a[4][0], C1 = a[4][1], C2 = a[4][2];
-        const double F0 = a[3][0], F1 = a[3][1], F2 = a[3][2];
-        const double E0 = a[5][0], E1 = a[5][1], E2 = a[5][2];
-        const double D0 = a[6][0], D1 = a[6][1], D2 = a[6][2];
+        const Number A0 = a[1][0], A1 = a[1][1], A2 = a[1][2];
+        const Number B0 = a[2][0], B1 = a[2][1], B2 = a[2][2];
+        const Number C0 = a[4][0], C1 = a[4][1], C2 = a[4][2];
+        const Number F0 = a[3][0], F1 = a[3][1], F2 = a[3][2];
+        const Number E0 = a[5][0], E1 = a[5][1], E2 = a[5][2];
+        const Number D0 = a[6][0], D1 = a[6][1], D2 = a[6][2];
 #define ICE_IMPACT_CROSS(X, Y, n)                                               \
-  const double n##0 = X##1 * Y##2 - X##2 * Y##1, n##1 = X##2 * Y##0 - X##0 * Y##2, \
+  const Number n##0 = X##1 * Y##2 - X##2 * Y##1, n##1 = X##2 * Y##0 - X##0 * Y##2, \
                n##2 = X##0 * Y##1 - X##1 * Y##0
         ICE_IMPACT_CROSS(B, C, BC);
         ICE_IMPACT_CROSS(E, F, EF);

@@ -1,0 +1,86 @@
+// The vectorised one-point hexahedron kernel ('Element/Vectorized kernel',
+// one element per SIMD lane, solver/element_lanes.h) against the scalar
+// kernel, one element at a time with the same arithmetic: the eroding
+// sphere (elastic, plastic and failing elements in the same lane groups,
+// lane groups cut short at the end of each material range, contact and
+// erosion) must give the same time history to round-off (1e-12 of each
+// column's peak) and erode the same elements. The energy account of both
+// must close to 1 %.
+
+#include <deal.II/base/mpi.h>
+
+#include <cmath>
+
+#include "eroding_sphere.h"
+#include "tests.h"
+
+using namespace IceImpact;
+using testing::fmt;
+
+namespace
+{
+  constexpr unsigned int last_step = 500;
+
+  std::vector<std::vector<double>>
+  run(const std::string &vectorized, double &energy_error)
+  {
+    const Collision::Run scenario = testing::eroding_sphere(R"(
+      subsection Element
+        set Vectorized kernel = )" + vectorized + R"(
+      end
+    )");
+    auto                             solver = scenario.make_solver(MPI_COMM_WORLD);
+    std::vector<std::vector<double>> history;
+    while (solver->get_step() < last_step)
+      {
+        solver->advance();
+        if (solver->get_step() % 5 == 0)
+          history.push_back(testing::time_history_row(*solver));
+      }
+    energy_error = std::abs(solver->energies().relative_error());
+    if (getenv("SHOW")) std::printf("%.17g\n", history.back()[9]);
+    return history;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const bool root  = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+  const auto check = [&](const bool ok, const std::string &what) {
+    if (root)
+      testing::check(ok, what);
+  };
+
+  double     scalar_error, vector_error;
+  const auto scalar = run("false", scalar_error);
+  const auto vector = run("true", vector_error);
+
+  const unsigned int eroded = scalar.back()[19];
+  check(eroded > 0 && eroded == vector.back()[19],
+        "both kernels erode the same number of elements (" + std::to_string(eroded) + ")");
+
+  double worst = scalar.size() == vector.size() ? 0 : 1e300;
+  for (unsigned int j = 0; j < scalar[0].size() && worst < 1e300; ++j)
+    {
+      if (j == 3 || j == 4 || j == 18)
+        continue; // transverse forces (round-off noise) and the balance error (a difference)
+      double peak = 0;
+      for (const auto &r : scalar)
+        peak = std::max(peak, std::abs(r[j]));
+      for (unsigned int i = 0; i < scalar.size(); ++i)
+        if (peak > 0)
+          worst = std::max(worst, std::abs(scalar[i][j] - vector[i][j]) / peak);
+    }
+  if (getenv("SHOW")) std::printf("worst %g\n", worst);
+  check(worst <= 1e-12, "every time-history column agrees to round-off (" +
+                          std::string(worst <= 1e-12 ? "within 1e-12" : "worst " + fmt(worst, 2)) +
+                          " of the column's peak)");
+  check(scalar_error <= 0.01 && vector_error <= 0.01,
+        "energy account closes: " + fmt(100 * scalar_error, 2) + " % and " + fmt(100 * vector_error, 2) +
+          " % of the external work");
+  if (root)
+    return testing::finish();
+  return 0;
+}
