@@ -8,6 +8,9 @@
 //   block   the peer case "ice block crush": 32 x 32 x 32 hexahedra of 0.05 m
 //           (a 1.6 m cube) of Table 1 ice at -1 C, bottom fixed, top driven
 //           down at 2 m/s for 0.024 s (about 2 200 steps)
+//   block:N the same block with N x N x N elements of 0.05 m (memory per
+//           element of a large mesh, where the libraries' fixed memory no
+//           longer counts)
 //   sphere  the paper's 50 mm spherical iceberg struck by the rigid plate at
 //           2 m/s, for a fixed number of steps (default 500)
 //   sphere-self  the same with the eroding self-contact of the ice (the
@@ -18,7 +21,7 @@
 // (Element/Vectorized kernel = false), the reference of the vectorised kernel.
 //
 //   cmake --build build --target collision-benchmark
-//   mpirun -n N build/bench/collision-benchmark block|sphere|sphere-self [steps] [scalar]
+//   mpirun -n N build/bench/collision-benchmark block|block:N|sphere|sphere-self [steps] [scalar]
 
 #include <deal.II/base/mpi.h>
 
@@ -147,21 +150,39 @@ main(int argc, char **argv)
   const bool        root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
   const std::string name = argc > 1 ? argv[1] : "block";
   const bool        scalar = argc > 3 && std::string(argv[3]) == "scalar";
-  if ((name != "block" && name != "sphere" && name != "sphere-self") ||
+  const bool        block  = name == "block" || name.rfind("block:", 0) == 0;
+  const int         block_cells = name.rfind("block:", 0) == 0 ? std::atoi(name.c_str() + 6) : 32;
+  if ((!block && name != "sphere" && name != "sphere-self") || block_cells < 1 ||
       (argc > 3 && !scalar) || argc > 4)
     {
       if (root)
-        std::cerr << "usage: collision-benchmark block|sphere|sphere-self [steps] [scalar]\n";
+        std::cerr << "usage: collision-benchmark block|block:N|sphere|sphere-self [steps] [scalar]\n";
       return 2;
     }
   const unsigned int max_steps =
-    argc > 2 && std::atoi(argv[2]) > 0 ? std::atoi(argv[2]) : (name == "block" ? 1000000 : 500);
+    argc > 2 && std::atoi(argv[2]) > 0 ? std::atoi(argv[2]) : (block ? 1000000 : 500);
 
   const double baseline_rss = dealii::Utilities::MPI::sum(status_bytes("VmRSS"), comm);
 
   dealii::ParameterHandler prm;
   declare_parameters(prm);
-  prm.parse_input_from_string(name == "block" ? block_case : sphere_case);
+  prm.parse_input_from_string(block ? block_case : sphere_case);
+  if (block_cells != 32)
+    {
+      const double edge = 0.05 * block_cells;
+      prm.enter_subsection("Bodies");
+      prm.enter_subsection("iceberg");
+      prm.enter_subsection("Shapes");
+      prm.enter_subsection("block");
+      prm.set("Size", std::to_string(edge) + ", " + std::to_string(edge) + ", " + std::to_string(edge));
+      prm.leave_subsection();
+      prm.leave_subsection();
+      prm.enter_subsection("Boundary conditions");
+      prm.set("Driven nodes", "plane z " + std::to_string(edge));
+      prm.leave_subsection();
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
   if (name == "sphere-self")
     {
       prm.enter_subsection("Contact");
@@ -185,6 +206,7 @@ main(int argc, char **argv)
     solver->advance();
   const double loop =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double loop_rss = dealii::Utilities::MPI::sum(status_bytes("VmRSS"), comm);
 
   // One VTU snapshot, timed separately (output cost per element-cycle of a
   // run writing every 1000 steps).
@@ -206,10 +228,6 @@ main(int argc, char **argv)
   const auto & dofs      = solver->get_dof_handler();
   const double tria_b    = sum(dofs.get_triangulation().memory_consumption());
   const double dof_b     = sum(dofs.memory_consumption());
-  double       coarse    = 0;
-  for (const auto &body : solver->get_bodies())
-    coarse += body.mesh->memory_consumption();
-  const double coarse_b  = sum(coarse);
   const double element_b = sum(element_array_bytes(solver->get_elements()) +
                                bytes(solver->get_element_cells()));
   const double nodal_b   = sum(6 * solver->get_velocity().memory_consumption());
@@ -253,12 +271,12 @@ main(int argc, char **argv)
                 << "  resident memory per element [KB], all ranks (" << elements
                 << " elements):\n"
                 << "    after setup (VmRSS)          " << std::setw(8) << kb(setup_rss) << '\n'
-                << "    at the end (VmRSS)           " << std::setw(8) << kb(end_rss) << '\n'
+                << "    after the loop (VmRSS)       " << std::setw(8) << kb(loop_rss) << '\n'
+                << "    after the VTU output (VmRSS) " << std::setw(8) << kb(end_rss) << '\n'
                 << "    peak (VmHWM)                 " << std::setw(8) << kb(peak_rss) << '\n'
                 << "    before setup (libraries, MPI)" << std::setw(8) << kb(baseline_rss) << '\n'
                 << "    of it: p4est + triangulation " << std::setw(8) << kb(tria_b) << '\n'
                 << "           DoF handler (hp)      " << std::setw(8) << kb(dof_b) << '\n'
-                << "           serial body meshes    " << std::setw(8) << kb(coarse_b) << '\n'
                 << "           element arrays        " << std::setw(8) << kb(element_b) << '\n'
                 << "           6 nodal vectors       " << std::setw(8) << kb(nodal_b) << '\n';
     }

@@ -8,7 +8,12 @@
 // held face equals the plate force within 5 %. Without the interface the
 // pieces pass through each other and the held face carries nothing, which
 // the second run shows. On 2 ranks the cut is the partition boundary; the
-// serial run is the reference there (plate force within 1e-6 of its peak).
+// serial run is the reference there: plate force within 1e-6 of its peak
+// until the pieces touch, and its mean over the last 2 ms within 0.1 %.
+// (Once the pieces touch, the run amplifies round-off: a change of the
+// hourglass coefficient by 2e-13 of itself changes the number of nodes in
+// self-contact by 1.6 % and the kinetic energy by 0.1 %, so that the order
+// in which the ranks sum their forces is visible there at about 1e-5.)
 
 #include <deal.II/base/mpi.h>
 
@@ -33,6 +38,8 @@ namespace
     double              balance_error = 0;
     unsigned int        searches = 0;
     std::vector<double> force_history;
+    /** Samples of force_history before the pieces touch. */
+    unsigned int samples_before_touch = 0;
   };
 
   Result
@@ -94,7 +101,11 @@ namespace
         solver->advance();
         const double force = solver->contact_report(false).normal_force;
         if (solver->get_step() % 10 == 0)
-          r.force_history.push_back(force);
+          {
+            r.force_history.push_back(force);
+            if (solver->get_time() < gap / speed)
+              r.samples_before_touch = r.force_history.size();
+          }
         if (solver->get_time() < end_time - window)
           continue;
         r.plate_force += force;
@@ -140,12 +151,16 @@ main(int argc, char **argv)
           const bool   same  = serial.force_history.size() == with.force_history.size();
           for (unsigned int k = 0; same && k < serial.force_history.size(); ++k)
             {
-              worst = std::max(worst, std::abs(serial.force_history[k] - with.force_history[k]));
-              peak  = std::max(peak, std::abs(serial.force_history[k]));
+              if (k < serial.samples_before_touch)
+                worst = std::max(worst, std::abs(serial.force_history[k] - with.force_history[k]));
+              peak = std::max(peak, std::abs(serial.force_history[k]));
             }
-          check(same && peak > 0 && worst <= 1e-6 * peak,
+          check(same && serial.samples_before_touch > 10 && peak > 0 && worst <= 1e-6 * peak,
                 "1 and " + std::to_string(n_ranks) +
-                  " ranks: plate force history within 1e-6 of its peak");
+                  " ranks: plate force history within 1e-6 of the peak until the pieces touch");
+          check(testing::relatively_close(with.plate_force, serial.plate_force, 1e-3),
+                "1 and " + std::to_string(n_ranks) +
+                  " ranks: mean plate force of the last 2 ms within 0.1 %");
           MPI_Comm_free(&self);
         }
     }

@@ -1,5 +1,5 @@
 // The vectorised one-point hexahedron kernel ('Element/Vectorized kernel',
-// one element per SIMD lane, solver/element_lanes.h) against the scalar
+// one element per SIMD lane, utilities/simd_lanes.h) against the scalar
 // kernel, one element at a time with the same arithmetic: the eroding
 // sphere (elastic, plastic and failing elements in the same lane groups,
 // lane groups cut short at the end of each material range, contact and

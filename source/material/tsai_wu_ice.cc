@@ -1,7 +1,9 @@
 #include <ice_impact/material/tsai_wu_ice.h>
 #include <ice_impact/utilities/input_error.h>
 
+#include <array>
 #include <cmath>
+#include <optional>
 
 namespace IceImpact
 {
@@ -70,11 +72,86 @@ namespace IceImpact
 
 
     void
+    TsaiWuIce::finish_update(const SymmetricTensor<2, 3> &trial,
+                             const TsaiWuCoefficients &   c,
+                             TsaiWuReturn &               r,
+                             PointState &                 state,
+                             double *                     row) const
+    {
+      // The cap belongs to the failure criterion (paper Eq. 2's cut-off):
+      // off with 'Erosion = false', like the other tensile choices.
+      if (failure.enabled &&
+          failure.tensile_failure == IceFailureCriterion::TensileFailure::pressure_cap)
+        apply_tensile_pressure_cap(trial, c, elastic.bulk_modulus, elastic.shear_modulus,
+                                   failure.cutoff_pressure, r);
+      state.stress = r.stress;
+      if (r.plastic)
+        {
+          state.plastic_strain += r.plastic_strain_increment;
+          state.equivalent_plastic_strain +=
+            std::sqrt(2. / 3. * (r.plastic_strain_increment * r.plastic_strain_increment));
+        }
+      if (failure.enabled &&
+          failure.tensile_failure == IceFailureCriterion::TensileFailure::pressure_only &&
+          pressure(state.stress) < failure.cutoff_pressure)
+        {
+          // The tensile stress is released at once; the crack can close.
+          row[cracked_index] = 1.;
+          state.stress       = SymmetricTensor<2, 3>();
+        }
+    }
+
+
+    void
     TsaiWuIce::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
                                const dealii::ArrayView<PointState> &states,
                                const HistoryView &                  history) const
     {
       AssertDimension(increments.size(), states.size());
+      // Plastic points of the associated flow rule wait here until there
+      // is one per SIMD lane, then iterate together
+      // (tsai_wu_associated_multiplier()): elastic points in between do not
+      // break the group up.
+      constexpr unsigned int W = Lanes<SimdLanes>::size;
+      struct Waiting
+      {
+        unsigned int          q;
+        SymmetricTensor<2, 3> stress;
+        TsaiWuCoefficients    c;
+        TsaiWuTrial           trial;
+      };
+      std::array<std::optional<Waiting>, W> waiting;
+      unsigned int                          n_waiting = 0;
+      const auto                            return_waiting = [&]() {
+        double J2[W], p[W], a0[W], a1[W], a2[W], f[W], tolerance[W];
+        for (unsigned int l = 0; l < W; ++l)
+          {
+            // Lanes past the waiting points repeat the first one, inactive.
+            const Waiting &w = *waiting[l < n_waiting ? l : 0];
+            J2[l]            = w.trial.J2;
+            p[l]             = w.trial.pressure;
+            a0[l]            = w.c.a0;
+            a1[l]            = w.c.a1;
+            a2[l]            = w.c.a2;
+            f[l]             = w.trial.yield_function;
+            tolerance[l]     = w.trial.tolerance;
+          }
+        using L = Lanes<SimdLanes>;
+        SimdLanes       iterations;
+        const SimdLanes x = tsai_wu_associated_multiplier(
+          L::load(J2), L::load(p), L::load(a0), L::load(a1), L::load(a2), L::load(f),
+          L::load(tolerance), elastic.bulk_modulus, elastic.shear_modulus,
+          SimdLanes([&](auto l) { return l < n_waiting ? 1. : 0.; }) > 0., iterations);
+        for (unsigned int l = 0; l < n_waiting; ++l)
+          {
+            const Waiting &w = *waiting[l];
+            TsaiWuReturn   r = tsai_wu_associated_result(w.trial, w.c, elastic.bulk_modulus,
+                                                       elastic.shear_modulus, x[l], iterations[l]);
+            finish_update(w.stress, w.c, r, states[w.q], history[w.q]);
+          }
+        n_waiting = 0;
+      };
+
       for (unsigned int q = 0; q < states.size(); ++q)
         {
           PointState &state = states[q];
@@ -92,30 +169,25 @@ namespace IceImpact
           const SymmetricTensor<2, 3> trial =
             elastic.elastic_predictor(state.stress, increments[q]);
           const TsaiWuCoefficients c = coefficients_of(row);
-          TsaiWuReturn             r = tsai_wu_return_mapping(
-            trial, c, elastic.bulk_modulus, elastic.shear_modulus, flow);
-          // The cap belongs to the failure criterion (paper Eq. 2's cut-off):
-          // off with 'Erosion = false', like the other tensile choices.
-          if (failure.enabled &&
-              failure.tensile_failure == IceFailureCriterion::TensileFailure::pressure_cap)
-            apply_tensile_pressure_cap(trial, c, elastic.bulk_modulus, elastic.shear_modulus,
-                                       failure.cutoff_pressure, r);
-          state.stress = r.stress;
-          if (r.plastic)
+          TsaiWuReturn r;
+          if (flow == FlowRule::associated)
             {
-              state.plastic_strain += r.plastic_strain_increment;
-              state.equivalent_plastic_strain +=
-                std::sqrt(2. / 3. * (r.plastic_strain_increment * r.plastic_strain_increment));
+              const TsaiWuTrial t(trial, c);
+              if (t.plastic())
+                {
+                  waiting[n_waiting].emplace(Waiting{q, trial, c, t});
+                  if (++n_waiting == W)
+                    return_waiting();
+                  continue;
+                }
+              r.stress = trial;
             }
-          if (failure.enabled &&
-              failure.tensile_failure == IceFailureCriterion::TensileFailure::pressure_only &&
-              pressure(state.stress) < failure.cutoff_pressure)
-            {
-              // The tensile stress is released at once; the crack can close.
-              row[cracked_index] = 1.;
-              state.stress       = SymmetricTensor<2, 3>();
-            }
+          else
+            r = tsai_wu_non_dilatant_return(trial, c, elastic.shear_modulus);
+          finish_update(trial, c, r, state, row);
         }
+      if (n_waiting > 0)
+        return_waiting();
     }
 
 

@@ -341,6 +341,7 @@ namespace IceImpact
       AssertThrow(file.value("record_size") == size, mismatch("the size of the element history"));
 
       create_coarse_mesh();
+      release_body_meshes();
       const auto &tree_of = triangulation.get_coarse_cell_to_p4est_tree_permutation();
       AssertThrow(tree_of.size() == std::accumulate(file["cells_per_rank"].begin(),
                                                     file["cells_per_rank"].end(), 0.),

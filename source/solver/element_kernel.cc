@@ -1,6 +1,6 @@
 #include <ice_impact/kinematics/objective_rotation.h>
 #include <ice_impact/solver/element_kernel.h>
-#include <ice_impact/solver/element_lanes.h>
+#include <ice_impact/utilities/simd_lanes.h>
 #include <ice_impact/solver/hexahedron.h>
 
 #include <algorithm>
@@ -17,9 +17,11 @@ namespace IceImpact
 
       /**
        * Elements handled together: one virtual material call per batch. A
-       * multiple of every lane count.
+       * multiple of every lane count, and small enough that a batch's
+       * scratch (about 17 KB with 8 lanes) stays in the L1 cache: 64
+       * elements cost 30 % more per element on the 50 mm sphere.
        */
-      constexpr unsigned int batch_size = 64;
+      constexpr unsigned int batch_size = 32;
 
       /** Component k of a SymmetricTensor<2, 3> is (i, j) = (row[k], column[k]). */
       constexpr unsigned int row[6]    = {0, 1, 2, 0, 0, 1};
@@ -75,7 +77,7 @@ namespace IceImpact
       /**
        * The kernel of compute_internal_forces() for Lanes<Number>::size
        * elements at a time: Number is double (the scalar reference) or
-       * ElementLanes (one element per SIMD lane). Every lane does the
+       * SimdLanes (one element per SIMD lane). Every lane does the
        * same arithmetic as the scalar kernel; what differs per element --
        * failure, inversion, the nodes its forces go to -- is decided lane
        * by lane, so elastic, plastic and failing elements share a batch.
@@ -263,11 +265,12 @@ namespace IceImpact
                         lane_max(largest_section, g[p][0] * g[p][0] + g[p][1] * g[p][1] + g[p][2] * g[p][2]);
                     const Number length = 2. * V_mid / lane_sqrt(largest_section);
                     const Number c      = lane_sqrt(wave_modulus / rho);
-                    s.bulk_viscosity    = where_negative(
-                      rate,
+                    s.bulk_viscosity    = lane_select(
+                      rate < 0.,
                       rho * length *
                         (settings.bulk_viscosity_quadratic * length * rate * rate -
-                         settings.bulk_viscosity_linear * c * rate));
+                         settings.bulk_viscosity_linear * c * rate),
+                      Number(0.));
                   }
               }
 
@@ -467,7 +470,7 @@ namespace IceImpact
                             const unsigned int         end)
     {
       return settings.vectorized ?
-               compute_in_lanes<ElementLanes>(model, settings, dt, nodal, elements, begin, end) :
+               compute_in_lanes<SimdLanes>(model, settings, dt, nodal, elements, begin, end) :
                compute_in_lanes<double>(model, settings, dt, nodal, elements, begin, end);
     }
 

@@ -12,6 +12,8 @@
 #include <ice_impact/solver/solid_shell_kernel.h>
 #include <ice_impact/utilities/input_error.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -137,6 +139,7 @@ namespace IceImpact
       build_node_sets();
       setup_mass_scaling();
       set_temperatures();
+      release_body_meshes();
       for (const auto &interface : interfaces)
         interface->setup(contact_view(), true);
 
@@ -499,6 +502,17 @@ namespace IceImpact
           view.body_is_rigid.push_back(b.is_rigid());
         }
       return view;
+    }
+
+
+    void
+    ExplicitSolver::release_body_meshes()
+    {
+      for (Body &b : bodies)
+        b.mesh.reset();
+      // Building the meshes leaves freed pages in the allocator's arenas;
+      // hand them back so that the resident memory is what the run holds.
+      malloc_trim(0);
     }
 
 

@@ -126,6 +126,18 @@ namespace IceImpact
       }
 
     private:
+      /**
+       * The rest of a point's update once its return @p r of the elastic
+       * trial stress @p trial is known: the tensile cap or crack of the
+       * failure criterion, stress, plastic strain.
+       */
+      void
+      finish_update(const SymmetricTensor<2, 3> &trial,
+                    const TsaiWuCoefficients &   c,
+                    TsaiWuReturn &               r,
+                    PointState &                 state,
+                    double *                     row) const;
+
       /** Stress update of a point cracked in tension ('pressure only'). */
       void
       update_cracked(const SymmetricTensor<2, 3> &increment, PointState &state) const;

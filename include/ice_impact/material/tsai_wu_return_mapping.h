@@ -3,6 +3,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <ice_impact/material/tsai_wu_yield_surface.h>
+#include <ice_impact/utilities/simd_lanes.h>
 
 #include <algorithm>
 #include <cmath>
@@ -44,11 +45,38 @@ namespace IceImpact
       bool capped = false;
     };
 
+    /** The trial state of a return mapping: pressure, deviator, J2, f. */
+    struct TsaiWuTrial
+    {
+      double                        pressure;
+      dealii::SymmetricTensor<2, 3> deviator;
+      double                        J2;
+      double                        yield_function;
+      /** |f| below which the return has converged: 1e-12 of the surface's scale. */
+      double tolerance;
+
+      TsaiWuTrial(const dealii::SymmetricTensor<2, 3> &trial_stress, const TsaiWuCoefficients &c)
+        : pressure(-dealii::trace(trial_stress) / 3.)
+        , deviator(dealii::deviator(trial_stress))
+        , J2(0.5 * (deviator * deviator))
+        , yield_function(c.yield_function(J2, pressure))
+        , tolerance(1e-12 * c.scale())
+      {}
+
+      /** Outside the surface (beyond the tolerance): the step is plastic. */
+      bool
+      plastic() const
+      {
+        return yield_function > tolerance;
+      }
+    };
+
     /**
-     * Exact backward-Euler return mapping for f = J2 - (a0 + a1 p + a2 p²)
+     * Δλ of the exact backward-Euler return for f = J2 - (a0 + a1 p + a2 p²)
      * of paper Eq. (1) with associated flow and isotropic elasticity
-     * (derivation in doc/ice_model.md). With
-     * Δεp = Δλ ∂f/∂σ = Δλ (s + (a1 + 2 a2 p)/3 I):
+     * (derivation in doc/ice_model.md), for one plastic trial state or for
+     * several at once (Number = SimdLanes, one point per lane, each with
+     * its own coefficients). With Δεp = Δλ ∂f/∂σ = Δλ (s + (a1 + 2 a2 p)/3 I):
      *
      *   s = s_tr / (1 + 2 G Δλ),   p = (p_tr + K a1 Δλ) / (1 - 2 K a2 Δλ),
      *   g(Δλ) = J2_tr / (1 + 2 G Δλ)² - (a0 + a1 p + a2 p²) = 0.
@@ -59,78 +87,117 @@ namespace IceImpact
      * Newton's method started at Δλ = 0 (where g > 0) increases monotonically
      * towards it. Bisection on the bracket guards against round-off; the
      * update cannot fail and never produces NaN for finite input.
+     *
+     * Lanes: every lane takes exactly the steps of the one-lane iteration;
+     * a lane that has converged keeps its Δλ while the others go on, so
+     * points of few and of many iterations share a group. Lanes not set in
+     * @p active stay at Δλ = 0. @p iterations: the steps of each lane.
      */
+    template <typename Number>
+    DEAL_II_ALWAYS_INLINE inline Number
+    tsai_wu_associated_multiplier(const Number &                  J2_tr,
+                                  const Number &                  p_tr,
+                                  const Number &                  a0,
+                                  const Number &                  a1,
+                                  const Number &                  a2,
+                                  const Number &                  f_trial,
+                                  const Number &                  tolerance,
+                                  const double                    bulk_modulus,
+                                  const double                    shear_modulus,
+                                  typename Lanes<Number>::Mask    active,
+                                  Number &                        iterations)
+    {
+      constexpr unsigned int max_iterations = 300;
+      const double           alpha          = 2. * shear_modulus;
+      const double           kappa          = bulk_modulus;
+      const auto             evaluate       = [&](const Number &x, Number &g, Number &dg) {
+        const Number q = 1. + alpha * x;
+        const Number d = 1. - 2. * kappa * a2 * x;
+        const Number p = (p_tr + kappa * a1 * x) / d;
+        const Number m = a1 + 2. * a2 * p;
+        g              = J2_tr / (q * q) - (a0 + p * (a1 + a2 * p));
+        dg             = -2. * alpha * J2_tr / (q * q * q) - kappa * m * m / d;
+      };
+
+      Number lower = 0., upper = std::numeric_limits<double>::infinity();
+      Number x = 0., g = f_trial, dg = 0.;
+      evaluate(x, g, dg);
+      iterations = 0.;
+      for (unsigned int it = 0; it < max_iterations; ++it)
+        {
+          active = active && !(lane_abs(g) <= tolerance);
+          if (!any_lane(active))
+            break;
+          const auto above = g > 0.;
+          lower            = lane_select(active && above, x, lower);
+          upper            = lane_select(active && !above, x, upper);
+          Number next      = lane_select(dg < 0., x - g / dg,
+                                    Number(std::numeric_limits<double>::quiet_NaN()));
+          next             = lane_select(!(next > lower && next < upper),
+                                    lane_select(lane_isfinite(upper), 0.5 * (lower + upper), 2. * lower + 1e-30),
+                                    next);
+          // No representable progress: x is the root to round-off.
+          active = active && !(next == x);
+          if (!any_lane(active))
+            break;
+          x = lane_select(active, next, x);
+          Number g_next, dg_next;
+          evaluate(x, g_next, dg_next);
+          g          = lane_select(active, g_next, g);
+          dg         = lane_select(active, dg_next, dg);
+          iterations = lane_select(active, iterations + 1., iterations);
+        }
+      return x;
+    }
+
+
+    /** Stress and plastic strain of the associated return with multiplier @p x. */
+    inline TsaiWuReturn
+    tsai_wu_associated_result(const TsaiWuTrial &       trial,
+                              const TsaiWuCoefficients &c,
+                              const double              bulk_modulus,
+                              const double              shear_modulus,
+                              const double              x,
+                              const unsigned int        iterations)
+    {
+      TsaiWuReturn                        result;
+      const double                        q = 1. + 2. * shear_modulus * x;
+      const double                        p = (trial.pressure + bulk_modulus * c.a1 * x) /
+                       (1. - 2. * bulk_modulus * c.a2 * x);
+      const dealii::SymmetricTensor<2, 3> s = trial.deviator / q;
+      result.stress                         = s;
+      for (unsigned int d = 0; d < 3; ++d)
+        result.stress[d][d] -= p;
+      result.plastic_strain_increment = x * s;
+      const double volumetric         = x * (c.a1 + 2. * c.a2 * p) / 3.;
+      for (unsigned int d = 0; d < 3; ++d)
+        result.plastic_strain_increment[d][d] += volumetric;
+      result.plastic_multiplier = x;
+      result.iterations         = iterations;
+      result.plastic            = true;
+      return result;
+    }
+
+
+    /** The associated return of one trial stress (tsai_wu_associated_multiplier()). */
     inline TsaiWuReturn
     tsai_wu_associated_return(const dealii::SymmetricTensor<2, 3> &trial_stress,
                               const TsaiWuCoefficients &           c,
                               const double                         bulk_modulus,
                               const double                         shear_modulus)
     {
-      constexpr double relative_tolerance = 1e-12;
-      constexpr unsigned int max_iterations = 300;
-
-      TsaiWuReturn result;
-      const double p_tr = -dealii::trace(trial_stress) / 3.;
-      const dealii::SymmetricTensor<2, 3> s_tr = dealii::deviator(trial_stress);
-      const double J2_tr = 0.5 * (s_tr * s_tr);
-      const double tolerance = relative_tolerance * c.scale();
-
-      const double f_trial = c.yield_function(J2_tr, p_tr);
-      if (!(f_trial > tolerance))
+      const TsaiWuTrial trial(trial_stress, c);
+      if (!trial.plastic())
         {
+          TsaiWuReturn result;
           result.stress = trial_stress;
           return result;
         }
-
-      const double alpha = 2. * shear_modulus;
-      const double kappa = bulk_modulus;
-      // g and its derivative at Δλ = x (see the comment above).
-      const auto evaluate = [&](const double x, double &g, double &dg) {
-        const double q = 1. + alpha * x;
-        const double d = 1. - 2. * kappa * c.a2 * x;
-        const double p = (p_tr + kappa * c.a1 * x) / d;
-        const double m = c.a1 + 2. * c.a2 * p;
-        g  = J2_tr / (q * q) - c.yield_limit(p);
-        dg = -2. * alpha * J2_tr / (q * q * q) - kappa * m * m / d;
-      };
-
-      double lower = 0., upper = std::numeric_limits<double>::infinity();
-      double x = 0., g = f_trial, dg = 0.;
-      evaluate(x, g, dg);
-      unsigned int it = 0;
-      for (; it < max_iterations; ++it)
-        {
-          if (std::abs(g) <= tolerance)
-            break;
-          if (g > 0.)
-            lower = x;
-          else
-            upper = x;
-          double next = (dg < 0.) ? x - g / dg : std::numeric_limits<double>::quiet_NaN();
-          // Safeguard: stay strictly inside the bracket, else bisect (or
-          // expand the bracket while no upper bound is known yet).
-          if (!(next > lower && next < upper))
-            next = std::isfinite(upper) ? 0.5 * (lower + upper) : 2. * lower + 1e-30;
-          if (next == x) // no representable progress: x is the root to round-off
-            break;
-          x = next;
-          evaluate(x, g, dg);
-        }
-
-      const double q = 1. + alpha * x;
-      const double p = (p_tr + kappa * c.a1 * x) / (1. - 2. * kappa * c.a2 * x);
-      const dealii::SymmetricTensor<2, 3> s = s_tr / q;
-      result.stress = s;
-      for (unsigned int d = 0; d < 3; ++d)
-        result.stress[d][d] -= p;
-      result.plastic_strain_increment = x * s;
-      const double volumetric = x * (c.a1 + 2. * c.a2 * p) / 3.;
-      for (unsigned int d = 0; d < 3; ++d)
-        result.plastic_strain_increment[d][d] += volumetric;
-      result.plastic_multiplier = x;
-      result.iterations         = it;
-      result.plastic            = true;
-      return result;
+      double       iterations = 0;
+      const double x          = tsai_wu_associated_multiplier(trial.J2, trial.pressure, c.a0, c.a1, c.a2,
+                                                     trial.yield_function, trial.tolerance, bulk_modulus,
+                                                     shear_modulus, true, iterations);
+      return tsai_wu_associated_result(trial, c, bulk_modulus, shear_modulus, x, iterations);
     }
 
 

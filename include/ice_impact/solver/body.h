@@ -39,7 +39,8 @@ namespace IceImpact
       std::string name;
       /**
        * Serial mesh, placed, boundary ids set; each cell's material id is
-       * the index of its component in component_names.
+       * the index of its component in component_names. The solver releases
+       * it after its setup (null from then on).
        */
       std::shared_ptr<const dealii::Triangulation<3>> mesh;
       /** Names of the components (parts) for energy reporting, e.g. "outer plating". */

@@ -25,7 +25,7 @@ namespace IceImpact
       double hourglass_coefficient = 0.05;
       /**
        * One-point hexahedra computed several at a time, one per SIMD lane
-       * (element_lanes.h); false: one at a time, the same arithmetic (the
+       * (utilities/simd_lanes.h); false: one at a time, the same arithmetic (the
        * reference the vectorised kernel is tested against).
        */
       bool vectorized = true;

@@ -330,6 +330,13 @@ namespace IceImpact
       /** One coarse mesh of all bodies: cells tagged by part, no shared vertices. */
       void
       create_coarse_mesh();
+      /**
+       * Drop the bodies' serial meshes once the distributed mesh and the
+       * temperatures are set up (every rank holds them whole, about 0.35 KB
+       * per element; nothing reads them later).
+       */
+      void
+      release_body_meshes();
       void
       distribute_and_build();
       /**

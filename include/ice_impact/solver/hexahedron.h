@@ -29,7 +29,7 @@ namespace IceImpact
      * f_I = (1/8) Σ_p Λ_pI (σ g_p).
      *
      * The transforms take any number type with double arithmetic: double,
-     * or ElementLanes (element_lanes.h), one element per SIMD lane.
+     * or SimdLanes (utilities/simd_lanes.h), one element per SIMD lane.
      */
     namespace Hexahedron
     {
