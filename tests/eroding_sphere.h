@@ -1,7 +1,7 @@
 #pragma once
 
 // The eroding sphere shared by the erosion tests (restart_reproduces,
-// erosion_compaction): the 1 m hemisphere of 0.2 m elements, -1 -> -16 °C,
+// erosion_compaction, vectorized_kernel): the 1 m hemisphere of 0.2 m elements, -1 -> -16 °C,
 // struck by the rigid plate at 4 m/s with eroding single-surface contact,
 // a low failure strain so that elements erode within a few hundred steps;
 // and one time-history row of a solver.
@@ -11,6 +11,8 @@
 #include <ice_impact/application.h>
 #include <ice_impact/collision/collision_run.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -93,5 +95,32 @@ namespace testing
     for (const auto &p : solver.part_energies())
       r.insert(r.end(), {p.internal, p.plastic, p.eroded});
     return r;
+  }
+
+  /**
+   * The largest difference between two time histories of time_history_row(),
+   * column by column relative to the column's peak in @p reference; 1e300
+   * if they differ in length. Skipped: the transverse forces (round-off
+   * noise) and the balance error (itself a difference).
+   */
+  inline double
+  worst_column_difference(const std::vector<std::vector<double>> &reference,
+                          const std::vector<std::vector<double>> &other)
+  {
+    if (reference.size() != other.size() || reference.empty())
+      return 1e300;
+    double worst = 0;
+    for (unsigned int j = 0; j < reference[0].size(); ++j)
+      {
+        if (j == 3 || j == 4 || j == 18)
+          continue;
+        double peak = 0;
+        for (const auto &r : reference)
+          peak = std::max(peak, std::abs(r[j]));
+        for (unsigned int i = 0; i < reference.size(); ++i)
+          if (peak > 0)
+            worst = std::max(worst, std::abs(reference[i][j] - other[i][j]) / peak);
+      }
+    return worst;
   }
 } // namespace testing

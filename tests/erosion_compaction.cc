@@ -72,18 +72,7 @@ main(int argc, char **argv)
         "compaction at every removal redistributes the DoFs (" + std::to_string(eager_start) + " -> " +
           std::to_string(eager_end) + "); without compaction they stay (" + std::to_string(lazy_end) + ")");
 
-  double worst = eager.size() == lazy.size() ? 0 : 1e300;
-  for (unsigned int j = 0; j < eager[0].size() && worst < 1e300; ++j)
-    {
-      if (j == 3 || j == 4 || j == 18)
-        continue; // transverse forces (round-off noise) and the balance error (a difference)
-      double peak = 0;
-      for (const auto &r : eager)
-        peak = std::max(peak, std::abs(r[j]));
-      for (unsigned int i = 0; i < eager.size(); ++i)
-        if (peak > 0)
-          worst = std::max(worst, std::abs(eager[i][j] - lazy[i][j]) / peak);
-    }
+  const double worst = testing::worst_column_difference(eager, lazy);
   check(worst <= 1e-9, "every time-history column agrees to round-off (" +
                          std::string(worst <= 1e-9 ? "within 1e-9" : "worst " + fmt(worst, 2)) +
                          " of the column's peak)");

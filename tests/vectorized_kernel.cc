@@ -38,7 +38,6 @@ namespace
           history.push_back(testing::time_history_row(*solver));
       }
     energy_error = std::abs(solver->energies().relative_error());
-    if (getenv("SHOW")) std::printf("%.17g\n", history.back()[9]);
     return history;
   }
 } // namespace
@@ -61,19 +60,7 @@ main(int argc, char **argv)
   check(eroded > 0 && eroded == vector.back()[19],
         "both kernels erode the same number of elements (" + std::to_string(eroded) + ")");
 
-  double worst = scalar.size() == vector.size() ? 0 : 1e300;
-  for (unsigned int j = 0; j < scalar[0].size() && worst < 1e300; ++j)
-    {
-      if (j == 3 || j == 4 || j == 18)
-        continue; // transverse forces (round-off noise) and the balance error (a difference)
-      double peak = 0;
-      for (const auto &r : scalar)
-        peak = std::max(peak, std::abs(r[j]));
-      for (unsigned int i = 0; i < scalar.size(); ++i)
-        if (peak > 0)
-          worst = std::max(worst, std::abs(scalar[i][j] - vector[i][j]) / peak);
-    }
-  if (getenv("SHOW")) std::printf("worst %g\n", worst);
+  const double worst = testing::worst_column_difference(scalar, vector);
   check(worst <= 1e-12, "every time-history column agrees to round-off (" +
                           std::string(worst <= 1e-12 ? "within 1e-12" : "worst " + fmt(worst, 2)) +
                           " of the column's peak)");
