@@ -31,6 +31,7 @@ import time
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PRM = os.path.join(ROOT, "prm", "fpso", "study")
 SHAPES = ("prism", "cube", "sphere", "cone")
+SHAPE_ORDER = ("cone", "sphere", "prism", "cube")  # by the expected wall time of a run
 
 # name -> (model, surface T, core T, exponential rate)
 PROFILES = {
@@ -293,8 +294,12 @@ def main():
         print(f"FPSO study, {args.resolution} resolution, {len(selected)} run(s) in {args.study_dir}")
         start = time.time()
         from concurrent.futures import ThreadPoolExecutor
+        # Longest runs first, so that the last ones finish together: the
+        # cone's and the sphere's steps are the shortest (table in
+        # doc/validation_fpso.md, "Reduced resolution").
+        queue = sorted(selected, key=lambda c: SHAPE_ORDER.index(c[1]))
         with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-            results = list(pool.map(lambda c: run_case(args, *c), selected))
+            results = list(pool.map(lambda c: run_case(args, *c), queue))
         ok = all(results)
         print(f"study wall time {time.time() - start:.0f} s ({args.jobs} run(s) at once, "
               f"{args.ranks} rank(s) each)")

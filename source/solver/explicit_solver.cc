@@ -301,27 +301,41 @@ namespace IceImpact
     ExplicitSolver::build_elements(const ElementArrays *     previous,
                                    const std::vector<int> &previous_index)
     {
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      const auto &                         partitioner = *displacement.get_partitioner();
+      // Boundary elements add forces to ghost entries, which go to their
+      // owners; they come first, so that the exchange can run while the
+      // interior elements are computed (advance()).
       std::vector<typename DoFHandler<3>::active_cell_iterator> cells;
+      std::vector<char> boundary(triangulation.n_active_cells(), 0);
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && has_element[cell->active_cell_index()])
-          cells.push_back(cell);
-      // Each part (so each material) one contiguous range for the kernel.
-      std::stable_sort(cells.begin(), cells.end(), [](const auto &a, const auto &b) {
-        return a->material_id() < b->material_id();
-      });
+          {
+            cells.push_back(cell);
+            cell->get_dof_indices(dofs);
+            for (const auto dof : dofs)
+              if (!partitioner.in_local_range(dof))
+                boundary[cell->active_cell_index()] = 1;
+          }
+      // Each part (so each material) one contiguous range for the kernel,
+      // boundary and interior elements apart.
+      const auto key = [&](const auto &cell) {
+        return std::make_pair(!boundary[cell->active_cell_index()], cell->material_id());
+      };
+      std::stable_sort(cells.begin(), cells.end(),
+                       [&](const auto &a, const auto &b) { return key(a) < key(b); });
       ranges.clear();
       const auto is_shell = [&](const auto &cell) {
         return bodies[parts[cell->material_id()].body].technology == ElementTechnology::solid_shell;
       };
       for (unsigned int e = 0; e < cells.size(); ++e)
-        if (ranges.empty() || ranges.back().part != cells[e]->material_id())
-          ranges.push_back({e, e + 1, cells[e]->material_id(), is_shell(cells[e])});
+        if (e == 0 || key(cells[e - 1]) != key(cells[e]))
+          ranges.push_back({e, e + 1, cells[e]->material_id(), is_shell(cells[e]),
+                            static_cast<bool>(boundary[cells[e]->active_cell_index()])});
         else
           ranges.back().end = e + 1;
 
-      ElementArrays                        next;
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      const auto &                         partitioner = *displacement.get_partitioner();
+      ElementArrays next;
       // One stride for all: the longest history of the run's materials.
       next.history_stride = 0;
       for (const Body &b : bodies)
@@ -645,21 +659,30 @@ namespace IceImpact
         const NodalView view{reference_position.begin(), displacement.begin(), velocity.begin(),
                              force.begin()};
         // Rigid bodies carry no stress: their nodes' motion is prescribed.
-        for (const ElementRange &range : ranges)
-          if (!material_of(range).is_rigid())
-            {
-              const KernelTotals part =
-                range.solid_shell ?
-                  compute_solid_shell_forces(material_of(range), element_settings, dt, view,
-                                             elements, range.begin, range.end) :
-                  compute_internal_forces(material_of(range), element_settings, dt, view, elements,
-                                          range.begin, range.end);
-              totals.add(part);
-              part_eroded_internal[range.part] += part.eroded_internal;
-            }
-        const auto exchange = Clock::now();
-        force.compress(VectorOperation::add);
-        const double exchange_seconds = seconds_since(exchange);
+        const auto compute = [&](const bool boundary) {
+          for (const ElementRange &range : ranges)
+            if (range.boundary == boundary && !material_of(range).is_rigid())
+              {
+                const KernelTotals part =
+                  range.solid_shell ?
+                    compute_solid_shell_forces(material_of(range), element_settings, dt, view,
+                                               elements, range.begin, range.end) :
+                    compute_internal_forces(material_of(range), element_settings, dt, view,
+                                            elements, range.begin, range.end);
+                totals.add(part);
+                part_eroded_internal[range.part] += part.eroded_internal;
+              }
+        };
+        // The ghost entries' forces travel to their owners while the
+        // interior elements, which write owned entries only, are computed.
+        compute(true);
+        auto exchange = Clock::now();
+        force.compress_start(0, VectorOperation::add);
+        double exchange_seconds = seconds_since(exchange);
+        compute(false);
+        exchange = Clock::now();
+        force.compress_finish(VectorOperation::add);
+        exchange_seconds += seconds_since(exchange);
         timings.communication += exchange_seconds;
         local_element_cycles += elements.size();
         timings.internal_force += seconds_since(start) - exchange_seconds;

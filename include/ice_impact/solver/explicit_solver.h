@@ -399,11 +399,15 @@ namespace IceImpact
       std::vector<VectorType *>
       nodal_fields();
 
-      /** Elements [begin, end) of one part, so of one material. */
+      /**
+       * Elements [begin, end) of one part, so of one material, all on the
+       * partition boundary (some node is a ghost) or all interior.
+       */
       struct ElementRange
       {
         unsigned int begin, end, part;
         bool         solid_shell; ///< its body's 'Element technology'
+        bool         boundary;    ///< adds forces to ghost entries
       };
       const Material::Interface &
       material_of(const ElementRange &range) const
@@ -434,7 +438,7 @@ namespace IceImpact
       std::vector<double> interface_work;
 
       ElementArrays                                                      elements;
-      /** The elements of each part that has any on this rank, in order. */
+      /** The boundary, then the interior elements of each part on this rank. */
       std::vector<ElementRange>                                          ranges;
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>  element_cells;
       /**
