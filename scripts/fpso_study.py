@@ -12,7 +12,7 @@ Run matrix (14 runs):
 Resolutions:
   paper    the whole 35 m x 26 m segment, 50 mm ice elements (paper §3.1-3.2)
   reduced  a collision window of the hull (two web frames, two platforms),
-           0.15 m ice elements; about 1 h for the 14 runs on 2 cores
+           0.15 m ice elements; 1 h 48 min for the 14 runs on 2 cores
 
 Usage (from anywhere):
   fpso_study.py [--resolution reduced|paper] [--ranks 1] [--jobs 2] [--only CASE,...]
