@@ -244,12 +244,17 @@ namespace IceImpact
           v->reinit(owned, communicator);
 
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      boundary_cell.assign(triangulation.n_active_cells(), 0);
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
           {
             cell->get_dof_indices(dofs);
             for (unsigned int k = 0; k < dofs.size(); ++k)
-              reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
+              {
+                reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
+                if (cell->is_locally_owned() && !displacement.in_local_range(dofs[k]))
+                  boundary_cell[cell->active_cell_index()] = 1;
+              }
           }
       reset_element_flags();
     }
@@ -301,26 +306,16 @@ namespace IceImpact
     ExplicitSolver::build_elements(const ElementArrays *     previous,
                                    const std::vector<int> &previous_index)
     {
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      const auto &                         partitioner = *displacement.get_partitioner();
-      // Boundary elements add forces to ghost entries, which go to their
-      // owners; they come first, so that the exchange can run while the
-      // interior elements are computed (advance()).
       std::vector<typename DoFHandler<3>::active_cell_iterator> cells;
-      std::vector<char> boundary(triangulation.n_active_cells(), 0);
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && has_element[cell->active_cell_index()])
-          {
-            cells.push_back(cell);
-            cell->get_dof_indices(dofs);
-            for (const auto dof : dofs)
-              if (!partitioner.in_local_range(dof))
-                boundary[cell->active_cell_index()] = 1;
-          }
+          cells.push_back(cell);
       // Each part (so each material) one contiguous range for the kernel,
-      // boundary and interior elements apart.
+      // its boundary elements first: they add forces to ghost entries,
+      // which go to their owners while the interior elements are computed
+      // (advance()).
       const auto key = [&](const auto &cell) {
-        return std::make_pair(!boundary[cell->active_cell_index()], cell->material_id());
+        return std::make_pair(!boundary_cell[cell->active_cell_index()], cell->material_id());
       };
       std::stable_sort(cells.begin(), cells.end(),
                        [&](const auto &a, const auto &b) { return key(a) < key(b); });
@@ -331,11 +326,13 @@ namespace IceImpact
       for (unsigned int e = 0; e < cells.size(); ++e)
         if (e == 0 || key(cells[e - 1]) != key(cells[e]))
           ranges.push_back({e, e + 1, cells[e]->material_id(), is_shell(cells[e]),
-                            static_cast<bool>(boundary[cells[e]->active_cell_index()])});
+                            static_cast<bool>(boundary_cell[cells[e]->active_cell_index()])});
         else
           ranges.back().end = e + 1;
 
-      ElementArrays next;
+      ElementArrays                        next;
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      const auto &                         partitioner = *displacement.get_partitioner();
       // One stride for all: the longest history of the run's materials.
       next.history_stride = 0;
       for (const Body &b : bodies)

@@ -446,6 +446,12 @@ namespace IceImpact
        * an element: FE_Q and not departed.
        */
       std::vector<char> has_element;
+      /**
+       * Whether each locally owned cell (active cell index) has a node owned
+       * by another rank; set with the DoFs (distribute_and_build()), which
+       * departures leave alone.
+       */
+      std::vector<char> boundary_cell;
       unsigned int      departed_cells = 0; ///< global, since the last compaction
       /** Face neighbours of the cells this rank sees (for the exterior surface). */
       Contact::FaceNeighbors face_neighbors;
