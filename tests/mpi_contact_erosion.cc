@@ -3,7 +3,7 @@
 // MPI_COMM_WORLD and again on one rank alone. Reference: the serial run --
 // the contact-force histories must agree within 1e-6 (relative to the peak
 // force) and the eroded-element counts exactly. On several ranks the
-// erosion also rebalances the partition (p4est with cell weights), so the
+// erosion also rebalances the partition (with cell weights), so the
 // element history must survive moving between ranks. Run on 1 and 2 ranks.
 
 #include <deal.II/base/mpi.h>
@@ -91,7 +91,7 @@ main(int argc, char **argv)
       check(parallel.eroded == serial.eroded, "eroded-element counts identical at every sample");
       const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
       check(n_ranks == 1 || parallel.moved_cells > 0,
-            "after erosion p4est rebalanced the ranks (element history moved with its cells)");
+            "after erosion the ranks were rebalanced (element history moved with its cells)");
       MPI_Comm_free(&self);
       return testing::finish();
     }

@@ -53,7 +53,7 @@ namespace IceImpact
       /**
        * Resident memory of a run per element [bytes], rounded up from the
        * figures that bench/collision_benchmark measures (doc/benchmarks.md,
-       * "Memory"): element arrays, DoF handler, p4est, contact surfaces,
+       * "Memory"): element arrays, DoF handler, triangulation, contact surfaces,
        * summed over the ranks.
        */
       constexpr double bytes_per_element = 3000;

@@ -1,7 +1,7 @@
 // Checkpoint and restart of the explicit solver (doc/running.md,
-// "Checkpoint and restart"). The mesh is never refined, so the forest is
-// the coarse mesh the parameter file describes; what a checkpoint holds of
-// it is, per cell in p4est's tree order, its erosion flag, its element's
+// "Checkpoint and restart"). The mesh is never refined, so it is the one
+// the parameter file describes; what a checkpoint holds of it is, per cell
+// in the order of the partition, its erosion flag, its element's
 // record and the values of its 8 nodes (one fixed-size record each, in one
 // file written and read with MPI-IO: any number of ranks reads its part)
 // and how many cells each rank owned. The scalars go to a text file, with
@@ -221,13 +221,15 @@ namespace IceImpact
       for (unsigned int e = 0; e < elements.size(); ++e)
         element_of[element_cells[e]->active_cell_index()] = e;
 
-      // This rank's cells are trees [first, first + n) in p4est's order.
-      const auto &      tree_of = triangulation.get_coarse_cell_to_p4est_tree_permutation();
-      unsigned int      first   = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
+      // This rank's cells are positions [first, first + n) of the partition.
+      const auto position = [&](const auto &cell) {
+        return cell_position[cell->id().get_coarse_cell_id()];
+      };
+      unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            first = std::min<unsigned int>(first, tree_of[cell->index()]);
+            first = std::min<unsigned int>(first, position(cell));
             ++owned_cells;
           }
       std::vector<char>                    bytes(owned_cells * size, 0);
@@ -236,8 +238,8 @@ namespace IceImpact
         if (cell->is_locally_owned())
           {
             const int e = element_of[cell->active_cell_index()];
-            AssertThrow(tree_of[cell->index()] - first < owned_cells, ExcInternalError());
-            char *record = &bytes[(tree_of[cell->index()] - first) * size];
+            AssertThrow(position(cell) - first < owned_cells, ExcInternalError());
+            char *record = &bytes[(position(cell) - first) * size];
             // 2: a departed cell, which keeps its DoFs until compaction.
             if (e < 0)
               {
@@ -340,60 +342,34 @@ namespace IceImpact
       const std::size_t size        = 1 + record_size + 8 * n_values * sizeof(double);
       AssertThrow(file.value("record_size") == size, mismatch("the size of the element history"));
 
-      create_coarse_mesh();
-      release_body_meshes();
-      const auto &tree_of = triangulation.get_coarse_cell_to_p4est_tree_permutation();
-      AssertThrow(tree_of.size() == std::accumulate(file["cells_per_rank"].begin(),
-                                                    file["cells_per_rank"].end(), 0.),
-                  mismatch("the mesh"));
+      // On the same number of ranks each rank gets back the cells it had
+      // (the partition follows the erosion); otherwise an even split.
       const unsigned int saved_ranks = file.value("ranks");
-      const auto         owned_count = [&]() {
+      const auto &       counts      = file["cells_per_rank"];
+      std::vector<unsigned int> cells_per_rank;
+      if (saved_ranks == n_ranks)
+        cells_per_rank.assign(counts.begin(), counts.end());
+      const double n_cells = std::accumulate(counts.begin(), counts.end(), 0.);
+      create_coarse_mesh(cells_per_rank);
+      AssertThrow(cell_position.size() == n_cells, mismatch("the mesh"));
+      release_body_meshes();
+      const auto position = [&](const auto &cell) {
+        return cell_position[cell->id().get_coarse_cell_id()];
+      };
+      const auto owned_count = [&]() {
         unsigned int n = 0;
         for (const auto &cell : triangulation.active_cell_iterators())
           n += cell->is_locally_owned();
         return n;
       };
-      const auto partition_differs = [&]() {
-        return Utilities::MPI::max(owned_count() != file["cells_per_rank"][rank] ? 1 : 0,
-                                   communicator) > 0;
-      };
-      if (saved_ranks == n_ranks && partition_differs())
-        {
-          // The partition of the run that wrote the checkpoint (it followed
-          // the erosion): p4est cuts the tree order where the prefix sum of
-          // the weights crosses multiples of the total / ranks; weights that
-          // add up to the same S in each saved rank's range of trees put
-          // the cuts exactly at its ends.
-          std::vector<unsigned int> rank_of_tree, first_tree = {0};
-          const auto &              counts = file["cells_per_rank"];
-          const unsigned int        S = *std::max_element(counts.begin(), counts.end());
-          for (unsigned int r = 0; r < saved_ranks; ++r)
-            {
-              first_tree.push_back(first_tree.back() + static_cast<unsigned int>(counts[r]));
-              rank_of_tree.resize(first_tree.back(), r);
-            }
-          const auto weight = triangulation.signals.weight.connect(
-            [&](const typename Triangulation<3>::cell_iterator &cell,
-                const typename Triangulation<3>::CellStatus) -> unsigned int {
-              const unsigned int tree = tree_of[cell->index()];
-              const unsigned int r = rank_of_tree[tree], n = counts[r], k = tree - first_tree[r];
-              return S / n + (k < S % n ? 1 : 0);
-            });
-          triangulation.repartition();
-          weight.disconnect();
-        }
-      if (saved_ranks == n_ranks && partition_differs())
-        warn("the partition of the checkpoint could not be restored: the resumed run agrees "
-             "with the uninterrupted one to round-off only");
-
       unsigned int first = std::numeric_limits<unsigned int>::max();
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
-          first = std::min<unsigned int>(first, tree_of[cell->index()]);
+          first = std::min<unsigned int>(first, position(cell));
       std::vector<char> bytes(owned_count() * size);
       transfer_records(communicator, directory + "/cells.data", MPI_MODE_RDONLY, first, owned_count(),
                        size, bytes.data());
-      const auto record_of = [&](const auto &cell) { return &bytes[(tree_of[cell->index()] - first) * size]; };
+      const auto record_of = [&](const auto &cell) { return &bytes[(position(cell) - first) * size]; };
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           cell->set_active_fe_index(record_of(cell)[0] ? active_fe : eroded_fe);

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 namespace IceImpact
@@ -176,7 +177,7 @@ namespace IceImpact
 
 
     void
-    ExplicitSolver::create_coarse_mesh()
+    ExplicitSolver::create_coarse_mesh(const std::vector<unsigned int> &cells_per_rank)
     {
       // Vertices are not merged: bodies that touch stay separate and meet
       // only through contact.
@@ -214,12 +215,36 @@ namespace IceImpact
             }
           first_part += b.component_names.size();
         }
-      // p4est's connectivity needs consistently oriented cells; the shapes'
-      // vertex lists need not be (deal.II's Debug library checks this).
+      // The shapes' vertex lists need not be consistently oriented, which
+      // deal.II's Debug library checks.
       GridTools::consistently_order_cells(cells);
-      triangulation.create_triangulation(vertices, cells, faces);
       const BoundingBox<3> box(vertices);
       length_scale = box.get_boundary_points().first.distance(box.get_boundary_points().second);
+
+      // Every rank builds the whole mesh once, keeps its own cells and
+      // their ghosts, and drops the rest (solver/cell_partition.h).
+      Triangulation<3> mesh;
+      mesh.create_triangulation(vertices, cells, faces);
+      vertices = {};
+      cells    = {};
+      faces    = SubCellData();
+      cell_position = CellPartition::locality_order(mesh);
+      AssertThrow(cells_per_rank.empty() ||
+                    std::accumulate(cells_per_rank.begin(), cells_per_rank.end(), 0u) ==
+                      mesh.n_active_cells(),
+                  ExcMessage("the partition to restore has " +
+                             std::to_string(std::accumulate(cells_per_rank.begin(),
+                                                            cells_per_rank.end(), 0u)) +
+                             " cells but the mesh of the parameter file has " +
+                             std::to_string(mesh.n_active_cells()) +
+                             ": resume with the parameters of the run that wrote the checkpoint "
+                             "(its parameters.prm)"));
+      CellPartition::create_distributed(
+        mesh, cell_position,
+        cells_per_rank.empty() ?
+          CellPartition::even_counts(mesh.n_active_cells(), Utilities::MPI::n_mpi_processes(communicator)) :
+          cells_per_rank,
+        triangulation);
     }
 
 
@@ -909,28 +934,39 @@ namespace IceImpact
           cell->set_active_fe_index(eroded_fe);
       if (rebalance)
         {
-          // Rebalance: cells with elements weigh 1000, eroded ones 1. Each
-          // cell carries one record: a flag, its element's entries and its
-          // nodes' values.
+          // Rebalance: cells with elements weigh 1000, eroded ones 1, cut
+          // along the order of the partition. Each cell carries one record:
+          // a flag, its element's entries and its nodes' values.
           const auto is_element = [&](const unsigned int c) { return has_element[c] != 0; };
           using Record                  = ElementArrays::Record;
           const std::size_t record_size =
             Record::packed_size(previous.history_stride, previous.max_points);
           const std::size_t nodal_size  = 8 * n_values * sizeof(double);
           const std::size_t size        = 1 + record_size + nodal_size;
-          const auto weight = triangulation.signals.weight.connect(
-            [&](const typename Triangulation<3>::cell_iterator &cell,
-                const typename Triangulation<3>::CellStatus) -> unsigned int {
-              return is_element(cell->active_cell_index()) ? 1000 : 1;
-            });
-          const unsigned int handle = triangulation.register_data_attach(
-            [&](const typename Triangulation<3>::cell_iterator &cell,
-                const typename Triangulation<3>::CellStatus) {
+          std::vector<std::pair<unsigned int, unsigned int>> owned; // position, active cell index
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (cell->is_locally_owned())
+              owned.emplace_back(cell_position[cell->id().get_coarse_cell_id()],
+                                 cell->active_cell_index());
+          std::sort(owned.begin(), owned.end());
+          std::vector<double> weights;
+          for (const auto &[position, c] : owned)
+            weights.push_back(is_element(c) ? 1000 : 1);
+          const std::vector<unsigned int> owner_in_order =
+            CellPartition::weighted_owners(weights, communicator);
+          std::vector<unsigned int> new_owner(triangulation.n_active_cells());
+          for (unsigned int k = 0; k < owned.size(); ++k)
+            new_owner[owned[k].second] = owner_in_order[k];
+
+          std::vector<std::vector<char>> records;
+          CellPartition::migrate(
+            triangulation, new_owner,
+            [&](const Triangulation<3>::active_cell_iterator &cell) {
               std::vector<char>  bytes(size, 0);
               const unsigned int c = cell->active_cell_index();
               if (is_element(c))
                 {
-                  bytes[0]            = 1;
+                  bytes[0] = 1;
                   previous.record(previous_index[c]).pack(&bytes[1]);
                   for (unsigned int v = 0; v < 8; ++v)
                     std::memcpy(&bytes[1 + record_size + v * n_values * sizeof(double)],
@@ -938,17 +974,10 @@ namespace IceImpact
                 }
               return bytes;
             },
-            /*returns_variable_size_data=*/false);
-          triangulation.repartition();
-          weight.disconnect();
-
-          std::vector<std::vector<char>> records(triangulation.n_active_cells());
-          triangulation.notify_ready_to_unpack(
-            handle,
-            [&](const typename Triangulation<3>::cell_iterator &cell,
-                const typename Triangulation<3>::CellStatus,
-                const boost::iterator_range<std::vector<char>::const_iterator> &data) {
-              records[cell->active_cell_index()].assign(data.begin(), data.end());
+            [&](const Triangulation<3>::active_cell_iterator &cell, const std::vector<char> &bytes) {
+              if (records.empty())
+                records.resize(triangulation.n_active_cells());
+              records[cell->active_cell_index()] = bytes;
             });
           for (const auto &cell : dof_handler.active_cell_iterators())
             if (cell->is_locally_owned())

@@ -146,8 +146,8 @@ namespace IceImpact
                         "coordinates) start eroded: a pre-existing crack or gap through "
                         "the body. Empty: none.");
       prm.declare_entry("Repartition", "true", dealii::Patterns::Bool(),
-                        "Rebalance the MPI ranks after a removal (p4est with cell "
-                        "weights); element history travels with its cell.");
+                        "Rebalance the MPI ranks after a removal (cell weights along "
+                        "the order of the partition); element history travels with its cell.");
       prm.declare_entry("Repartition imbalance", "0.1", dealii::Patterns::Double(0),
                         "Rebalance only when the busiest rank holds more than (1 + this) "
                         "times the mean number of elements: a repartition costs about as "

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <deal.II/base/index_set.h>
-#include <deal.II/distributed/tria.h>
+#include <deal.II/distributed/fully_distributed_tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/hp/fe_collection.h>
 #include <deal.II/lac/la_parallel_vector.h>
@@ -10,6 +10,7 @@
 #include <ice_impact/contact/exterior_surface.h>
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/body.h>
+#include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/energy_balance.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
@@ -75,7 +76,8 @@ namespace IceImpact
 
     /**
      * The explicit dynamics solver (doc/formulation.md): one DoFHandler with
-     * hp::FECollection {FE_Q(1)^3, FE_Nothing^3} on a p4est triangulation,
+     * hp::FECollection {FE_Q(1)^3, FE_Nothing^3} on a fully distributed
+     * triangulation,
      * lumped mass, central differences (Newmark β = 0, γ = ½), one-point
      * hexahedra with hourglass control (element_kernel.h), contact
      * interfaces (contact/contact_interface.h: rigid plate, single- and
@@ -115,7 +117,7 @@ namespace IceImpact
       /**
        * Write the state into the existing, empty @p directory (collective):
        * each cell's erosion flag, element record and nodal values, in
-       * p4est's order, and a text file of the scalars and the partition
+       * the order of the partition, and a text file of the scalars and the partition
        * with @p caller_state (solver/checkpoint.h).
        */
       void
@@ -327,9 +329,13 @@ namespace IceImpact
       }
 
     private:
-      /** One coarse mesh of all bodies: cells tagged by part, no shared vertices. */
+      /**
+       * One mesh of all bodies: cells tagged by part, no shared vertices;
+       * rank r owns @p cells_per_rank[r] cells of the locality order, an
+       * even split if empty (solver/cell_partition.h).
+       */
       void
-      create_coarse_mesh();
+      create_coarse_mesh(const std::vector<unsigned int> &cells_per_rank = {});
       /**
        * Drop the bodies' serial meshes once the distributed mesh and the
        * temperatures are set up (every rank holds them whole, about 0.35 KB
@@ -426,7 +432,10 @@ namespace IceImpact
       ElementSettings                             element_settings;
       TimeSettings                                time;
 
-      dealii::parallel::distributed::Triangulation<3> triangulation;
+      /** Each rank's own cells and one layer of ghosts, never the whole mesh. */
+      dealii::parallel::fullydistributed::Triangulation<3> triangulation;
+      /** Position of each cell (coarse cell id) in the order of the partition. */
+      std::vector<unsigned int> cell_position;
       dealii::hp::FECollection<3>                 fe;
       dealii::DoFHandler<3>                       dof_handler;
       dealii::IndexSet                            locally_relevant;
