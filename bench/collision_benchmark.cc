@@ -275,7 +275,7 @@ main(int argc, char **argv)
                 << "    after the VTU output (VmRSS) " << std::setw(8) << kb(end_rss) << '\n'
                 << "    peak (VmHWM)                 " << std::setw(8) << kb(peak_rss) << '\n'
                 << "    before setup (libraries, MPI)" << std::setw(8) << kb(baseline_rss) << '\n'
-                << "    of it: p4est + triangulation " << std::setw(8) << kb(tria_b) << '\n'
+                << "    of it: triangulation         " << std::setw(8) << kb(tria_b) << '\n'
                 << "           DoF handler (hp)      " << std::setw(8) << kb(dof_b) << '\n'
                 << "           element arrays        " << std::setw(8) << kb(element_b) << '\n'
                 << "           6 nodal vectors       " << std::setw(8) << kb(nodal_b) << '\n';

@@ -24,6 +24,7 @@ output/fpso_study_<resolution>."""
 import argparse
 import csv
 import os
+import re
 import subprocess
 import sys
 import time
@@ -166,6 +167,13 @@ def run_case(args, name, shape, profile):
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import structure_response
     structure_response.main(run_dir)
+    # A resumed run reports its wall time over all its segments (up to the
+    # checkpoints it resumed from).
+    with open(os.path.join(args.study_dir, name + ".log")) as log:
+        summary = log.read().rsplit("Summary", 1)[-1]
+    whole = re.search(r"wall time of the run .*?\(([0-9.eE+]+) s", summary)
+    if whole:
+        seconds = float(whole.group(1))
     with open(marker, "w") as f:
         f.write(f"wall_seconds={seconds:.1f}\n")
     print(f"  {name}: done in {seconds:.0f} s")

@@ -87,4 +87,12 @@ grep -c "<DataSet" killed/solution.pvd > killed.n
 grep -c "<DataSet" uninterrupted/solution.pvd > uninterrupted.n
 cmp -s killed.n uninterrupted.n || fail "solution.pvd lists a different number of snapshots"
 echo "OK    solution.pvd lists the same $(cat killed.n) snapshots"
+# The wall time of the run: the segment since the resume plus the one up to
+# the checkpoint, which the checkpoint's run state holds.
+segment=$(sed -n 's/.*wall time  .*(\([0-9.e+]*\) s since the resume).*/\1/p' resumed.log)
+whole=$(sed -n 's/.*wall time of the run .*(\([0-9.e+]*\) s, .*/\1/p' resumed.log)
+[ -n "$segment" ] && [ -n "$whole" ] || fail "the resumed run's summary gives both wall times"
+awk -v s="$segment" -v w="$whole" 'BEGIN { exit !(w > s) }' ||
+  fail "the run's wall time ($whole s) exceeds the segment's ($segment s)"
+echo "OK    the resumed run reports its wall time over both segments"
 cd .. && rm -rf restart_after_sigkill

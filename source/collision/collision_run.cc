@@ -151,6 +151,8 @@ namespace IceImpact
         double                                       max_penetration = 0;
         unsigned int                                 csv_rows        = 0; ///< rows of time_history.csv
         double travel_at_contact = -1; ///< of the structure response (-1: no contact yet)
+        /** Wall time of the run up to this state, over the segments it resumed from. */
+        double wall_seconds = 0;
 
         std::string
         text() const
@@ -158,7 +160,8 @@ namespace IceImpact
           std::ostringstream out;
           out << std::setprecision(17) << "vtu_counter " << vtu_counter << "\nnext_vtu " << next_vtu
               << "\npeak_force " << peak_force << "\nmax_penetration " << max_penetration
-              << "\ncsv_rows " << csv_rows << "\ntravel_at_contact " << travel_at_contact << '\n';
+              << "\ncsv_rows " << csv_rows << "\ntravel_at_contact " << travel_at_contact
+              << "\nwall_seconds " << wall_seconds << '\n';
           for (const auto &[t, name] : snapshots)
             out << "snapshot " << t << ' ' << name << '\n';
           return out.str();
@@ -183,6 +186,8 @@ namespace IceImpact
               in >> state.csv_rows;
             else if (key == "travel_at_contact")
               in >> state.travel_at_contact;
+            else if (key == "wall_seconds")
+              in >> state.wall_seconds;
             else if (key == "snapshot")
               {
                 std::pair<double, std::string> snapshot;
@@ -379,6 +384,9 @@ namespace IceImpact
       RunState state;
       // Set up first: a scenario that cannot start leaves no output behind.
       std::unique_ptr<Solver::ExplicitSolver> solver;
+      // The wall time of the segments before the checkpoint resumed from
+      // (work redone after it, since the kill, is not counted).
+      double wall_before_resume = 0;
       if (resume)
         {
           const std::string folder = Solver::find_checkpoint(output.directory);
@@ -387,6 +395,7 @@ namespace IceImpact
                                                    "' holds no checkpoint to resume from");
           solver = create_solver(communicator);
           state  = RunState::parse(solver->resume(folder));
+          wall_before_resume = state.wall_seconds;
         }
       else
         {
@@ -522,6 +531,7 @@ namespace IceImpact
       };
       const auto checkpoint_now = [&]() {
         const auto   start = std::chrono::steady_clock::now();
+        state.wall_seconds = wall_before_resume + wall();
         const auto   bytes = Solver::write_checkpoint(*solver, output.directory, state.text());
         const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -651,7 +661,12 @@ namespace IceImpact
           const double seconds = wall();
           out << "Summary\n"
               << "  wall time            " << hms(seconds) << " (" << std::setprecision(4) << seconds
-              << " s" << (resume ? " since the resume" : "") << ")\n"
+              << " s" << (resume ? " since the resume" : "") << ")\n";
+          if (resume)
+            out << "  wall time of the run " << hms(wall_before_resume + seconds) << " ("
+                << wall_before_resume + seconds
+                << " s, this segment and those up to the checkpoints it resumed from)\n";
+          out
               << "  steps                " << solver->get_step() << '\n'
               << "  element-cycles/s     " << std::setprecision(4) << cycles / seconds << " ("
               << 1e9 * seconds / cycles << " ns per element-cycle, all ranks)\n";
