@@ -1,3 +1,5 @@
+#include <deal.II/base/mpi.h>
+
 #include <ice_impact/solver/selective_mass_scaling.h>
 
 #include <algorithm>
@@ -74,6 +76,8 @@ namespace IceImpact
       for (Group &g : all)
         if (std::any_of(g.nodes.begin(), g.nodes.end(), [&](const unsigned int i) { return i < n_owned; }))
           groups.push_back(std::move(g));
+      active_anywhere =
+        dealii::Utilities::MPI::max(groups.empty() ? 0u : 1u, mass.get_mpi_communicator()) > 0;
     }
 
 

@@ -52,10 +52,16 @@ namespace IceImpact
              const std::vector<std::pair<unsigned int, double>> &prescribed,
              const VectorType &                                  mass);
 
+      /**
+       * Whether no rank has a thickness fibre. The same on every rank:
+       * effective_force() exchanges ghost entries, so all ranks call it or
+       * none, also when one rank holds no solid shell (the ice) and the
+       * other all of them (the hull).
+       */
       bool
       empty() const
       {
-        return groups.empty();
+        return !active_anywhere;
       }
 
       /**
@@ -86,6 +92,8 @@ namespace IceImpact
         std::vector<Pair>         pairs; ///< i, j index into nodes
       };
       std::vector<Group> groups;
+      /** Some rank has groups (set collectively by reinit()). */
+      bool active_anywhere = false;
       /** The fibres each counted once over the ranks (for the kinetic energy). */
       std::vector<Pair> counted_pairs;
       std::vector<double> old_differences;

@@ -1,0 +1,119 @@
+// Rank-count independence with a deformable hull (doc/running.md, "On N MPI
+// ranks"): the prism striking the FPSO collision window of solid shells
+// (prm/fpso/prism_window.prm: 20 250 hexahedra of ice, 13 500 solid
+// shells; the prism started 3 mm from the outer plating), run on all ranks
+// of MPI_COMM_WORLD and again on one rank alone. On 2 ranks the partition
+// gives one rank only ice, so it has no solid shell and no thickness fibre
+// to scale: the selective mass scaling must still take part in every ghost
+// exchange, or the run hangs. Reference: the serial run -- every energy of
+// the time history (the totals, each contact interface's, each component's
+// internal and plastic energy) within 1e-5 of the external work. Also: the
+// hull is loaded (its internal energy is more than 1 % of the external
+// work) and the energy balance closes within 1 %. Run on 1 and 2 ranks.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <ice_impact/application.h>
+#include <ice_impact/collision/collision_run.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "eroding_sphere.h"
+#include "tests.h"
+
+using namespace IceImpact;
+using testing::check;
+using testing::fmt;
+
+namespace
+{
+  /** The fewest hull cells a rank owned in the last run. */
+  unsigned int fewest_hull_cells = 0;
+
+  std::vector<std::vector<double>>
+  run(const MPI_Comm communicator)
+  {
+    std::ifstream      file(std::string(ICE_IMPACT_SOURCE_DIR) + "/prm/fpso/prism_window.prm");
+    std::ostringstream text;
+    text << file.rdbuf();
+    dealii::ParameterHandler prm;
+    read_parameters(prm, text.str() + R"(
+      subsection Bodies
+        subsection iceberg
+          subsection Placement
+            set Translation = -2.601, 0, 0
+          end
+        end
+      end
+      subsection Output
+        set Directory = mpi_hull_collision_output
+      end
+    )", false);
+    Collision::Run run;
+    run.parse_parameters(prm);
+    auto solver = run.make_solver(communicator);
+    unsigned int hull_cells = 0; // parts >= 1 are the hull's components
+    for (const auto &cell : solver->get_dof_handler().active_cell_iterators())
+      hull_cells += cell->is_locally_owned() && cell->material_id() >= 1;
+    fewest_hull_cells = dealii::Utilities::MPI::min(hull_cells, communicator);
+    std::vector<std::vector<double>> history;
+    while (solver->get_step() < 400)
+      {
+        solver->advance();
+        if (solver->get_step() % 10 == 0)
+          history.push_back(testing::time_history_row(*solver));
+      }
+    return history;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int rank     = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  const auto         parallel = run(MPI_COMM_WORLD);
+  const unsigned int n_ranks  = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  if (rank == 0)
+    check(n_ranks == 1 || fewest_hull_cells == 0,
+          "on several ranks one rank owns no cell of the hull (so no solid shell)");
+  MPI_Comm           self;
+  MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &self);
+  if (rank != 0)
+    return 0;
+  const auto serial = run(self);
+  MPI_Comm_free(&self);
+
+  // Columns: 6 normal force, 15 external work, 18 balance error; then per
+  // interface (energy, nodes), then per part (internal, plastic, eroded):
+  // part 0 the ice, parts 1-5 the hull's components.
+  const auto  &last       = serial.back();
+  const unsigned int parts_begin = last.size() - 6 * 3;
+  double hull_internal = 0;
+  for (unsigned int p = 1; p < 6; ++p)
+    hull_internal += last[parts_begin + 3 * p];
+  check(last[15] > 0 && hull_internal > 0.01 * last[15],
+        "the prism loads the hull (hull internal energy " + fmt(hull_internal, 2) + " J)");
+  check(std::abs(last[18]) < 0.01, "the energy balance closes within 1 %");
+  // Frictional contact and the onset of plasticity amplify round-off (the
+  // ranks sum in another order): the energies are compared on the scale of
+  // the run's energy, the external work.
+  const unsigned int interfaces_begin = 21;
+  std::vector<unsigned int> energy_columns = {9, 10, 11, 12, 13, 14, 15};
+  for (unsigned int j = interfaces_begin; j < parts_begin; j += 2)
+    energy_columns.push_back(j);
+  for (unsigned int j = parts_begin; j < last.size(); ++j)
+    energy_columns.push_back(j);
+  double worst = serial.size() == parallel.size() ? 0 : 1e300;
+  for (unsigned int i = 0; i < serial.size() && i < parallel.size(); ++i)
+    for (const unsigned int j : energy_columns)
+      worst = std::max(worst, std::abs(serial[i][j] - parallel[i][j]) / last[15]);
+  check(worst <= 1e-5, "every energy on " + std::to_string(n_ranks) +
+                         " rank(s) (kinetic, elastic, plastic, contact, hourglass, external, each "
+                         "interface's and component's) equals the serial one within 1e-5 of the "
+                         "external work");
+  return testing::finish();
+}
