@@ -1,7 +1,8 @@
 // The division of the cells among the ranks (doc/formulation.md, "Mesh and
 // partition"), on all ranks of MPI_COMM_WORLD. References: deal.II's p4est
 // triangulation of the same mesh (its tree order and its even partition),
-// the analytic cut of a two-weight partition, and the serial mesh itself
+// the analytic cut of a two-weight partition (distributed and from all
+// weights on every rank), and the serial mesh itself
 // (every cell a rank keeps, and every record it receives in a migration,
 // must be the cell of the same id there). Run on 1 and 2 ranks.
 
@@ -179,6 +180,14 @@ main(int argc, char **argv)
     log(rank != 0 || owned.size() == std::ceil(total / 2 / 1000),
         "on 2 ranks rank 0 owns ceil(W / 2000) cells, the analytic cut");
   log(tria.n_global_active_cells() == n_cells, "no cell lost or duplicated");
+
+  // 5. The same cut from all the weights on every rank (the initial
+  //    partition by element cost) gives each rank as many cells.
+  std::vector<double> all_weights(n_cells);
+  for (unsigned int p = 0; p < n_cells; ++p)
+    all_weights[p] = p < heavy ? 1000 : 1;
+  log(CellPartition::weighted_counts(all_weights, n_ranks) == going_to,
+      "the cut of all weights on each rank gives the counts of the distributed cut");
 
   return rank == 0 ? testing::finish() : 0;
 }

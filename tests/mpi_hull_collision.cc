@@ -5,7 +5,11 @@
 // of MPI_COMM_WORLD and again on one rank alone. On 2 ranks the partition
 // gives one rank only ice, so it has no solid shell and no thickness fibre
 // to scale: the selective mass scaling must still take part in every ghost
-// exchange, or the run hangs. Reference: the serial run -- every energy of
+// exchange, or the run hangs. That partition is by cell count ('Partition
+// weight = 1'); with the default weight the ranks get equal work instead:
+// their sums of cell weights (4 per solid shell, 1 per hexahedron) differ
+// from the mean by less than one cell's weight, while their cell counts
+// differ. Reference: the serial run -- every energy of
 // the time history (the totals, each contact interface's, each component's
 // internal and plastic energy) within 1e-5 of the external work. Also: the
 // hull is loaded (its internal energy is more than 1 % of the external
@@ -19,6 +23,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "eroding_sphere.h"
@@ -33,8 +38,9 @@ namespace
   /** The fewest hull cells a rank owned in the last run. */
   unsigned int fewest_hull_cells = 0;
 
-  std::vector<std::vector<double>>
-  run(const MPI_Comm communicator)
+  /** The collision window's solver, set up, with @p extra parameters. */
+  std::unique_ptr<Solver::ExplicitSolver>
+  make_solver(const MPI_Comm communicator, const std::string &extra)
   {
     std::ifstream      file(std::string(ICE_IMPACT_SOURCE_DIR) + "/prm/fpso/prism_window.prm");
     std::ostringstream text;
@@ -51,14 +57,56 @@ namespace
       subsection Output
         set Directory = mpi_hull_collision_output
       end
-    )", false);
+    )" + extra, false);
     Collision::Run run;
     run.parse_parameters(prm);
-    auto solver = run.make_solver(communicator);
-    unsigned int hull_cells = 0; // parts >= 1 are the hull's components
-    for (const auto &cell : solver->get_dof_handler().active_cell_iterators())
-      hull_cells += cell->is_locally_owned() && cell->material_id() >= 1;
-    fewest_hull_cells = dealii::Utilities::MPI::min(hull_cells, communicator);
+    return run.make_solver(communicator);
+  }
+
+  /** This rank's owned cells of the ice and of the hull (parts >= 1). */
+  std::pair<unsigned int, unsigned int>
+  owned_cells(const Solver::ExplicitSolver &solver)
+  {
+    unsigned int ice = 0, hull = 0;
+    for (const auto &cell : solver.get_dof_handler().active_cell_iterators())
+      if (cell->is_locally_owned())
+        ++(cell->material_id() >= 1 ? hull : ice);
+    return {ice, hull};
+  }
+
+  /** Partitioned by weight (4 per solid shell): equal work, unequal counts. */
+  void
+  check_weighted_partition(const MPI_Comm communicator)
+  {
+    const auto         solver   = make_solver(communicator, "");
+    const auto [ice, hull]      = owned_cells(*solver);
+    const double       work     = ice + 4. * hull;
+    const double       mean     = dealii::Utilities::MPI::sum(work, communicator) /
+                                  dealii::Utilities::MPI::n_mpi_processes(communicator);
+    const double       off_most = dealii::Utilities::MPI::max(std::abs(work - mean), communicator);
+    const unsigned int cells    = ice + hull;
+    const bool         counts_differ =
+      dealii::Utilities::MPI::max(cells, communicator) > dealii::Utilities::MPI::min(cells, communicator) + 1;
+    if (dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+      {
+        check(off_most < 4, "with the default partition weight every rank's work (1 per hexahedron, "
+                            "4 per solid shell) is the mean within one cell's weight");
+        check(dealii::Utilities::MPI::n_mpi_processes(communicator) == 1 || counts_differ,
+              "on several ranks the ranks' cell counts differ (the cut is by work, not count)");
+      }
+  }
+
+  std::vector<std::vector<double>>
+  run(const MPI_Comm communicator)
+  {
+    auto solver = make_solver(communicator, R"(
+      subsection Element
+        subsection Solid shell
+          set Partition weight = 1
+        end
+      end
+    )");
+    fewest_hull_cells = dealii::Utilities::MPI::min(owned_cells(*solver).second, communicator);
     std::vector<std::vector<double>> history;
     while (solver->get_step() < 400)
       {
@@ -75,6 +123,7 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int rank     = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  check_weighted_partition(MPI_COMM_WORLD);
   const auto         parallel = run(MPI_COMM_WORLD);
   const unsigned int n_ranks  = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   if (rank == 0)

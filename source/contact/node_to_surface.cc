@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace IceImpact
 {
@@ -269,10 +270,10 @@ namespace IceImpact
 
 
     void
-    NodeToSurface::update_planes()
+    NodeToSurface::update_planes(const std::vector<unsigned int> &which)
     {
       planes.resize(faces.size());
-      for (unsigned int k = 0; k < faces.size(); ++k)
+      for (const unsigned int k : which)
         {
           double xa[4][3];
           for (unsigned int a = 0; a < 4; ++a)
@@ -457,7 +458,9 @@ namespace IceImpact
       // the deepest penetration the face accepts); a slave's candidates are
       // the faces listed in its bucket whose grown box holds it and that lie
       // within that reach in front of or behind it.
-      update_planes();
+      std::vector<unsigned int> all_faces(faces.size()); // a search needs every plane
+      std::iota(all_faces.begin(), all_faces.end(), 0u);
+      update_planes(all_faces);
       std::vector<Box> boxes(faces.size(), empty_box());
       Box              all = empty_box();
       for (unsigned int k = 0; k < faces.size(); ++k)
@@ -473,6 +476,7 @@ namespace IceImpact
 
       offsets.assign(slaves.size() + 1, 0);
       candidates.clear();
+      candidate_faces.clear();
       ++searches;
       moved = 0;
       if (faces.empty() || slaves.empty())
@@ -541,6 +545,10 @@ namespace IceImpact
             }
           offsets[s + 1] = candidates.size();
         }
+      candidate_faces = candidates;
+      std::sort(candidate_faces.begin(), candidate_faces.end());
+      candidate_faces.erase(std::unique(candidate_faces.begin(), candidate_faces.end()),
+                            candidate_faces.end());
     }
 
 
@@ -611,7 +619,7 @@ namespace IceImpact
       else
         {
           gather_nodal_values(false);
-          update_planes();
+          update_planes(candidate_faces);
         }
 
       ContactTotals totals;

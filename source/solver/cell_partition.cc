@@ -10,6 +10,7 @@
 #include <ice_impact/solver/cell_partition.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <unordered_map>
 #include <utility>
@@ -67,6 +68,32 @@ namespace IceImpact
       }
 
 
+      namespace
+      {
+        /** The rank whose range holds a cell whose predecessors weigh @p before. */
+        unsigned int
+        owner_at(const double before, const double total, const unsigned int n_ranks)
+        {
+          return std::min<unsigned int>(n_ranks - 1, std::floor(before * n_ranks / total));
+        }
+      } // namespace
+
+
+      std::vector<unsigned int>
+      weighted_counts(const std::vector<double> &weights_in_order, const unsigned int n_ranks)
+      {
+        const double total = std::accumulate(weights_in_order.begin(), weights_in_order.end(), 0.);
+        std::vector<unsigned int> counts(n_ranks, 0);
+        double                    before = 0;
+        for (const double w : weights_in_order)
+          {
+            ++counts[owner_at(before, total, n_ranks)];
+            before += w;
+          }
+        return counts;
+      }
+
+
       std::vector<unsigned int>
       weighted_owners(const std::vector<double> &weights_in_order, const MPI_Comm communicator)
       {
@@ -81,7 +108,7 @@ namespace IceImpact
         std::vector<unsigned int> owners(weights_in_order.size());
         for (unsigned int k = 0; k < owners.size(); ++k)
           {
-            owners[k] = std::min<unsigned int>(n_ranks - 1, std::floor(before * n_ranks / total));
+            owners[k] = owner_at(before, total, n_ranks);
             before += weights_in_order[k];
           }
         return owners;

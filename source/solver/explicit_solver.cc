@@ -21,6 +21,7 @@
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 namespace IceImpact
 {
@@ -239,12 +240,24 @@ namespace IceImpact
                              std::to_string(mesh.n_active_cells()) +
                              ": resume with the parameters of the run that wrote the checkpoint "
                              "(its parameters.prm)"));
-      CellPartition::create_distributed(
-        mesh, cell_position,
-        cells_per_rank.empty() ?
-          CellPartition::even_counts(mesh.n_active_cells(), Utilities::MPI::n_mpi_processes(communicator)) :
-          cells_per_rank,
-        triangulation);
+      std::vector<unsigned int> counts = cells_per_rank;
+      if (counts.empty())
+        {
+          std::vector<double> weights(mesh.n_active_cells());
+          for (const auto &cell : mesh.active_cell_iterators())
+            weights[cell_position[cell->active_cell_index()]] = part_weight(cell->material_id());
+          counts = CellPartition::weighted_counts(weights, Utilities::MPI::n_mpi_processes(communicator));
+        }
+      CellPartition::create_distributed(mesh, cell_position, counts, triangulation);
+    }
+
+
+    double
+    ExplicitSolver::part_weight(const unsigned int part) const
+    {
+      return bodies[parts[part].body].technology == ElementTechnology::solid_shell ?
+               element_settings.solid_shell.partition_weight :
+               1.;
     }
 
 
@@ -849,6 +862,7 @@ namespace IceImpact
       // The failed elements depart: their cells no longer carry elements.
       std::vector<int> previous_index(triangulation.n_active_cells(), -1);
       unsigned int     removed = 0;
+      double           work    = 0; // of the remaining elements, by partition weight
       for (unsigned int e = 0; e < elements.size(); ++e)
         {
           const unsigned int c = element_cells[e]->active_cell_index();
@@ -859,6 +873,8 @@ namespace IceImpact
               mass_eroded += elements.density[e] * elements.reference_volume[e];
               ++removed;
             }
+          else
+            work += part_weight(element_cells[e]->material_id());
         }
       const unsigned int n_removed = Utilities::MPI::sum(removed, communicator);
       departed_cells += n_removed;
@@ -867,8 +883,8 @@ namespace IceImpact
       const unsigned int n_remaining = Utilities::MPI::sum(remaining, communicator);
       const bool rebalance =
         time.repartition && n_ranks > 1 &&
-        Utilities::MPI::max(remaining, communicator) >
-          (1 + time.repartition_imbalance) * n_remaining / n_ranks;
+        Utilities::MPI::max(work, communicator) >
+          (1 + time.repartition_imbalance) * Utilities::MPI::sum(work, communicator) / n_ranks;
       ElementArrays previous = std::move(elements);
       element_cells.clear();
 
@@ -934,29 +950,33 @@ namespace IceImpact
           cell->set_active_fe_index(eroded_fe);
       if (rebalance)
         {
-          // Rebalance: cells with elements weigh 1000, eroded ones 1, cut
-          // along the order of the partition. Each cell carries one record:
-          // a flag, its element's entries and its nodes' values.
+          // Rebalance: cells with elements weigh 1000 times their part's
+          // weight, eroded ones 1, cut along the order of the partition.
+          // Each cell carries one record: a flag, its element's entries and
+          // its nodes' values.
           const auto is_element = [&](const unsigned int c) { return has_element[c] != 0; };
           using Record                  = ElementArrays::Record;
           const std::size_t record_size =
             Record::packed_size(previous.history_stride, previous.max_points);
           const std::size_t nodal_size  = 8 * n_values * sizeof(double);
           const std::size_t size        = 1 + record_size + nodal_size;
-          std::vector<std::pair<unsigned int, unsigned int>> owned; // position, active cell index
+          std::vector<std::tuple<unsigned int, unsigned int, double>> owned; // position, active cell index, weight
           for (const auto &cell : triangulation.active_cell_iterators())
             if (cell->is_locally_owned())
               owned.emplace_back(cell_position[cell->id().get_coarse_cell_id()],
-                                 cell->active_cell_index());
+                                 cell->active_cell_index(),
+                                 is_element(cell->active_cell_index()) ?
+                                   1000 * part_weight(cell->material_id()) :
+                                   1.);
           std::sort(owned.begin(), owned.end());
           std::vector<double> weights;
-          for (const auto &[position, c] : owned)
-            weights.push_back(is_element(c) ? 1000 : 1);
+          for (const auto &[position, c, weight] : owned)
+            weights.push_back(weight);
           const std::vector<unsigned int> owner_in_order =
             CellPartition::weighted_owners(weights, communicator);
           std::vector<unsigned int> new_owner(triangulation.n_active_cells());
           for (unsigned int k = 0; k < owned.size(); ++k)
-            new_owner[owned[k].second] = owner_in_order[k];
+            new_owner[std::get<1>(owned[k])] = owner_in_order[k];
 
           std::vector<std::vector<char>> records;
           CellPartition::migrate(

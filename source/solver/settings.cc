@@ -74,6 +74,12 @@ namespace IceImpact
                         "Secant iterations (elastic modulus) that make the thickness "
                         "stress uniform through the thickness of an element with plastic "
                         "points; elastic steps are exact without.");
+      prm.declare_entry("Partition weight", "4", dealii::Patterns::Double(0.01),
+                        "Work of one solid-shell element per step relative to a one-point "
+                        "hexahedron, the weight by which the MPI ranks' shares of the cells "
+                        "are balanced (doc/formulation.md, 'Mesh and partition'). Measured on "
+                        "the paper-resolution FPSO run on 2 ranks, 5 thickness points "
+                        "(doc/benchmarks.md, 'MPI').");
     }
 
 
@@ -87,6 +93,7 @@ namespace IceImpact
       mass_scaling_ratio   = get_number(prm, "Mass scaling ratio");
       thickness_iterations = prm.get_integer("Thickness iterations");
       mass_scaling_length  = get_number(prm, "Mass scaling length");
+      partition_weight     = get_number(prm, "Partition weight");
     }
 
 
@@ -147,10 +154,12 @@ namespace IceImpact
                         "the body. Empty: none.");
       prm.declare_entry("Repartition", "true", dealii::Patterns::Bool(),
                         "Rebalance the MPI ranks after a removal (cell weights along "
-                        "the order of the partition); element history travels with its cell.");
+                        "the order of the partition: an element's partition weight times "
+                        "1000, an eroded cell 1); element history travels with its cell.");
       prm.declare_entry("Repartition imbalance", "0.1", dealii::Patterns::Double(0),
-                        "Rebalance only when the busiest rank holds more than (1 + this) "
-                        "times the mean number of elements: a repartition costs about as "
+                        "Rebalance only when the busiest rank's work (its elements, a solid "
+                        "shell counting 'Element/Solid shell/Partition weight') exceeds (1 + "
+                        "this) times the mean: a repartition costs about as "
                         "much as a few hundred steps of its elements, so small "
                         "imbalances are cheaper to keep. 0: after every removal.");
     }

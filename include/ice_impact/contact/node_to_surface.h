@@ -175,9 +175,9 @@ namespace IceImpact
        */
       static double
       spring_depth(const double gap, const double vn, const double dt, const double size, double *state);
-      /** Planes of all faces from the current positions. */
+      /** Planes of the faces @p which from the current positions. */
       void
-      update_planes();
+      update_planes(const std::vector<unsigned int> &which);
       void
       search();
       void
@@ -204,6 +204,11 @@ namespace IceImpact
 
       /** Candidate faces of slave i: candidates[offsets[i] .. offsets[i+1]). */
       std::vector<unsigned int> offsets, candidates;
+      /**
+       * Every face some slave has as candidate, once: until the next search
+       * only their planes are read, so only theirs are kept current.
+       */
+      std::vector<unsigned int> candidate_faces;
       double       margin        = 0;
       double       moved         = 0; ///< bound on any surface node's motion since the search
       double       friction_work = 0;

@@ -49,6 +49,14 @@ namespace IceImpact
                          dealii::parallel::fullydistributed::Triangulation<3> &triangulation);
 
       /**
+       * Cells per rank when the cells, given in position order with their
+       * weights (all of them, on every rank), are cut as weighted_owners()
+       * cuts them: each rank gets about the same total weight.
+       */
+      std::vector<unsigned int>
+      weighted_counts(const std::vector<double> &weights_in_order, const unsigned int n_ranks);
+
+      /**
        * New owners of this rank's cells, given in position order with their
        * weights: the ranks' ranges are cut where the prefix sum of the
        * weights over all ranks crosses multiples of total / ranks, as p4est

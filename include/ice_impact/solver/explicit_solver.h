@@ -331,11 +331,18 @@ namespace IceImpact
     private:
       /**
        * One mesh of all bodies: cells tagged by part, no shared vertices;
-       * rank r owns @p cells_per_rank[r] cells of the locality order, an
-       * even split if empty (solver/cell_partition.h).
+       * rank r owns @p cells_per_rank[r] cells of the locality order, or if
+       * empty a range of equal total part_weight() (solver/cell_partition.h).
        */
       void
       create_coarse_mesh(const std::vector<unsigned int> &cells_per_rank = {});
+      /**
+       * The work of an element of part @p part per step relative to a
+       * one-point hexahedron ('Element/Solid shell/Partition weight' for
+       * solid shells, else 1), by which the ranks are balanced.
+       */
+      double
+      part_weight(const unsigned int part) const;
       /**
        * Drop the bodies' serial meshes once the distributed mesh and the
        * temperatures are set up (every rank holds them whole, about 0.35 KB

@@ -39,6 +39,11 @@ namespace IceImpact
       double mass_scaling_length = 0.;
       /** Secant iterations for a uniform thickness stress in plastic elements. */
       unsigned int thickness_iterations = 4;
+      /**
+       * Work of one element per step relative to a one-point hexahedron:
+       * its weight when the cells are divided among the MPI ranks.
+       */
+      double partition_weight = 4;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
