@@ -28,7 +28,9 @@ namespace
   void
   make_mesh(Triangulation<3> &mesh)
   {
-    GridGenerator::subdivided_hyper_rectangle(mesh, {12, 6, 5}, Point<3>(), Point<3>(1.2, 0.6, 0.5));
+    // 195 cells: an odd count, so that an even split must choose which
+    // rank gets the extra cell as p4est does.
+    GridGenerator::subdivided_hyper_rectangle(mesh, {13, 5, 3}, Point<3>(), Point<3>(1.3, 0.5, 0.3));
   }
 
   /** Owned cells, as (position, active cell index), in position order. */
@@ -84,8 +86,8 @@ main(int argc, char **argv)
     unsigned int owned = 0;
     for (const auto &cell : forest.active_cell_iterators())
       owned += cell->is_locally_owned();
-    log(CellPartition::even_counts(n_cells, n_ranks)[rank] == owned,
-        "the even split gives each rank as many cells as p4est does");
+    log(CellPartition::weighted_counts(std::vector<double>(n_cells, 1.), n_ranks)[rank] == owned,
+        "the cut of equal weights gives each rank as many cells as p4est's even split");
   }
   std::vector<unsigned int> sorted = position;
   std::sort(sorted.begin(), sorted.end());
@@ -95,7 +97,8 @@ main(int argc, char **argv)
 
   // 2. The distributed mesh: own range of the order, nothing more than the
   //    ghost layer besides, the same cells as the serial mesh.
-  const std::vector<unsigned int> counts = CellPartition::even_counts(n_cells, n_ranks);
+  const std::vector<unsigned int> counts =
+    CellPartition::weighted_counts(std::vector<double>(n_cells, 1.), n_ranks);
   const unsigned int first = std::accumulate(counts.begin(), counts.begin() + rank, 0u);
   parallel::fullydistributed::Triangulation<3> tria(comm);
   CellPartition::create_distributed(mesh, position, counts, tria);
@@ -117,8 +120,8 @@ main(int argc, char **argv)
   log(same_cells, "every cell a rank stores is the serial mesh's cell of the same id");
 
   // 3. A weighted cut: the first half of the order weighs 1000, the rest 1.
-  //    Rank r's first cell is the first whose exclusive prefix sum reaches
-  //    r W / P, in closed form for the heavy half.
+  //    A cell goes to rank r if its prefix sum, itself included, lies in
+  //    (r W / P, (r + 1) W / P], in closed form for the two halves.
   const unsigned int heavy = n_cells / 2;
   std::vector<double> weights;
   for (const auto &[p, c] : owned)
@@ -129,13 +132,12 @@ main(int argc, char **argv)
   for (unsigned int k = 0; k < owned.size(); ++k)
     {
       const unsigned int p = owned[k].first;
-      // exclusive prefix sum of cell p
-      const double before = p <= heavy ? 1000. * p : 1000. * heavy + (p - heavy);
-      const unsigned int expected =
-        std::min<unsigned int>(n_ranks - 1, std::floor(before * n_ranks / total));
+      // prefix sum through cell p
+      const double through = p < heavy ? 1000. * (p + 1) : 1000. * heavy + (p + 1 - heavy);
+      const unsigned int expected = std::ceil(through * n_ranks / total) - 1;
       cut_ok = cut_ok && new_owner_in_order[k] == expected;
     }
-  log(cut_ok, "the weighted cut is where the prefix sum crosses multiples of total / ranks");
+  log(cut_ok, "the weighted cut is where the prefix sum passes multiples of total / ranks");
 
   // 4. Migration to the weighted owners: every record arrives at the new
   //    owner of its cell, with its cell.
@@ -174,11 +176,11 @@ main(int argc, char **argv)
         contiguous_from(owned, new_first),
       "after the migration each rank owns the cells given to it, still a contiguous range");
   log(records_ok, "every record arrived with its own cell");
-  // On 2 ranks rank 0 keeps the cells before the first whose prefix sum
-  // reaches W / 2: ceil(W / 2000) cells of the heavy half.
+  // On 2 ranks rank 0 keeps the cells whose prefix sum is at most W / 2:
+  // floor(W / 2000) cells of the heavy half.
   if (n_ranks == 2)
-    log(rank != 0 || owned.size() == std::ceil(total / 2 / 1000),
-        "on 2 ranks rank 0 owns ceil(W / 2000) cells, the analytic cut");
+    log(rank != 0 || owned.size() == std::floor(total / 2 / 1000),
+        "on 2 ranks rank 0 owns floor(W / 2000) cells, the analytic cut");
   log(tria.n_global_active_cells() == n_cells, "no cell lost or duplicated");
 
   // 5. The same cut from all the weights on every rank (the initial

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "eroding_sphere.h"
+#include "serial_reference.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -69,19 +70,15 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   const History parallel = run(MPI_COMM_WORLD);
   // The serial reference, on rank 0 only (its own communicator).
-  MPI_Comm self;
-  MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &self);
-  if (rank == 0)
+  if (const auto reference = testing::on_rank_zero_alone(run))
     {
-      const History serial = run(self);
-      double        peak = 0, worst = 0;
-      for (unsigned int k = 0; k < serial.force.size(); ++k)
-        peak = std::max(peak, std::abs(serial.force[k]));
-      for (unsigned int k = 0; k < serial.force.size(); ++k)
-        worst = std::max(worst, std::abs(parallel.force[k] - serial.force[k]) / peak);
+      const History &serial = *reference;
+      double         peak   = 0;
+      for (const double f : serial.force)
+        peak = std::max(peak, std::abs(f));
+      const double worst = testing::worst_relative_to_peak(parallel.force, serial.force);
       check(peak > 0 && serial.eroded.back() > 0,
             "the reference run has contact (peak " + fmt(peak / 1e6, 3) + " MN) and erosion (" +
               std::to_string(serial.eroded.back()) + " elements)");
@@ -92,7 +89,6 @@ main(int argc, char **argv)
       const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
       check(n_ranks == 1 || parallel.moved_cells > 0,
             "after erosion the ranks were rebalanced (element history moved with its cells)");
-      MPI_Comm_free(&self);
       return testing::finish();
     }
   return 0;

@@ -9,7 +9,8 @@
 // weight = 1'); with the default weight the ranks get equal work instead:
 // their sums of cell weights (4 per solid shell, 1 per hexahedron) differ
 // from the mean by less than one cell's weight, while their cell counts
-// differ. Reference: the serial run -- every energy of
+// differ, and the hull lies on both ranks, with groups of mass-scaled
+// fibres across them. Both cuts are run. Reference: the serial run -- every energy of
 // the time history (the totals, each contact interface's, each component's
 // internal and plastic energy) within 1e-5 of the external work. Also: the
 // hull is loaded (its internal energy is more than 1 % of the external
@@ -27,6 +28,7 @@
 #include <sstream>
 
 #include "eroding_sphere.h"
+#include "serial_reference.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -96,13 +98,14 @@ namespace
       }
   }
 
+  /** 400 steps with the shells' 'Partition weight' @p weight; a time-history row every 10. */
   std::vector<std::vector<double>>
-  run(const MPI_Comm communicator)
+  run(const MPI_Comm communicator, const std::string &weight)
   {
     auto solver = make_solver(communicator, R"(
       subsection Element
         subsection Solid shell
-          set Partition weight = 1
+          set Partition weight = )" + weight + R"(
         end
       end
     )");
@@ -124,17 +127,21 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const unsigned int rank     = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   check_weighted_partition(MPI_COMM_WORLD);
-  const auto         parallel = run(MPI_COMM_WORLD);
   const unsigned int n_ranks  = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  // Cut by count, one rank holds only ice; cut by work (the default), the
+  // hull lies on both ranks, and so do groups of mass-scaled fibres.
+  const auto by_count = run(MPI_COMM_WORLD, "1");
   if (rank == 0)
     check(n_ranks == 1 || fewest_hull_cells == 0,
-          "on several ranks one rank owns no cell of the hull (so no solid shell)");
-  MPI_Comm           self;
-  MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &self);
-  if (rank != 0)
+          "cut by cell count, on several ranks one rank owns no cell of the hull (so no solid shell)");
+  const auto by_work = n_ranks == 1 ? by_count : run(MPI_COMM_WORLD, "4");
+  if (rank == 0)
+    check(n_ranks == 1 || fewest_hull_cells > 0, "cut by work, every rank owns cells of the hull");
+  const auto reference =
+    testing::on_rank_zero_alone([](const MPI_Comm alone) { return run(alone, "4"); });
+  if (!reference)
     return 0;
-  const auto serial = run(self);
-  MPI_Comm_free(&self);
+  const auto &serial = *reference;
 
   // Columns: 6 normal force, 15 external work, 18 balance error; then per
   // interface (energy, nodes), then per part (internal, plastic, eroded):
@@ -156,13 +163,17 @@ main(int argc, char **argv)
     energy_columns.push_back(j);
   for (unsigned int j = parts_begin; j < last.size(); ++j)
     energy_columns.push_back(j);
-  double worst = serial.size() == parallel.size() ? 0 : 1e300;
-  for (unsigned int i = 0; i < serial.size() && i < parallel.size(); ++i)
-    for (const unsigned int j : energy_columns)
-      worst = std::max(worst, std::abs(serial[i][j] - parallel[i][j]) / last[15]);
-  check(worst <= 1e-5, "every energy on " + std::to_string(n_ranks) +
-                         " rank(s) (kinetic, elastic, plastic, contact, hourglass, external, each "
-                         "interface's and component's) equals the serial one within 1e-5 of the "
-                         "external work");
+  for (const auto &[parallel, cut] : {std::pair(&by_count, "cells cut by count"),
+                                      std::pair(&by_work, "cells cut by work")})
+    {
+      double worst = serial.size() == parallel->size() ? 0 : 1e300;
+      for (unsigned int i = 0; i < serial.size() && i < parallel->size(); ++i)
+        for (const unsigned int j : energy_columns)
+          worst = std::max(worst, std::abs(serial[i][j] - (*parallel)[i][j]) / last[15]);
+      check(worst <= 1e-5, std::string(cut) + ", every energy on " + std::to_string(n_ranks) +
+                             " rank(s) (kinetic, elastic, plastic, contact, hourglass, external, "
+                             "each interface's and component's) equals the serial one within 1e-5 "
+                             "of the external work");
+    }
   return testing::finish();
 }

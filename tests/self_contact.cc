@@ -22,6 +22,7 @@
 
 #include <cmath>
 
+#include "serial_reference.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -141,28 +142,17 @@ main(int argc, char **argv)
               fmt(std::abs(without.reaction) / with.plate_force * 100, 2) + " % of the load)");
     }
   if (n_ranks > 1)
-    {
-      MPI_Comm self;
-      MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &self);
-      if (rank == 0)
-        {
-          const Result serial = run(self, "rigid plate, single surface");
-          double       worst = 0, peak = 0;
-          const bool   same  = serial.force_history.size() == with.force_history.size();
-          for (unsigned int k = 0; same && k < serial.force_history.size(); ++k)
-            {
-              if (k < serial.samples_before_touch)
-                worst = std::max(worst, std::abs(serial.force_history[k] - with.force_history[k]));
-              peak = std::max(peak, std::abs(serial.force_history[k]));
-            }
-          check(same && serial.samples_before_touch > 10 && peak > 0 && worst <= 1e-6 * peak,
-                "1 and " + std::to_string(n_ranks) +
-                  " ranks: plate force history within 1e-6 of the peak until the pieces touch");
-          check(testing::relatively_close(with.plate_force, serial.plate_force, 1e-3),
-                "1 and " + std::to_string(n_ranks) +
-                  " ranks: mean plate force of the last 2 ms within 0.1 %");
-          MPI_Comm_free(&self);
-        }
-    }
+    if (const auto serial = testing::on_rank_zero_alone(
+          [](const MPI_Comm alone) { return run(alone, "rigid plate, single surface"); }))
+      {
+        check(serial->samples_before_touch > 10 &&
+                testing::worst_relative_to_peak(with.force_history, serial->force_history,
+                                                serial->samples_before_touch) <= 1e-6,
+              "1 and " + std::to_string(n_ranks) +
+                " ranks: plate force history within 1e-6 of the peak until the pieces touch");
+        check(testing::relatively_close(with.plate_force, serial->plate_force, 1e-3),
+              "1 and " + std::to_string(n_ranks) +
+                " ranks: mean plate force of the last 2 ms within 0.1 %");
+      }
   return rank == 0 ? testing::finish() : 0;
 }

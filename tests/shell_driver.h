@@ -136,7 +136,7 @@ namespace testing
       if (!scaling_ready)
         {
           std::vector<std::pair<unsigned int, double>> list(prescribed.begin(), prescribed.end());
-          scaling.reinit(cell_pairs, list, m);
+          scaling.reinit(cell_pairs, {}, list, m); // one rank: no ghost cells
           scaling_ready = true;
           for (const auto &[i, value] : prescribed)
             v[i] = value;

@@ -20,6 +20,7 @@
 
 #include <cmath>
 
+#include "serial_reference.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -172,25 +173,11 @@ main(int argc, char **argv)
             "contact energy after separation below 1% of the impact energy");
     }
   if (n_ranks > 1)
-    {
-      MPI_Comm self;
-      MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &self);
-      if (rank == 0)
-        {
-          const History serial = run(self);
-          double        worst = 0, peak = 0;
-          const bool    same  = serial.time.size() == h.time.size();
-          for (unsigned int k = 0; same && k < h.time.size(); ++k)
-            {
-              worst = std::max(worst, std::abs(serial.force[k] - h.force[k]));
-              peak  = std::max(peak, std::abs(serial.force[k]));
-            }
-          check(same && peak > 0 && worst <= 1e-6 * peak && std::abs(serial.v2 - h.v2) <= 1e-6 * v0,
-                "1 and " + std::to_string(n_ranks) +
-                  " ranks: contact force history within 1e-6 of its peak, bar velocities "
-                  "within 1e-6 m/s");
-          MPI_Comm_free(&self);
-        }
-    }
+    if (const auto serial = testing::on_rank_zero_alone(run))
+      check(testing::worst_relative_to_peak(h.force, serial->force) <= 1e-6 &&
+              std::abs(serial->v2 - h.v2) <= 1e-6 * v0,
+            "1 and " + std::to_string(n_ranks) +
+              " ranks: contact force history within 1e-6 of its peak, bar velocities "
+              "within 1e-6 m/s");
   return rank == 0 ? testing::finish() : 0;
 }

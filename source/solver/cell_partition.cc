@@ -34,17 +34,6 @@ namespace IceImpact
       }
 
 
-      std::vector<unsigned int>
-      even_counts(const unsigned int n_cells, const unsigned int n_ranks)
-      {
-        std::vector<unsigned int> counts(n_ranks);
-        for (unsigned int r = 0; r < n_ranks; ++r)
-          counts[r] = (std::uint64_t(n_cells) * (r + 1)) / n_ranks -
-                      (std::uint64_t(n_cells) * r) / n_ranks;
-        return counts;
-      }
-
-
       void
       create_distributed(Triangulation<3> &                           mesh,
                          const std::vector<unsigned int> &            position,
@@ -70,11 +59,15 @@ namespace IceImpact
 
       namespace
       {
-        /** The rank whose range holds a cell whose predecessors weigh @p before. */
+        /**
+         * The rank whose range holds a cell whose prefix sum, itself
+         * included, is @p through: r with r W / P < through <= (r + 1) W / P.
+         */
         unsigned int
-        owner_at(const double before, const double total, const unsigned int n_ranks)
+        owner_at(const double through, const double total, const unsigned int n_ranks)
         {
-          return std::min<unsigned int>(n_ranks - 1, std::floor(before * n_ranks / total));
+          const double r = std::ceil(through * n_ranks / total) - 1;
+          return std::clamp(r, 0., n_ranks - 1.);
         }
       } // namespace
 
@@ -84,11 +77,11 @@ namespace IceImpact
       {
         const double total = std::accumulate(weights_in_order.begin(), weights_in_order.end(), 0.);
         std::vector<unsigned int> counts(n_ranks, 0);
-        double                    before = 0;
+        double                    through = 0;
         for (const double w : weights_in_order)
           {
-            ++counts[owner_at(before, total, n_ranks)];
-            before += w;
+            through += w;
+            ++counts[owner_at(through, total, n_ranks)];
           }
         return counts;
       }
@@ -99,17 +92,17 @@ namespace IceImpact
       {
         const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(communicator);
         double             local   = std::accumulate(weights_in_order.begin(), weights_in_order.end(), 0.);
-        double             before  = 0;
-        const int ierr = MPI_Exscan(&local, &before, 1, MPI_DOUBLE, MPI_SUM, communicator);
+        double             through = 0; // first: the weights on the ranks before
+        const int ierr = MPI_Exscan(&local, &through, 1, MPI_DOUBLE, MPI_SUM, communicator);
         AssertThrowMPI(ierr);
         if (Utilities::MPI::this_mpi_process(communicator) == 0)
-          before = 0; // MPI_Exscan leaves rank 0's result undefined
+          through = 0; // MPI_Exscan leaves rank 0's result undefined
         const double total = Utilities::MPI::sum(local, communicator);
         std::vector<unsigned int> owners(weights_in_order.size());
         for (unsigned int k = 0; k < owners.size(); ++k)
           {
-            owners[k] = owner_at(before, total, n_ranks);
-            before += weights_in_order[k];
+            through += weights_in_order[k];
+            owners[k] = owner_at(through, total, n_ranks);
           }
         return owners;
       }
@@ -121,7 +114,7 @@ namespace IceImpact
               const std::function<std::vector<char>(const Triangulation<3>::active_cell_iterator &)>
                 &pack,
               const std::function<void(const Triangulation<3>::active_cell_iterator &,
-                                       const std::vector<char> &)> &unpack)
+                                       std::vector<char> &&)> &unpack)
       {
         const MPI_Comm     communicator = triangulation.get_communicator();
         const unsigned int rank         = Utilities::MPI::this_mpi_process(communicator);
@@ -174,7 +167,7 @@ namespace IceImpact
             {
               const auto record = arrived.find(cell->id().get_coarse_cell_id());
               AssertThrow(record != arrived.end(), ExcInternalError());
-              unpack(cell, record->second);
+              unpack(cell, std::move(record->second));
             }
       }
     } // namespace CellPartition

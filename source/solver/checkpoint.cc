@@ -343,7 +343,7 @@ namespace IceImpact
       AssertThrow(file.value("record_size") == size, mismatch("the size of the element history"));
 
       // On the same number of ranks each rank gets back the cells it had
-      // (the partition follows the erosion); otherwise an even split.
+      // (the partition follows the erosion); otherwise the cut by weights.
       const unsigned int saved_ranks = file.value("ranks");
       const auto &       counts      = file["cells_per_rank"];
       std::vector<unsigned int> cells_per_rank;

@@ -994,10 +994,10 @@ namespace IceImpact
                 }
               return bytes;
             },
-            [&](const Triangulation<3>::active_cell_iterator &cell, const std::vector<char> &bytes) {
+            [&](const Triangulation<3>::active_cell_iterator &cell, std::vector<char> &&bytes) {
               if (records.empty())
                 records.resize(triangulation.n_active_cells());
-              records[cell->active_cell_index()] = bytes;
+              records[cell->active_cell_index()] = std::move(bytes);
             });
           for (const auto &cell : dof_handler.active_cell_iterators())
             if (cell->is_locally_owned())
@@ -1159,12 +1159,11 @@ namespace IceImpact
     void
     ExplicitSolver::setup_mass_scaling()
     {
-      // Fibres of every solid-shell cell this rank sees (owned and ghost),
-      // so that each rank knows all fibres of its owned nodes.
-      std::vector<SelectiveMassScaling::Pair> pairs;
+      // Fibres of the owned solid-shell cells, and of the ghost ones, which
+      // tell where other ranks' fibres reach (selective_mass_scaling.h).
+      std::vector<SelectiveMassScaling::Pair> owned_pairs, ghost_pairs;
       const SolidShellSettings &           shell = element_settings.solid_shell;
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      const auto &                         partitioner = *displacement.get_partitioner();
       if (shell.mass_scaling)
         for (const auto &cell : dof_handler.active_cell_iterators())
           if (!cell->is_artificial() && has_element[cell->active_cell_index()] &&
@@ -1183,9 +1182,8 @@ namespace IceImpact
                 Xl, bodies[parts[cell->material_id()].body].material->density(),
                 shell.mass_scaling_ratio, shell.mass_scaling_length);
               cell->get_dof_indices(dofs);
-              const auto node = [&](const unsigned int I) {
-                return static_cast<unsigned int>(partitioner.global_to_local(dofs[3 * order[I]]));
-              };
+              const auto node = [&](const unsigned int I) { return dofs[3 * order[I]]; };
+              auto &     pairs = cell->is_locally_owned() ? owned_pairs : ghost_pairs;
               // The four pairs across local direction d: I and I + 2^d.
               for (unsigned int d = 0; d < 3; ++d)
                 if (beta[d] > 0)
@@ -1193,7 +1191,7 @@ namespace IceImpact
                     if (!(I & (1u << d)))
                       pairs.push_back({node(I), node(I | (1u << d)), beta[d]});
             }
-      mass_scaling.reinit(pairs, prescribed, mass);
+      mass_scaling.reinit(owned_pairs, ghost_pairs, prescribed, mass);
     }
 
 

@@ -33,10 +33,6 @@ namespace IceImpact
       std::vector<unsigned int>
       locality_order(const dealii::Triangulation<3> &mesh);
 
-      /** Cells per rank of the even split of @p n_cells positions. */
-      std::vector<unsigned int>
-      even_counts(const unsigned int n_cells, const unsigned int n_ranks);
-
       /**
        * The fully distributed triangulation of @p mesh in which rank r owns
        * the cells at positions [sum of counts before r, + counts[r]) of
@@ -51,16 +47,18 @@ namespace IceImpact
       /**
        * Cells per rank when the cells, given in position order with their
        * weights (all of them, on every rank), are cut as weighted_owners()
-       * cuts them: each rank gets about the same total weight.
+       * cuts them: each rank gets the same total weight within one cell's.
        */
       std::vector<unsigned int>
       weighted_counts(const std::vector<double> &weights_in_order, const unsigned int n_ranks);
 
       /**
        * New owners of this rank's cells, given in position order with their
-       * weights: the ranks' ranges are cut where the prefix sum of the
-       * weights over all ranks crosses multiples of total / ranks, as p4est
-       * cuts its trees (collective).
+       * weights (collective): a cell whose prefix sum of the weights over
+       * all ranks, itself included, lies in (r W / P, (r + 1) W / P] goes
+       * to rank r (W the total, P the ranks). With equal weights this is
+       * p4est's even split: rank r gets positions [floor(r N / P),
+       * floor((r + 1) N / P)).
        */
       std::vector<unsigned int>
       weighted_owners(const std::vector<double> &weights_in_order, const MPI_Comm communicator);
@@ -69,7 +67,7 @@ namespace IceImpact
        * Move the owned cells to the ranks in @p new_owner (by active cell
        * index; owned cells only), each with its byte record from @p pack;
        * afterwards @p unpack receives every newly owned cell with its
-       * record (collective). deal.II 9.4 does not carry attached cell data
+       * record, to keep (collective). deal.II 9.4 does not carry attached cell data
        * through a repartition of this triangulation, hence the records
        * travel here, by coarse cell id. The new triangulation holds its
        * cells in the order of their ids, as one made from the whole mesh
@@ -82,7 +80,7 @@ namespace IceImpact
               const std::function<std::vector<char>(
                 const dealii::Triangulation<3>::active_cell_iterator &)> &pack,
               const std::function<void(const dealii::Triangulation<3>::active_cell_iterator &,
-                                       const std::vector<char> &)> &unpack);
+                                       std::vector<char> &&)> &unpack);
     } // namespace CellPartition
   }   // namespace Solver
 } // namespace IceImpact

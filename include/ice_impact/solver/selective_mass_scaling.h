@@ -21,34 +21,49 @@ namespace IceImpact
      * of a fibre's ends (the thickness modes) is slowed down.
      *
      * The pairs form small connected groups (two nodes across a plate, four
-     * at a T-joint where a web's fibres meet the plating's), so M_s a = f
-     * is solved exactly group by group, with prescribed components as
-     * constraints. The solver's velocity update v += Δt f/m with the lumped
-     * mass then stays as it is: effective_force() replaces f by
-     * f - (M_s - M) a, for which f/m = a on free DoFs, and on prescribed
-     * ones the lumped-mass reaction formula gives the constraint force of
-     * M_s.
+     * at a T-joint where a web's fibres meet the plating's, more where
+     * three plates cross), so M_s a = f is solved exactly group by group,
+     * with prescribed components as constraints. The solver's velocity
+     * update v += Δt f/m with the lumped mass then stays as it is:
+     * effective_force() replaces f by f - (M_s - M) a, for which f/m = a on
+     * free DoFs, and on prescribed ones the lumped-mass reaction formula
+     * gives the constraint force of M_s.
+     *
+     * On several ranks a group may span cells of two ranks and reach beyond
+     * the ghost layer of either, so that no rank sees all its fibres; a
+     * rank solving such a group from what it sees would solve another
+     * system than its neighbour, and the two would disagree on the shared
+     * nodes' accelerations (a paper-resolution hull run on 2 ranks grew
+     * unstable at a web-girder crossing on the partition boundary). So each
+     * rank groups the fibres of its own cells; a group that touches a node
+     * of another rank's cells or a node this rank does not own is sent to
+     * every rank, the groups are joined there, and each joined group is
+     * solved once, by the owner of its lowest node, from the nodal values
+     * of all its nodes (an extra ghost exchange of those nodes only), and
+     * its corrections are added to their owners.
      */
     class SelectiveMassScaling
     {
     public:
       using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
 
-      /** One thickness fibre: local node indices (component 0) and its β. */
+      /** One thickness fibre: global DoF indices (component 0) of its ends and its β. */
       struct Pair
       {
-        unsigned int i, j;
-        double       beta;
+        dealii::types::global_dof_index i, j;
+        double                          beta;
       };
 
       /**
-       * Set up from @p pairs of every locally relevant (owned or ghost)
-       * solid-shell cell (a fibre shared by several cells appears once per
-       * cell) and the prescribed owned DoFs (local index, velocity).
-       * Collective.
+       * Set up from the fibres of this rank's own solid-shell cells (@p
+       * owned_pairs, a fibre shared by several cells once per cell), those
+       * of its ghost cells (@p ghost_pairs; they only tell which nodes other
+       * ranks' fibres reach) and the prescribed owned DoFs (local index,
+       * velocity). Collective.
        */
       void
-      reinit(const std::vector<Pair> &                           pairs,
+      reinit(const std::vector<Pair> &                           owned_pairs,
+             const std::vector<Pair> &                           ghost_pairs,
              const std::vector<std::pair<unsigned int, double>> &prescribed,
              const VectorType &                                  mass);
 
@@ -86,23 +101,51 @@ namespace IceImpact
       kinetic_energy(const VectorType &v) const;
 
     private:
+      /** Fibre between nodes i and j of a group (indices into its nodes). */
+      struct GroupPair
+      {
+        unsigned int i, j;
+        double       beta;
+      };
       struct Group
       {
-        std::vector<unsigned int> nodes; ///< local indices, component 0
-        std::vector<Pair>         pairs; ///< i, j index into nodes
+        std::vector<unsigned int> nodes; ///< local indices (component 0) in the vectors it is solved with
+        std::vector<GroupPair>    pairs;
       };
-      std::vector<Group> groups;
+      /**
+       * Solve M_s a = f for component @p c of group @p g from the lumped
+       * mass, prescribed flag and value, velocity and force @p v; returns
+       * β (a_i - a_j) per pair, the pair's added-mass force on i (on j with
+       * the opposite sign).
+       */
+      const std::vector<double> &
+      solve(const Group &g, const unsigned int c, const VectorType &lumped_mass,
+            const VectorType &flag, const VectorType &value, const VectorType &velocity,
+            const VectorType &force, const double dt_mean);
+
+      /** Groups of this rank's own, owned nodes only: solved with the solver's vectors. */
+      std::vector<Group> local_groups;
+      /**
+       * Groups joined across ranks that this rank solves, indexed into the
+       * vectors of the extended partitioner (owned plus all their nodes).
+       */
+      std::vector<Group> joined_groups;
+      /** Owned nodes (local index, component 0) of any joined group. */
+      std::vector<unsigned int> shared_owned_nodes;
       /** Some rank has groups (set collectively by reinit()). */
       bool active_anywhere = false;
-      /** The fibres each counted once over the ranks (for the kinetic energy). */
-      std::vector<Pair> counted_pairs;
+      /** Some rank solves a joined group (collective, like active_anywhere). */
+      bool joined_anywhere = false;
+      /** The fibres of the owned cells, local indices: each counted once over the ranks. */
+      std::vector<GroupPair> counted_pairs;
       std::vector<double> old_differences;
-      /** The lumped mass, with ghost values. */
-      VectorType lumped;
-      /** 1 on prescribed DoFs and their velocity (ghosted). */
-      VectorType prescribed_flag, prescribed_value;
+      /** The lumped mass, prescribed flag (1) and velocity of the solver's partition. */
+      VectorType lumped, prescribed_flag, prescribed_value;
+      /** The same, and force, velocity and correction, with the joined groups' nodes as ghosts. */
+      VectorType joined_lumped, joined_flag, joined_value, joined_force, joined_velocity,
+        joined_correction;
       /** Solve scratch. */
-      std::vector<double> matrix, rhs;
+      std::vector<double> matrix, rhs, pair_force;
     };
   } // namespace Solver
 } // namespace IceImpact
