@@ -99,8 +99,12 @@ namespace IceImpact
           return static_cast<unsigned int>(std::find(g.nodes.begin(), g.nodes.end(), index_of(node)) -
                                            g.nodes.begin());
         };
+        // A fibre shared by several cells: one pair with the sum of their β.
+        std::map<std::pair<unsigned int, unsigned int>, double> fibre_beta;
         for (const Pair &p : pairs)
-          g.pairs.push_back({position(p.i), position(p.j), p.beta});
+          fibre_beta[std::minmax(position(p.i), position(p.j))] += p.beta;
+        for (const auto &[ij, beta] : fibre_beta)
+          g.pairs.push_back({ij.first, ij.second, beta});
         return g;
       };
       for (const std::vector<Pair> &group : connected_groups(fibres))
@@ -196,6 +200,21 @@ namespace IceImpact
                                 const double dt_mean)
     {
       const unsigned int n = g.nodes.size();
+      pair_force.resize(g.pairs.size());
+      // One free fibre (a plate cell's, most groups): in closed form,
+      // β (a_1 - a_2) = β (m_2 f_1 - m_1 f_2) / (m_1 m_2 + β (m_1 + m_2)).
+      if (n == 2 && g.pairs.size() == 1)
+        {
+          const unsigned int i = g.nodes[g.pairs[0].i] + c, j = g.nodes[g.pairs[0].j] + c;
+          if (flag.local_element(i) == 0 && flag.local_element(j) == 0)
+            {
+              const double m1 = lumped_mass.local_element(i), m2 = lumped_mass.local_element(j);
+              const double beta = g.pairs[0].beta;
+              pair_force[0] = beta * (m2 * force.local_element(i) - m1 * force.local_element(j)) /
+                              (m1 * m2 + beta * (m1 + m2));
+              return pair_force;
+            }
+        }
       matrix.assign(n * n, 0.);
       rhs.resize(n);
       for (unsigned int k = 0; k < n; ++k)
@@ -242,7 +261,6 @@ namespace IceImpact
             rhs[k] -= matrix[k * n + q] * rhs[q];
           rhs[k] /= matrix[k * n + k];
         }
-      pair_force.resize(g.pairs.size());
       for (unsigned int k = 0; k < g.pairs.size(); ++k)
         pair_force[k] = g.pairs[k].beta * (rhs[g.pairs[k].i] - rhs[g.pairs[k].j]);
       return pair_force;
