@@ -299,7 +299,8 @@ namespace IceImpact
           }
       joined_force.update_ghost_values();
       joined_velocity.update_ghost_values();
-      joined_correction = 0.;
+      // joined_correction is zero here: reinit() made it so, compress()
+      // zeroes its ghosts and the loop below its owned entries.
       for (const Group &g : joined_groups)
         for (unsigned int c = 0; c < 3; ++c)
           {
@@ -314,7 +315,10 @@ namespace IceImpact
       joined_correction.compress(dealii::VectorOperation::add);
       for (const unsigned int i : shared_owned_nodes)
         for (unsigned int c = 0; c < 3; ++c)
-          force.local_element(i + c) -= joined_correction.local_element(i + c);
+          {
+            force.local_element(i + c) -= joined_correction.local_element(i + c);
+            joined_correction.local_element(i + c) = 0;
+          }
     }
 
 
