@@ -1,7 +1,6 @@
 // Rank-count independence with a deformable hull (doc/running.md, "On N MPI
 // ranks"): the prism striking the FPSO collision window of solid shells
-// (prm/fpso/prism_window.prm: 20 250 hexahedra of ice, 13 500 solid
-// shells; the prism started 3 mm from the outer plating), run on all ranks
+// (tests/prism_window.h), run on all ranks
 // of MPI_COMM_WORLD and again on one rank alone. On 2 ranks the partition
 // gives one rank only ice, so it has no solid shell and no thickness fibre
 // to scale: the selective mass scaling must still take part in every ghost
@@ -17,17 +16,15 @@
 // work) and the energy balance closes within 1 %. Run on 1 and 2 ranks.
 
 #include <deal.II/base/mpi.h>
-#include <deal.II/base/parameter_handler.h>
 
 #include <ice_impact/application.h>
 #include <ice_impact/collision/collision_run.h>
 
 #include <cmath>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "eroding_sphere.h"
+#include "prism_window.h"
 #include "serial_reference.h"
 #include "tests.h"
 
@@ -44,25 +41,7 @@ namespace
   std::unique_ptr<Solver::ExplicitSolver>
   make_solver(const MPI_Comm communicator, const std::string &extra)
   {
-    std::ifstream      file(std::string(ICE_IMPACT_SOURCE_DIR) + "/prm/fpso/prism_window.prm");
-    std::ostringstream text;
-    text << file.rdbuf();
-    dealii::ParameterHandler prm;
-    read_parameters(prm, text.str() + R"(
-      subsection Bodies
-        subsection iceberg
-          subsection Placement
-            set Translation = -2.601, 0, 0
-          end
-        end
-      end
-      subsection Output
-        set Directory = mpi_hull_collision_output
-      end
-    )" + extra, false);
-    Collision::Run run;
-    run.parse_parameters(prm);
-    return run.make_solver(communicator);
+    return testing::prism_window("mpi_hull_collision_output", extra).make_solver(communicator);
   }
 
   /** This rank's owned cells of the ice and of the hull (parts >= 1). */

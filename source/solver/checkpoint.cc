@@ -412,8 +412,7 @@ namespace IceImpact
       for (VectorType *field : fields)
         field->update_ghost_values();
       build_elements(&previous, previous_index);
-      compute_mass();
-      build_node_sets();
+      build_nodal_data();
 
       // On the same number of ranks each rank takes back its own shares;
       // otherwise rank 0 takes the sums (the totals are what matter).

@@ -137,9 +137,7 @@ namespace IceImpact
           cell->set_active_fe_index(eroded_fe);
       distribute_and_build();
       build_elements(nullptr, {});
-      compute_mass();
-      build_node_sets();
-      setup_mass_scaling();
+      build_nodal_data();
       set_temperatures();
       release_body_meshes();
       for (const auto &interface : interfaces)
@@ -436,6 +434,15 @@ namespace IceImpact
         }
       elements      = std::move(next);
       element_cells = std::move(cells);
+    }
+
+
+    void
+    ExplicitSolver::build_nodal_data()
+    {
+      compute_mass();
+      build_node_sets();
+      setup_mass_scaling();
     }
 
 
@@ -898,9 +905,7 @@ namespace IceImpact
           exchange_element_flags();
           build_elements(&previous, previous_index);
         }
-      compute_mass();
-      build_node_sets();
-      setup_mass_scaling();
+      build_nodal_data();
       for (const auto &interface : interfaces)
         interface->setup(contact_view(), false);
 

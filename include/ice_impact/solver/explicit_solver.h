@@ -359,6 +359,16 @@ namespace IceImpact
        */
       void
       build_elements(const ElementArrays *previous, const std::vector<int> &previous_index);
+      /**
+       * Everything the nodes take from the current elements: the lumped
+       * mass, the node sets (owned, prescribed, exterior surface) and the
+       * mass-scaling groups of the thickness fibres. Setup, erosion and
+       * resume all call this one function, so none of them can leave a part
+       * out (a resume that skipped the mass scaling ran the hull unscaled at
+       * the scaled time step).
+       */
+      void
+      build_nodal_data();
       void
       build_node_sets();
       void
