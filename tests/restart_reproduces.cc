@@ -21,6 +21,7 @@
 #include <filesystem>
 
 #include "eroding_sphere.h"
+#include "serial_reference.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -116,23 +117,18 @@ main(int argc, char **argv)
 
   if (n_ranks == 2)
     {
-      // A 1-rank run with its own checkpoint, on rank 0 alone.
-      MPI_Comm self;
-      MPI_Comm_split(MPI_COMM_WORLD, rank == 0 ? 0 : MPI_UNDEFINED, 0, &self);
-      History serial;
-      if (rank == 0)
-        {
-          auto s = run.make_solver(self);
-          serial = advance(*s, "restart_serial");
-          // The 2-rank checkpoint on 1 rank.
-          auto c = run.create_solver(self);
-          c->resume(Solver::find_checkpoint("restart_a"));
-
-          const double d = worst_difference(reference, advance(*c), true);
-          check(d <= 1e-6, "2-rank checkpoint resumed on 1 rank agrees within 1e-6 (" +
-                             std::string(d < 1e-9 ? "< 1e-9" : fmt(d, 2)) + ")");
-          MPI_Comm_free(&self);
-        }
+      // A 1-rank run with its own checkpoint, on rank 0 alone; there also
+      // the 2-rank checkpoint on 1 rank.
+      const auto serial = testing::on_rank_zero_alone([&](const MPI_Comm alone) {
+        auto          s = run.make_solver(alone);
+        const History h = advance(*s, "restart_serial");
+        auto          c = run.create_solver(alone);
+        c->resume(Solver::find_checkpoint("restart_a"));
+        const double d = worst_difference(reference, advance(*c), true);
+        check(d <= 1e-6, "2-rank checkpoint resumed on 1 rank agrees within 1e-6 (" +
+                           std::string(d < 1e-9 ? "< 1e-9" : fmt(d, 2)) + ")");
+        return h;
+      });
       MPI_Barrier(MPI_COMM_WORLD);
       // The 1-rank checkpoint on 2 ranks.
       auto d = run.create_solver(MPI_COMM_WORLD);
@@ -140,7 +136,7 @@ main(int argc, char **argv)
       const History two   = advance(*d);
       double        worst = 0;
       if (rank == 0)
-        worst = worst_difference(serial, two, true);
+        worst = worst_difference(*serial, two, true);
       worst = dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, worst, 0);
       check(worst <= 1e-6, "1-rank checkpoint resumed on 2 ranks agrees within 1e-6 (" +
                              std::string(worst < 1e-9 ? "< 1e-9" : fmt(worst, 2)) + ")");
