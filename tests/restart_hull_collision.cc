@@ -20,6 +20,7 @@
 #include <filesystem>
 
 #include "eroding_sphere.h"
+#include "sampled_history.h"
 #include "prism_window.h"
 #include "tests.h"
 
@@ -30,22 +31,13 @@ namespace
 {
   constexpr unsigned int checkpoint_step = 150, last_step = 300;
 
-  using History = std::vector<std::vector<double>>;
+  using testing::History;
 
   /** Advance to last_step, a row every 5 steps; a checkpoint on the way if asked. */
   History
   advance(Solver::ExplicitSolver &solver, const std::string &checkpoint_folder = "")
   {
-    History h;
-    while (solver.get_step() < last_step)
-      {
-        solver.advance();
-        if (solver.get_step() % 5 == 0)
-          h.push_back(testing::time_history_row(solver));
-        if (solver.get_step() == checkpoint_step && !checkpoint_folder.empty())
-          Solver::write_checkpoint(solver, checkpoint_folder, "");
-      }
-    return h;
+    return testing::sampled_history(solver, last_step, checkpoint_step, checkpoint_folder, "");
   }
 } // namespace
 
