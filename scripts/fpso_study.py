@@ -13,9 +13,11 @@ Resolutions:
   paper    the whole 35 m x 26 m segment, 50 mm ice elements (paper §3.1-3.2)
   reduced  a collision window of the hull (two web frames, two platforms),
            0.15 m ice elements; 1 h 48 min for the 14 runs on 2 cores
+  segment  the whole segment with the reduced ice and mass scaling: the
+           window's effect on a run (doc/validation_fpso.md)
 
 Usage (from anywhere):
-  fpso_study.py [--resolution reduced|paper] [--ranks 1] [--jobs 2] [--only CASE,...]
+  fpso_study.py [--resolution reduced|segment|paper] [--ranks 1] [--jobs 2] [--only CASE,...]
                 [--study-dir DIR] [--end-time T] [--report-only]
                 [--tensile-failure 'pressure cap']
 Writes DIR/<case>.prm, DIR/<case>/ (the run), DIR/<case>.log,
@@ -52,10 +54,14 @@ PAPER_TABLE3 = {"transverse_web_frame": (24.94, 16.44), "outer_plating": (45.94,
 # fixed 1.75 m beyond the webs and 0.65 m beyond the platforms), 0.15 m
 # ice, and the shells mass-scaled up to 0.16 m so that the ice's step
 # (16.6 us for the prism) sets the run's step (doc/validation_fpso.md,
-# "Reduced resolution").
+# "Reduced resolution"). segment: the whole segment with the reduced
+# resolution's ice and mass scaling, so that it differs from 'reduced' by
+# the window alone ("The reduced window").
 RESOLUTIONS = {"paper": {"window": "false", "ice_size": 0.05, "window_y": 7, "window_z": 5.2,
                          "mass_scaling_length": 0.1},
                "reduced": {"window": "true", "ice_size": 0.15, "window_y": 3.5, "window_z": 3.25,
+                           "mass_scaling_length": 0.16},
+               "segment": {"window": "false", "ice_size": 0.15, "window_y": 3.5, "window_z": 3.25,
                            "mass_scaling_length": 0.16}}
 
 

@@ -13,7 +13,10 @@ Checks, each against a value computed here from the run's own CSV columns
 - table3.md lists the paper's four components;
 - the cookbook's cookbooks/fpso_collision/prm file is this case's parameter
   file (comments and the output folder aside), so the cookbook cannot
-  drift from the study.
+  drift from the study;
+- the 'segment' resolution's parameter file differs from the 'reduced'
+  one's in `Collision window` alone, so that comparing the two measures
+  the window's effect and nothing else.
 
     fpso_study_runner.py ICE_IMPACT SOURCE_DIR"""
 import csv
@@ -91,4 +94,21 @@ generated = entries(os.path.join(study, case + ".prm"))
 if generated[-3:] == ["subsection Time", "set End time = 0.06", "end"]:
     generated = generated[:-3]
 check(entries(cookbook) == generated, "the cookbook's prism_cold.prm is the study's " + case)
+
+sys.path.insert(0, os.path.join(root, "scripts"))
+import fpso_study  # noqa: E402
+
+
+def resolution_entries(resolution):
+    path = os.path.join(study, resolution + ".prm")
+    with open(path, "w") as f:
+        f.write(fpso_study.case_prm("prism", "linear_-8_-16", resolution, study, 0))
+    return entries(path)
+
+
+reduced, segment = resolution_entries("reduced"), resolution_entries("segment")
+changed = [(a, b) for a, b in zip(reduced, segment) if a != b]
+check(len(reduced) == len(segment) and
+      changed == [("set Collision window   = true", "set Collision window   = false")],
+      "'segment' differs from 'reduced' in the collision window alone: %s" % changed)
 sys.exit(0 if ok else 1)
