@@ -30,3 +30,8 @@ add_custom_target(benchmarks DEPENDS material-point-benchmark collision-benchmar
 add_executable(gradient-cube-study EXCLUDE_FROM_ALL gradient_cube_study.cc)
 target_link_libraries(gradient-cube-study ice_impact)
 deal_ii_setup_target(gradient-cube-study)
+
+# Study tool of doc/formulation.md ("Small spinning fragments").
+add_executable(spinning-fragment-study EXCLUDE_FROM_ALL spinning_fragment_study.cc)
+target_link_libraries(spinning-fragment-study ice_impact)
+deal_ii_setup_target(spinning-fragment-study)

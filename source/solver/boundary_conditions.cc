@@ -1,3 +1,6 @@
+#include <deal.II/base/function_parser.h>
+#include <deal.II/lac/vector.h>
+
 #include <ice_impact/solver/boundary_conditions.h>
 #include <ice_impact/utilities/input_error.h>
 
@@ -7,6 +10,35 @@ namespace IceImpact
 {
   namespace Solver
   {
+    namespace
+    {
+      /** The reason in a deal.II exception's text: its "Additional information" paragraph. */
+      std::string
+      reason(const std::exception &error)
+      {
+        std::string       text = error.what();
+        const std::string mark = "Additional information:";
+        const auto        at   = text.find(mark);
+        if (at != std::string::npos)
+          text = text.substr(at + mark.size());
+        std::istringstream lines(text);
+        std::string        line, joined;
+        while (std::getline(lines, line))
+          {
+            const auto first = line.find_first_not_of(" \t");
+            if (first == std::string::npos || line[first] == '-')
+              {
+                if (!joined.empty())
+                  break;
+                continue;
+              }
+            joined += (joined.empty() ? "" : " ") + line.substr(first);
+          }
+        return joined.empty() ? "no reason given" : joined;
+      }
+    } // namespace
+
+
     void
     BoundaryConditions::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -33,6 +65,12 @@ namespace IceImpact
                         dealii::Patterns::List(dealii::Patterns::Double(), 3, 3),
                         "Velocity at t = 0 [m/s] of the nodes that 'Initial velocity "
                         "region' selects; the others start at rest.");
+      prm.declare_entry("Initial velocity function", "", dealii::Patterns::Anything(),
+                        "The initial velocity [m/s] as three expressions 'v_x; v_y; v_z' in "
+                        "the reference coordinates x, y, z [m] (deal.II FunctionParser "
+                        "syntax), e.g. '-20*y; 20*x; 0' for a spin of 20 rad/s about the z "
+                        "axis. It replaces 'Initial velocity' on the nodes of 'Initial "
+                        "velocity region'; empty: the constant 'Initial velocity'.");
       prm.declare_entry("Initial velocity region", "all", dealii::Patterns::Anything(),
                         "Nodes that start with 'Initial velocity': 'all', or 'box' and "
                         "'plane' criteria as in 'Fixed nodes' (reference coordinates), e.g. "
@@ -59,6 +97,25 @@ namespace IceImpact
       const auto w = parse_number_list(prm.get("Initial velocity"), "Initial velocity");
       initial_velocity = dealii::Tensor<1, 3>({w[0], w[1], w[2]});
       initial_velocity_region = NodeSelector(prm.get("Initial velocity region"), "Initial velocity region");
+      initial_velocity_function.reset();
+      const std::string expressions = prm.get("Initial velocity function");
+      if (expressions.find_first_not_of(" \t") != std::string::npos)
+        {
+          auto function = std::make_shared<dealii::FunctionParser<3>>(3);
+          try
+            {
+              function->initialize("x,y,z", expressions, {});
+              dealii::Vector<double> probe(3);
+              function->vector_value(dealii::Point<3>(), probe);
+            }
+          catch (const std::exception &error)
+            {
+              throw InputError("Initial velocity function",
+                               "needs three expressions 'v_x; v_y; v_z' in x, y, z; got '" +
+                                 expressions + "' (" + reason(error) + ")");
+            }
+          initial_velocity_function = function;
+        }
       const auto g = parse_number_list(prm.get("Gravity"), "Gravity");
       gravity      = dealii::Tensor<1, 3>({g[0], g[1], g[2]});
 

@@ -153,7 +153,9 @@ namespace IceImpact
                            reference_position.local_element(i + 2));
           if (bc.initial_velocity_region.selects(x, {}, length_scale))
             for (unsigned int c = 0; c < 3; ++c)
-              velocity.local_element(i + c) = bc.initial_velocity[c];
+              velocity.local_element(i + c) = bc.initial_velocity_function ?
+                                                bc.initial_velocity_function->value(x, c) :
+                                                bc.initial_velocity[c];
         }
       apply_prescribed_velocities(1., 0.);
       velocity.update_ghost_values();

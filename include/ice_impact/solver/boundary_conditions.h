@@ -1,11 +1,13 @@
 #pragma once
 
+#include <deal.II/base/function.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/tensor.h>
 
 #include <ice_impact/solver/node_selector.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,11 @@ namespace IceImpact
       /** Symmetry planes: (axis, coordinate). */
       std::vector<std::pair<unsigned int, double>> symmetry_planes;
       dealii::Tensor<1, 3>                         initial_velocity;
+      /**
+       * The initial velocity as a function of the reference position (3
+       * components), instead of the constant initial_velocity; null: none.
+       */
+      std::shared_ptr<const dealii::Function<3>> initial_velocity_function;
       /** Nodes that start with initial_velocity (the others at rest). */
       NodeSelector initial_velocity_region{"all", "Initial velocity region"};
       /** Gravitational acceleration [m/s²]: nodal body force m_i g (doc/formulation.md). */
