@@ -8,6 +8,7 @@
 
 #include <ice_impact/geometry/surface_distance.h>
 #include <ice_impact/solver/explicit_solver.h>
+#include <ice_impact/solver/fragments.h>
 #include <ice_impact/solver/hexahedron.h>
 #include <ice_impact/solver/solid_shell_kernel.h>
 #include <ice_impact/utilities/input_error.h>
@@ -863,8 +864,55 @@ namespace IceImpact
 
 
     void
+    ExplicitSolver::fail_small_fragments()
+    {
+      if (time.fragment_size_limit == 0)
+        return;
+      std::vector<bool> candidate(elements.size(), false);
+      for (const ElementRange &range : ranges)
+        if (!material_of(range).is_rigid())
+          for (unsigned int e = range.begin; e < range.end; ++e)
+            candidate[e] = !elements.states[e].failed;
+      VectorType count;
+      count.reinit(mass);
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        if (candidate[e])
+          for (const unsigned int i : elements.nodes[e])
+            count.local_element(i) += 1;
+      count.compress(VectorOperation::add);
+      count.update_ghost_values();
+      VectorType held;
+      held.reinit(mass);
+      for (const auto &entry : prescribed)
+        held.local_element(entry.first - entry.first % 3) = 1;
+      held.update_ghost_values();
+
+      const std::vector<unsigned int> fragment =
+        small_fragments(elements.nodes, candidate, count, held, time.fragment_size_limit);
+      // As a failing element in the kernel: no stress from now on, its
+      // internal and hourglass energy to the eroded internal energy.
+      for (const ElementRange &range : ranges)
+        for (auto e = std::lower_bound(fragment.begin(), fragment.end(), range.begin);
+             e != fragment.end() && *e < range.end; ++e)
+          {
+            Material::PointState &state = elements.states[*e];
+            state.failed                = true;
+            state.stress                = SymmetricTensor<2, 3>();
+            const double energy = elements.internal_energy[*e] + elements.hourglass_energy[*e];
+            accumulated.eroded_internal += energy;
+            part_eroded_internal[range.part] += energy;
+            accumulated.hourglass -= elements.hourglass_energy[*e];
+            elements.internal_energy[*e] = elements.hourglass_energy[*e] = 0;
+            elements.plastic_energy[*e]  = 0;
+          }
+      fragment_elements_failed += Utilities::MPI::sum(static_cast<unsigned int>(fragment.size()), communicator);
+    }
+
+
+    void
     ExplicitSolver::remove_failed_elements()
     {
+      fail_small_fragments();
       const double kinetic_half_before    = sum(local_kinetic_energy(), communicator);
       const double kinetic_product_before = sum(kinetic_product, communicator);
 

@@ -152,6 +152,13 @@ namespace IceImpact
                         "or 'plane x|y|z VALUE' criteria separated by ';', reference "
                         "coordinates) start eroded: a pre-existing crack or gap through "
                         "the body. Empty: none.");
+      prm.declare_entry("Fragment size limit", "0", dealii::Patterns::Integer(0),
+                        "At each removal, the elements of every fragment of at most this "
+                        "many elements (joined through shared nodes, wholly on one rank) "
+                        "fail too, their energy moved to the eroded terms: a free fragment "
+                        "one or two elements across that spins gains energy at the stable "
+                        "step of the mesh (doc/formulation.md, 'Small spinning "
+                        "fragments'). 0: fragments stay.");
       prm.declare_entry("Repartition", "true", dealii::Patterns::Bool(),
                         "Rebalance the MPI ranks after a removal (cell weights along "
                         "the order of the partition: an element's partition weight times "
@@ -184,6 +191,7 @@ namespace IceImpact
       initially_eroded = NodeSelector(prm.get("Initially eroded"), "Initially eroded");
       repartition_imbalance = get_number(prm, "Repartition imbalance");
       compaction_fraction   = get_number(prm, "Compaction fraction");
+      fragment_size_limit   = prm.get_integer("Fragment size limit");
     }
   } // namespace Solver
 } // namespace IceImpact

@@ -44,6 +44,8 @@ namespace IceImpact
       double       energy_error_limit = 0.5;
       /** Cells (by centre) that start eroded: a crack or gap through the body. */
       NodeSelector initially_eroded;
+      /** Fragments of at most this many elements erode (0: none). */
+      unsigned int fragment_size_limit = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -237,6 +239,13 @@ namespace IceImpact
       unsigned int
       n_failed_in_tension() const;
 
+      /** Elements failed so far as parts of small fragments ('Erosion/Fragment size limit'). */
+      unsigned int
+      n_fragment_elements_failed() const
+      {
+        return fragment_elements_failed;
+      }
+
       /** Global counts (collective). */
       unsigned int
       n_active_elements() const;
@@ -396,6 +405,13 @@ namespace IceImpact
        */
       void
       remove_failed_elements();
+      /**
+       * Fragments of at most 'Erosion/Fragment size limit' elements fail
+       * with their energy moved to the eroded terms, as a failing element's
+       * (doc/formulation.md, "Small spinning fragments").
+       */
+      void
+      fail_small_fragments();
       /** Switch departed cells to FE_Nothing, redistribute DoFs, maybe repartition. */
       void
       compact_departed_cells(const bool rebalance, ElementArrays previous,
@@ -504,6 +520,7 @@ namespace IceImpact
       unsigned int steps_since_removal   = 0;
       unsigned int failed_not_removed    = 0; ///< local
       unsigned int failed_in_tension     = 0; ///< local, all time
+      unsigned int fragment_elements_failed = 0; ///< global, since setup or resume
       unsigned int total_eroded          = 0; ///< global
       bool         body_eroded           = false; ///< every element has failed
       double       mass_eroded           = 0; ///< local
