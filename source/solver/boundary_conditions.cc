@@ -110,9 +110,9 @@ namespace IceImpact
             }
           catch (const std::exception &error)
             {
-              throw InputError("Initial velocity function",
-                               "needs three expressions 'v_x; v_y; v_z' in x, y, z; got '" +
-                                 expressions + "' (" + reason(error) + ")");
+              input_error("Initial velocity function",
+                          "needs three expressions 'v_x; v_y; v_z' in x, y, z; got '" +
+                            expressions + "' (" + reason(error) + ")");
             }
           initial_velocity_function = function;
         }
