@@ -34,33 +34,29 @@ namespace
 {
   constexpr double omega = 20, a = 0.45;
 
-  dealii::ParameterHandler &
-  parameters(const std::string &expressions)
+  /** Declare into the fresh @p prm and read the ice and @p expressions. */
+  void
+  read(dealii::ParameterHandler &prm, const std::string &expressions)
   {
-    static dealii::ParameterHandler prm;
-    static bool                     declared = false;
-    if (!declared)
-      {
-        Material::declare_parameters(prm);
-        Solver::BoundaryConditions::declare_parameters(prm);
-        declared = true;
-      }
+    Material::declare_parameters(prm);
+    Solver::BoundaryConditions::declare_parameters(prm);
     prm.parse_input_from_string("subsection Material models\n subsection linear elastic\n"
                                 "  set Young's modulus = 9.5e9\n  set Poisson's ratio = 0.3\n"
                                 "  set Density = 900\n end\nend\n"
                                 "subsection Boundary conditions\n set Initial velocity function = " +
                                 expressions + "\nend\n");
-    return prm;
   }
 
 
   bool
   refused(const std::string &expressions)
   {
+    dealii::ParameterHandler   prm;
     Solver::BoundaryConditions bc;
+    read(prm, expressions);
     try
       {
-        bc.parse_parameters(parameters(expressions));
+        bc.parse_parameters(prm);
       }
     catch (const InputError &error)
       {
@@ -89,7 +85,8 @@ main(int argc, char **argv)
   block.mesh = mesh;
   std::ostringstream expressions;
   expressions << std::setprecision(17) << -w << "*y; " << w << "*(x - z); " << w << "*y";
-  auto &prm = parameters(expressions.str());
+  dealii::ParameterHandler prm;
+  read(prm, expressions.str());
   block.material = Material::create("linear elastic", prm);
   block.boundary_conditions.parse_parameters(prm);
   Solver::TimeSettings time;
