@@ -135,6 +135,12 @@ namespace IceImpact
             const std::string name = column_name(part.name);
             columns += ",internal:" + name + ",plastic:" + name + ",eroded:" + name;
           }
+        for (const auto &body : solver.get_bodies())
+          {
+            const std::string name = column_name(body.name);
+            columns += ",kinetic:" + name + ",momentum_x:" + name + ",momentum_y:" + name +
+                       ",momentum_z:" + name;
+          }
         return columns;
       }
 
@@ -493,6 +499,7 @@ namespace IceImpact
         const Solver::ContactReport c = solver->contact_report();
         const std::vector<double>   interface_energy = solver->interface_energies();
         const auto                  part_energy = solver->part_energies();
+        const auto                  body_motion = solver->body_motions();
         std::vector<unsigned int>   interface_nodes;
         for (unsigned int k = 0; k < interface_energy.size(); ++k)
           interface_nodes.push_back(solver->interface_report(k).n_contact_nodes);
@@ -521,6 +528,9 @@ namespace IceImpact
               csv << ',' << interface_energy[k] << ',' << interface_nodes[k];
             for (const auto &p : part_energy)
               csv << ',' << p.internal << ',' << p.plastic << ',' << p.eroded;
+            for (const auto &b : body_motion)
+              csv << ',' << b.kinetic << ',' << b.momentum[0] << ',' << b.momentum[1] << ','
+                  << b.momentum[2];
             if (structure.enabled())
               csv << ',' << r.deformation << ',' << r.travel << ',' << r.penetration << ','
                   << r.ice_ratio;

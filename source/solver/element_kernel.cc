@@ -513,7 +513,7 @@ namespace IceImpact
             }
           const double rho = elements.density[e] * elements.reference_volume[e] / std::max(V, 1e-300);
           const double c   = std::sqrt(model.p_wave_modulus() / rho);
-          dt               = std::min(dt, (V > 0 ? V : 0.) / max_area / c);
+          dt = std::min(dt, elements.step_factor[e] * (V > 0 ? V : 0.) / max_area / c);
         }
       return dt;
     }

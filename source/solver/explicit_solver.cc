@@ -11,6 +11,7 @@
 #include <ice_impact/solver/fragments.h>
 #include <ice_impact/solver/hexahedron.h>
 #include <ice_impact/solver/solid_shell_kernel.h>
+#include <ice_impact/solver/stable_step_factor.h>
 #include <ice_impact/utilities/input_error.h>
 
 #include <malloc.h>
@@ -434,6 +435,29 @@ namespace IceImpact
                                      format(cells[e]->center()[2])));
             }
           next.cell_index[e] = cells[e]->active_cell_index();
+          // Held directions from the current neighbours (they change with
+          // erosion, so for old elements too; doc/formulation.md, "Stable
+          // time step of poorly connected elements").
+          next.step_factor[e] = 1.;
+          if (!is_shell(cells[e]))
+            {
+              const Material::Interface &material =
+                *bodies[parts[cells[e]->material_id()].body].material;
+              std::array<Support, 3> support;
+              for (unsigned int d = 0; d < 3; ++d)
+                {
+                  unsigned int held = 0;
+                  for (const unsigned int f : {2 * d, 2 * d + 1})
+                    {
+                      const int neighbor = face_neighbors[cells[e]->active_cell_index()][f];
+                      held += neighbor >= 0 && has_element[neighbor];
+                    }
+                  support[d] = held == 0 ? Support::free : held == 1 ? Support::one_side : Support::both_sides;
+                }
+              if (material.p_wave_modulus() > 0)
+                next.step_factor[e] =
+                  stable_step_factor(support, material.lame_lambda() / material.p_wave_modulus());
+            }
         }
       elements      = std::move(next);
       element_cells = std::move(cells);
@@ -1139,6 +1163,39 @@ namespace IceImpact
       std::vector<PartEnergy> result(parts.size());
       for (unsigned int p = 0; p < parts.size(); ++p)
         result[p] = {global[3 * p], global[3 * p + 1], global[3 * p + 2]};
+      return result;
+    }
+
+
+    std::vector<ExplicitSolver::BodyMotion>
+    ExplicitSolver::body_motions() const
+    {
+      // Mass, momentum x, y, z and kinetic energy per body: owned nodes only,
+      // so every node counts once.
+      std::vector<double> local(5 * bodies.size(), 0.);
+      for (unsigned int k = 0; k < owned_nodes.size(); ++k)
+        {
+          double *           row = &local[5 * owned_node_bodies[k]];
+          const unsigned int i   = owned_nodes[k];
+          const double       m   = mass.local_element(i);
+          row[0] += m;
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              const double v = velocity.local_element(i + c);
+              row[1 + c] += m * v;
+              row[4] += 0.5 * m * v * v;
+            }
+        }
+      std::vector<double> global(local.size());
+      Utilities::MPI::sum(local, communicator, global);
+      std::vector<BodyMotion> result(bodies.size());
+      for (unsigned int b = 0; b < bodies.size(); ++b)
+        {
+          result[b].mass = global[5 * b];
+          for (unsigned int c = 0; c < 3; ++c)
+            result[b].momentum[c] = global[5 * b + 1 + c];
+          result[b].kinetic = global[5 * b + 4];
+        }
       return result;
     }
 

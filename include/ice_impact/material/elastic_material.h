@@ -26,6 +26,11 @@ namespace IceImpact
         return elastic.p_wave_modulus;
       }
       double
+      lame_lambda() const override
+      {
+        return elastic.lame_lambda;
+      }
+      double
       strain_energy_density(const SymmetricTensor<2, 3> &stress) const override
       {
         return elastic.strain_energy_density(stress);

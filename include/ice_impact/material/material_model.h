@@ -52,6 +52,19 @@ namespace IceImpact
       p_wave_modulus() const = 0;
 
       /**
+       * Lamé's λ, by which a stretch in one direction stresses the others:
+       * it couples the stretches of an element whose nodes no neighbour
+       * holds, and so lowers that element's stable time step
+       * (doc/formulation.md, "Stable time step"). Default: p_wave_modulus(),
+       * the limit ν → ½, safe for any isotropic model.
+       */
+      virtual double
+      lame_lambda() const
+      {
+        return p_wave_modulus();
+      }
+
+      /**
        * Highest temperature [°C] at which the model describes its material:
        * the melting point for ice (0 °C). A temperature profile or a
        * material-point temperature above it is an input error, not a

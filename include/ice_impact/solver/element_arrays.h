@@ -134,6 +134,13 @@ namespace IceImpact
       /** Index of the element's cell in the rank's list of owned cells. */
       std::vector<unsigned int> cell_index;
       /**
+       * Factor ≤ 1 on the element's stable time step l / c for the
+       * coupled stretch modes of directions no neighbour holds
+       * (stable_step_factor()); 1 in a mesh. Set from the current
+       * neighbours whenever the element list is built.
+       */
+      std::vector<double> step_factor;
+      /**
        * Selective mass scaling of a solid-shell element: the mass β added
        * to the relative motion of each node pair across its local direction
        * ξ, η, ζ (selective_mass_scaling.h); 0 for hexahedra and for the
@@ -261,6 +268,7 @@ namespace IceImpact
         bulk_viscosity.resize(n);
         plastic_energy.resize(n);
         cell_index.resize(n);
+        step_factor.resize(n, 1.);
         pair_mass.resize(n);
         first_point.resize(n);
         n_points.resize(n);

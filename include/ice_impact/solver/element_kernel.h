@@ -120,7 +120,8 @@ namespace IceImpact
     /**
      * Stable time step of elements [begin, end): min over elements of
      * l / c with l = V / (largest face area) and c the dilatational wave
-     * speed at the current density (doc/formulation.md), without safety factor.
+     * speed at the current density (doc/formulation.md), times the
+     * element's ElementArrays::step_factor, without safety factor.
      */
     double
     stable_time_step(const Material::Interface &model,

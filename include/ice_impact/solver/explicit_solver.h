@@ -180,6 +180,17 @@ namespace IceImpact
       std::vector<PartEnergy>
       part_energies() const;
 
+      /** Mass, momentum and kinetic energy of one body (as LS-DYNA's MATSUM). */
+      struct BodyMotion
+      {
+        double               mass = 0;    ///< Σ m_i of its nodes [kg]
+        dealii::Tensor<1, 3> momentum;    ///< Σ m_i v_i^{n+½} [N s]
+        double               kinetic = 0; ///< ½ Σ m_i |v_i^{n+½}|² [J]
+      };
+      /** Per body, in the order of get_bodies() (collective). */
+      std::vector<BodyMotion>
+      body_motions() const;
+
       /** The bodies, in the order of 'Bodies/Names'. */
       const std::vector<Body> &
       get_bodies() const
