@@ -155,6 +155,13 @@ namespace IceImpact
                         "A node deeper behind a face than this fraction of the face size "
                         "is not in contact with it (it has passed through, or the face "
                         "lies across the body; LS-DYNA's penetration check). In (0, 1].");
+      prm.declare_entry("Method", "penalty", Patterns::Selection("penalty|kinematic"),
+                        "'penalty': springs k = s m / dt^2 with 'Contact/Penalty scale' s "
+                        "(LS-DYNA SOFT=1). 'kinematic': the velocities of the nodes and faces "
+                        "in contact are corrected so that no node will be behind a face after "
+                        "the next step (LS-DYNA's constraint contact): no compliance, a clean "
+                        "release, and only dissipation, no stored energy "
+                        "(doc/formulation.md, 'Kinematic node-to-surface contact').");
     }
 
 
@@ -163,6 +170,7 @@ namespace IceImpact
     {
       margin_factor          = get_number(prm, "Search margin");
       max_penetration_factor = get_number(prm, "Maximum penetration");
+      kinematic              = prm.get("Method") == "kinematic";
       require(margin_factor > 0 && margin_factor <= 2, "Search margin", "must lie in (0, 2]");
       require(max_penetration_factor > 0 && max_penetration_factor <= 1, "Maximum penetration",
               "must lie in (0, 1]");
@@ -226,7 +234,11 @@ namespace IceImpact
 
 
     int
-    NodeToSurface::entered_face(const unsigned int s, Projection &point, bool *on_a_face) const
+    NodeToSurface::entered_face(const unsigned int             s,
+                                const VectorType &             positions,
+                                const std::vector<FacePlane> & face_planes,
+                                Projection &                   point,
+                                bool *                         on_a_face) const
     {
       // Of the faces the node has entered (projection on the face,
       // -d_max < g < 0), the shallowest decides -- unless the node lies in
@@ -236,13 +248,13 @@ namespace IceImpact
       // neither way: at an edge of the other body the node also lies in
       // the plane of the side face, and must be pushed out through the face
       // it entered.
-      const double *x      = position.begin() + slaves[s];
+      const double *x      = positions.begin() + slaves[s];
       double        best   = -std::numeric_limits<double>::infinity();
       double        front  = std::numeric_limits<double>::infinity();
       int           chosen = -1;
       for (unsigned int c = offsets[s]; c < offsets[s + 1]; ++c)
         {
-          const FacePlane &plane = planes[candidates[c]];
+          const FacePlane &plane = face_planes[candidates[c]];
           const double     size  = plane.size;
           const double     depth = parameters.max_penetration_factor * size;
           if (!plane.may_touch(x, depth, depth, 0.02 * size))
@@ -250,7 +262,7 @@ namespace IceImpact
           double xa[4][3];
           for (unsigned int a = 0; a < 4; ++a)
             for (unsigned int d = 0; d < 3; ++d)
-              xa[a][d] = position.local_element(faces[candidates[c]].nodes[a] + d);
+              xa[a][d] = positions.local_element(faces[candidates[c]].nodes[a] + d);
           const Projection p = project(x, xa);
           if (!p.inside)
             continue;
@@ -270,16 +282,17 @@ namespace IceImpact
 
 
     void
-    NodeToSurface::update_planes(const std::vector<unsigned int> &which)
+    NodeToSurface::update_planes(const std::vector<unsigned int> &which, const VectorType &x,
+                                 std::vector<FacePlane> &p) const
     {
-      planes.resize(faces.size());
+      p.resize(faces.size());
       for (const unsigned int k : which)
         {
           double xa[4][3];
           for (unsigned int a = 0; a < 4; ++a)
             for (unsigned int d = 0; d < 3; ++d)
-              xa[a][d] = position.local_element(faces[k].nodes[a] + d);
-          planes[k] = plane_of(xa);
+              xa[a][d] = x.local_element(faces[k].nodes[a] + d);
+          p[k] = plane_of(xa);
         }
     }
 
@@ -416,6 +429,12 @@ namespace IceImpact
           velocity.reinit(partitioner);
           mass.reinit(partitioner);
           force_buffer.reinit(partitioner);
+          if (parameters.kinematic)
+            {
+              predicted.reinit(partitioner);
+              correction.reinit(partitioner);
+              constraints.reinit(partitioner);
+            }
         }
 
       faces.resize(all.size());
@@ -623,6 +642,9 @@ namespace IceImpact
         }
 
       ContactTotals totals;
+      // Kinematic contact acts on the velocities instead (correct_velocities()).
+      if (parameters.kinematic)
+        return totals;
       force_buffer = 0.;
       const double mu = contact.friction_coefficient;
       for (unsigned int s = 0; s < slaves.size(); ++s)
@@ -696,6 +718,211 @@ namespace IceImpact
             history.force.local_element(i + d) = f_new;
             force.local_element(i + d) += f_new;
           }
+      return totals;
+    }
+
+
+    int
+    NodeToSurface::approached_face(const unsigned int s, Projection &point, double &now_gap) const
+    {
+      // Of the faces that slave s will be behind at t^{n+2} (projection on
+      // the face, -d_max < g < 0), the one it approaches fastest, i.e. the
+      // one it is crossing: g(t^{n+1}) - g(t^{n+2}) largest. At an edge of
+      // the other body a node that enters its end face also lies in the
+      // plane of the side face, which tilts by round-off; the shallowest
+      // face would push it sideways.
+      const double *x        = predicted.begin() + slaves[s];
+      const double *x_now    = position.begin() + slaves[s];
+      double        fastest  = -std::numeric_limits<double>::infinity();
+      int           chosen   = -1;
+      for (unsigned int c = offsets[s]; c < offsets[s + 1]; ++c)
+        {
+          const unsigned int k     = candidates[c];
+          const FacePlane &  plane = predicted_planes[k];
+          const double       depth = parameters.max_penetration_factor * plane.size;
+          if (!plane.may_touch(x, depth, depth, 0.02 * plane.size))
+            continue;
+          double xa[4][3], xa_now[4][3];
+          for (unsigned int a = 0; a < 4; ++a)
+            for (unsigned int d = 0; d < 3; ++d)
+              {
+                xa[a][d]     = predicted.local_element(faces[k].nodes[a] + d);
+                xa_now[a][d] = position.local_element(faces[k].nodes[a] + d);
+              }
+          const Projection p = project(x, xa);
+          if (!p.inside || !(p.gap < -1e-9 * plane.size) || !(p.gap > -depth))
+            continue;
+          const Projection now      = project(x_now, xa_now);
+          const double     approach = now.gap - p.gap;
+          if (now.gap > -depth && approach > fastest)
+            {
+              fastest = approach;
+              chosen  = k;
+              point   = p;
+              now_gap = now.gap;
+            }
+        }
+      return chosen;
+    }
+
+
+    ContactTotals
+    NodeToSurface::correct_velocities(const Step &      step,
+                                      const double      next_step,
+                                      const double      step_mean,
+                                      const VectorType &force,
+                                      VectorType &      solver_velocity,
+                                      NodalHistory &    history,
+                                      double &          kinetic_correction)
+    {
+      ContactTotals totals;
+      if (!parameters.kinematic)
+        return totals;
+      // The free velocities v^{n+3/2} of the surface nodes, here and on the
+      // ranks that hold their faces.
+      for (const unsigned int i : view.surface->owned_nodes)
+        for (unsigned int d = 0; d < 3; ++d)
+          velocity.local_element(i + d) = solver_velocity.local_element(i + d);
+      velocity.update_ghost_values();
+      const unsigned int n_local =
+        partitioner->locally_owned_size() + partitioner->n_ghost_indices();
+      const double mu = contact.friction_coefficient;
+
+      // Jacobi sweeps (doc/formulation.md, "Kinematic node-to-surface
+      // contact"): every node behind a face at t^{n+2} asks for the impulse
+      // J that puts it on the face, shared by it and the face's nodes
+      // through their masses. Constraints that share nodes (a pair seen
+      // from both sides, two passes; neighbouring nodes on one face) would
+      // each close the same gap, so J is divided, instead of by the
+      // constraint's own weight w = Σ_i β_i² / m_i (β = 1 for the node, -N_a
+      // for the face's nodes), by the row sum Σ_i |β_i| C_i / m_i with C_i =
+      // Σ |β_i| over the constraints at node i: the Jacobi iteration then
+      // never overshoots, momentum stays exact, and a pair seen from both
+      // sides closes in one sweep. Repeated until no node is behind by more
+      // than 10⁻⁹ of its face size.
+      struct Constraint
+      {
+        unsigned int slave, face;
+        double       N[4], normal[3], closing, slip[3], node_weight, face_weight;
+      };
+      std::vector<Constraint> active;
+      std::vector<bool>       touched(slaves.size(), false);
+      constexpr unsigned int  max_sweeps = 50;
+      for (unsigned int sweep = 0; sweep < max_sweeps; ++sweep)
+        {
+          for (unsigned int i = 0; i < n_local; ++i)
+            predicted.local_element(i) = position.local_element(i) + next_step * velocity.local_element(i);
+          update_planes(candidate_faces, predicted, predicted_planes);
+          active.clear();
+          constraints = 0.;
+          for (unsigned int s = 0; s < slaves.size(); ++s)
+            {
+              Projection   p;
+              double       now_gap;
+              const int    chosen = approached_face(s, p, now_gap);
+              if (chosen < 0)
+                continue;
+              const unsigned int i    = slaves[s];
+              const Face &       face = faces[chosen];
+              // A node that is already behind the face now (a face exposed
+              // by erosion across it) is held where it is, not shot out.
+              const double size   = predicted_planes[chosen].size;
+              const double target = now_gap < -1e-9 * size ? now_gap : 0.;
+              if (p.gap >= target - 1e-6 * size)
+                continue;
+              // A rigid body's nodes move as prescribed: infinite mass.
+              Constraint c;
+              c.slave       = s;
+              c.face        = chosen;
+              c.closing     = target - p.gap;
+              c.node_weight = view.body_is_rigid[slave_bodies[s]] ? 0. : 1 / mass.local_element(i);
+              c.face_weight = view.body_is_rigid[face.source.body] ? 0. : 1.;
+              if (c.node_weight == 0 && c.face_weight == 0)
+                continue;
+              double v_rel[3], vn = 0;
+              for (unsigned int d = 0; d < 3; ++d)
+                v_rel[d] = velocity.local_element(i + d);
+              for (unsigned int a = 0; a < 4; ++a)
+                {
+                  c.N[a] = std::abs(p.N[a]) > 1e-12 ? p.N[a] : 0.;
+                  for (unsigned int d = 0; d < 3; ++d)
+                    v_rel[d] -= c.N[a] * velocity.local_element(face.nodes[a] + d);
+                }
+              for (unsigned int d = 0; d < 3; ++d)
+                {
+                  c.normal[d] = p.normal[d];
+                  vn += v_rel[d] * p.normal[d];
+                }
+              for (unsigned int d = 0; d < 3; ++d)
+                c.slip[d] = v_rel[d] - vn * p.normal[d];
+              constraints.local_element(i) += c.node_weight > 0 ? 1. : 0.;
+              for (unsigned int a = 0; a < 4; ++a)
+                constraints.local_element(face.nodes[a]) += c.face_weight * std::abs(c.N[a]);
+              touched[s] = true;
+              active.push_back(c);
+            }
+          if (Utilities::MPI::sum(static_cast<unsigned int>(active.size()), view.communicator) == 0)
+            break;
+          // Every node's C_i, where its owner and the ranks that see it as a
+          // ghost can read it.
+          constraints.compress(VectorOperation::add);
+          constraints.update_ghost_values();
+          correction = 0.;
+          for (const Constraint &c : active)
+            {
+              const unsigned int i    = slaves[c.slave];
+              const Face &       face = faces[c.face];
+              double             row  = c.node_weight * constraints.local_element(i);
+              for (unsigned int a = 0; a < 4; ++a)
+                row += c.face_weight * std::abs(c.N[a]) * constraints.local_element(face.nodes[a]) /
+                       mass.local_element(face.nodes[a]);
+              // The normal impulse: Δg = Δt (Δv_node - Σ N_a Δv_a)·n.
+              const double J = c.closing / (next_step * row);
+              // Coulomb friction on the impulse: at most μ J, at most what
+              // stops the relative sliding.
+              double slip = 0;
+              for (unsigned int d = 0; d < 3; ++d)
+                slip += c.slip[d] * c.slip[d];
+              slip                  = std::sqrt(slip);
+              const double friction = slip > 0 ? std::min(mu * J, slip / row) / slip : 0.;
+              for (unsigned int d = 0; d < 3; ++d)
+                {
+                  const double impulse = J * c.normal[d] - friction * c.slip[d];
+                  correction.local_element(i + d) += impulse * c.node_weight;
+                  for (unsigned int a = 0; a < 4; ++a)
+                    correction.local_element(face.nodes[a] + d) -=
+                      c.face_weight * c.N[a] * impulse / mass.local_element(face.nodes[a]);
+                }
+            }
+          constraints.zero_out_ghost_values();
+          correction.compress(VectorOperation::add);
+          for (const unsigned int i : view.surface->owned_nodes)
+            for (unsigned int d = 0; d < 3; ++d)
+              velocity.local_element(i + d) += correction.local_element(i + d);
+          velocity.update_ghost_values();
+        }
+
+      // The velocity changes as forces m Δv / Δt_mean of step n+1, booked
+      // with the trapezoidal work of every contact force.
+      kinetic_correction = 0;
+      for (const unsigned int i : view.surface->owned_nodes)
+        for (unsigned int d = 0; d < 3; ++d)
+          {
+            const double m      = view.mass->local_element(i + d);
+            const double dv     = velocity.local_element(i + d) - solver_velocity.local_element(i + d);
+            const double v_old  = solver_velocity.local_element(i + d) - step_mean * force.local_element(i + d) / m;
+            const double f_new  = m * dv / step_mean;
+            const double f_old  = history.force.local_element(i + d);
+            if (f_new == 0 && f_old == 0)
+              continue;
+            kinetic_correction += 0.5 * m * v_old * dv;
+            totals.contact_work -= 0.5 * (f_old + f_new) * step.time_step * v_old;
+            if (dv != 0)
+              solver_velocity.local_element(i + d) += dv;
+            history.force.local_element(i + d) = f_new;
+          }
+      for (const bool t : touched)
+        totals.n_contact_nodes += t;
       return totals;
     }
 

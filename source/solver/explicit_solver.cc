@@ -1,3 +1,4 @@
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -7,6 +8,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <ice_impact/geometry/surface_distance.h>
+#include <ice_impact/solver/body_overlap.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/solver/fragments.h>
 #include <ice_impact/solver/hexahedron.h>
@@ -131,6 +133,21 @@ namespace IceImpact
     void
     ExplicitSolver::setup()
     {
+      // Bodies that overlap deeper than contact can see would run with no
+      // force between them; bodies placed touching are fine.
+      if (const Overlap overlap = deepest_overlap(bodies); overlap.depth > 0)
+        {
+          const BoundingBox<3> box(bodies[overlap.outer].mesh->get_vertices());
+          const double size = box.get_boundary_points().first.distance(box.get_boundary_points().second);
+          if (overlap.depth > 1e-6 * size)
+            throw InputError("Bodies/" + bodies[overlap.inner].name + "/Placement",
+                             "a node of body '" + bodies[overlap.inner].name + "' at (" +
+                               format(overlap.point[0]) + ", " + format(overlap.point[1]) + ", " +
+                               format(overlap.point[2]) + ") lies inside body '" +
+                               bodies[overlap.outer].name + "', " + format(overlap.depth) +
+                               " m deep: the bodies overlap at t = 0; place them apart or "
+                               "touching (contact acts once they meet)");
+        }
       create_coarse_mesh();
 
       interface_work.assign(interfaces.size(), 0.);

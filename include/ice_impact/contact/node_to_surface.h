@@ -27,6 +27,13 @@ namespace IceImpact
        * across the body), as LS-DYNA's penetration depth check.
        */
       double max_penetration_factor = 0.5;
+      /**
+       * 'penalty' (false): springs k = s m / Δt²; 'kinematic' (true):
+       * velocity constraints that close every predicted penetration, as
+       * LS-DYNA's constraint contact (doc/formulation.md, "Kinematic
+       * node-to-surface contact").
+       */
+      bool kinematic = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -81,6 +88,20 @@ namespace IceImpact
 
       ContactTotals
       compute_forces(const Step &step, NodalHistory &history, VectorType &force);
+
+      /**
+       * Kinematic method only (else nothing): change the free velocities
+       * v^{n+3/2} in @p velocity so that no node is behind a face at
+       * t^{n+2}; see Interface::correct_velocities().
+       */
+      ContactTotals
+      correct_velocities(const Step &      step,
+                         const double      next_step,
+                         const double      step_mean,
+                         const VectorType &force,
+                         VectorType &      velocity,
+                         NodalHistory &    history,
+                         double &          kinetic_correction);
 
       /** Friction work of all steps so far on this rank (part of contact_work). */
       double
@@ -166,7 +187,17 @@ namespace IceImpact
        * (gap within round-off of zero).
        */
       int
-      entered_face(const unsigned int s, Projection &point, bool *on_a_face = nullptr) const;
+      entered_face(const unsigned int s, Projection &point, bool *on_a_face = nullptr) const
+      {
+        return entered_face(s, position, planes, point, on_a_face);
+      }
+      /** The same in the configuration of nodal positions @p x and face planes @p p. */
+      int
+      entered_face(const unsigned int             s,
+                   const VectorType &             x,
+                   const std::vector<FacePlane> & p,
+                   Projection &                   point,
+                   bool *                         on_a_face = nullptr) const;
       /**
        * Depth g - g₀ < 0 that the penalty spring of a node in contact
        * with gap @p gap sees, from its penetration offset g₀ kept in
@@ -175,9 +206,23 @@ namespace IceImpact
        */
       static double
       spring_depth(const double gap, const double vn, const double dt, const double size, double *state);
+      /**
+       * Kinematic method: the face that slave @p s, at the predicted
+       * positions, is behind and approaches fastest (-1 if none), the
+       * projection there and the node's gap to it now.
+       */
+      int
+      approached_face(const unsigned int s, Projection &point, double &now_gap) const;
       /** Planes of the faces @p which from the current positions. */
       void
-      update_planes(const std::vector<unsigned int> &which);
+      update_planes(const std::vector<unsigned int> &which)
+      {
+        update_planes(which, position, planes);
+      }
+      /** Planes @p p of the faces @p which from the nodal positions @p x. */
+      void
+      update_planes(const std::vector<unsigned int> &which, const VectorType &x,
+                    std::vector<FacePlane> &p) const;
       void
       search();
       void
@@ -201,6 +246,9 @@ namespace IceImpact
 
       std::shared_ptr<dealii::Utilities::MPI::Partitioner> partitioner;
       VectorType position, velocity, mass, force_buffer;
+      /** Kinematic method: predicted positions, velocity changes and their counts. */
+      VectorType predicted, correction, constraints;
+      std::vector<FacePlane> predicted_planes;
 
       /** Candidate faces of slave i: candidates[offsets[i] .. offsets[i+1]). */
       std::vector<unsigned int> offsets, candidates;
@@ -239,6 +287,19 @@ namespace IceImpact
       load_state(const std::vector<double> &global, const std::vector<double> &local) override
       {
         engine.load_state(global, local);
+      }
+
+      ContactTotals
+      correct_velocities(const Step &      step,
+                         const double      next_step,
+                         const double      step_mean,
+                         const VectorType &force,
+                         VectorType &      velocity,
+                         NodalHistory &    history,
+                         double &          kinetic_correction) override
+      {
+        return engine.correct_velocities(step, next_step, step_mean, force, velocity, history,
+                                         kinetic_correction);
       }
 
       /** Friction work of all steps so far, all ranks (collective) [J]. */

@@ -1,0 +1,213 @@
+// Head-on impact of a short bar on a long one at rest (doc/formulation.md,
+// "Kinematic node-to-surface contact"), two elements across (h = 50 mm),
+// through 'two surface' contact. One-dimensional wave theory (ν = 0, equal
+// material and section): contact lasts 2 L_s / c, after which the short
+// bar is at rest and the long one carries the momentum, v_l = v0 L_s / L_l.
+// Checks, for the kinematic method with bulk viscosity on and off: contact
+// duration within 2 %, bar velocities within 5 % of v0 of the theory,
+// momentum exact, energy balance within 0.5 %, and the account's error
+// equal to an independent one -- ½ Σ m v² from the nodal velocities plus the
+// strain energy of the element stresses -- within 0.1 % of the impact
+// energy; for the penalty method (the default) the same energy checks and
+// no energy created by the contact. On 2 ranks the contact face is the
+// partition boundary; reference there: the serial run.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <ice_impact/contact/contact_interface.h>
+#include <ice_impact/material/material_model.h>
+#include <ice_impact/solver/explicit_solver.h>
+
+#include <cmath>
+
+#include "serial_reference.h"
+#include "tests.h"
+
+using namespace IceImpact;
+using testing::check;
+using testing::fmt;
+
+namespace
+{
+  constexpr double L_s = 0.5, L_l = 1, a = 0.1, h = 0.05, gap = 1e-4, v0 = 1;
+  constexpr double E = 9.5e9, rho = 900;
+
+  struct Result
+  {
+    std::vector<double> time, force; ///< on the long bar (x)
+    double plateau = 0; ///< mean force over the middle of the pulse
+    double v_short = 0, v_long = 0, momentum0 = 0, momentum = 0;
+    double contact_start = -1, contact_end = -1;
+    double balance_error = 0, independent_error = 0, contact_energy = 0, kinetic0 = 0;
+  };
+
+  Result
+  run(const MPI_Comm communicator, const std::string &method, const bool bulk_viscosity)
+  {
+    dealii::ParameterHandler prm;
+    Material::declare_parameters(prm);
+    Contact::declare_parameters(prm);
+    prm.parse_input_from_string(R"(
+      subsection Material models
+        subsection linear elastic
+          set Young's modulus = 9.5e9
+          set Poisson's ratio = 0
+          set Density         = 900
+        end
+      end
+      subsection Contact
+        set Interfaces = two surface
+        set Friction coefficient = 0
+        subsection two surface
+          set Bodies = short, long
+          set Method = )" + method + R"(
+        end
+      end
+    )");
+    std::vector<Solver::Body> bodies(2);
+    const double              x0[2] = {0, L_s + gap}, length[2] = {L_s, L_l};
+    for (unsigned int k = 0; k < 2; ++k)
+      {
+        bodies[k].name = k == 0 ? "short" : "long";
+        auto mesh      = std::make_shared<dealii::Triangulation<3>>();
+        dealii::GridGenerator::subdivided_hyper_rectangle(
+          *mesh, {static_cast<unsigned int>(std::lround(length[k] / h)), 2, 2},
+          dealii::Point<3>(x0[k], 0, 0), dealii::Point<3>(x0[k] + length[k], a, a));
+        bodies[k].mesh     = mesh;
+        bodies[k].material = Material::create("linear elastic", prm);
+      }
+    bodies[0].boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({v0, 0., 0.});
+    std::vector<std::shared_ptr<Contact::Interface>> interfaces;
+    for (auto &i : Contact::create_interfaces(prm))
+      interfaces.push_back(std::move(i));
+    Solver::ElementSettings element;
+    element.bulk_viscosity = bulk_viscosity;
+    Solver::TimeSettings time;
+    const double         c = std::sqrt(E / rho);
+    time.end_time          = gap / v0 + 3 * L_s / c;
+    Solver::ExplicitSolver solver(communicator, bodies, interfaces, element, time);
+    solver.setup();
+
+    Result r;
+    r.kinetic0  = solver.energies().kinetic;
+    r.momentum0 = solver.body_motions()[0].momentum[0];
+    Solver::VectorType previous_velocity;
+    while (!solver.finished())
+      {
+        previous_velocity = solver.get_velocity();
+        solver.advance();
+        const auto &X     = solver.get_reference_position();
+        const auto &f     = solver.get_interface_force(0);
+        double      force = 0;
+        for (unsigned int i = 0; i < X.locally_owned_size(); i += 3)
+          if (X.local_element(i) > L_s + gap / 2)
+            force += f.local_element(i);
+        force = dealii::Utilities::MPI::sum(force, communicator);
+        r.force.push_back(force);
+        r.time.push_back(solver.get_time());
+        if (getenv("DBG") && bulk_viscosity && method == "kinematic") std::cout << solver.get_time()*1e6 << " " << force << " | ";
+      }
+    // Contact duration: the width of the force pulse at half its plateau,
+    // ½ ρ c A v0 (the impedance formula), between the linearly
+    // interpolated crossings -- the mesh smears the pulse's fronts over a
+    // few steps each.
+    const double plateau = 0.5 * rho * std::sqrt(E / rho) * a * a * v0;
+    for (unsigned int k = 1; k < r.force.size(); ++k)
+      {
+        const double f0 = r.force[k - 1] - plateau / 2, f1 = r.force[k] - plateau / 2;
+        const double t  = r.time[k - 1] + (r.time[k] - r.time[k - 1]) * f0 / (f0 - f1);
+        if (f0 < 0 && f1 >= 0 && r.contact_start < 0)
+          r.contact_start = t;
+        if (f0 >= 0 && f1 < 0)
+          r.contact_end = t;
+      }
+    // The plateau: the mean force over the middle half of the pulse.
+    double sum = 0;
+    unsigned int n = 0;
+    for (unsigned int k = 0; k < r.force.size(); ++k)
+      if (r.time[k] > r.contact_start + 0.25 * (r.contact_end - r.contact_start) &&
+          r.time[k] < r.contact_end - 0.25 * (r.contact_end - r.contact_start))
+        sum += r.force[k], ++n;
+    r.plateau = n > 0 ? sum / n : 0;
+    const auto motion = solver.body_motions();
+    r.v_short         = motion[0].momentum[0] / motion[0].mass;
+    r.v_long          = motion[1].momentum[0] / motion[1].mass;
+    r.momentum        = motion[0].momentum[0] + motion[1].momentum[0];
+
+    // The independent account: the kinetic energy of the scheme,
+    // ½ Σ m v^{n+½}·v^{n+3/2}, from the nodal velocities, and Σ_e V_e w(σ_e)
+    // from the stresses. (½ Σ m |v^{n+½}|² alone differs from it by the
+    // work of half a step, up to a quarter of (ω Δt)² of the energy in the
+    // mesh's highest modes, which the impact excites.)
+    const Solver::EnergyBalance e = solver.energies();
+    double                      kinetic = 0;
+    {
+      const auto &v = solver.get_velocity();
+      const auto &m = solver.get_mass();
+      for (unsigned int i = 0; i < v.locally_owned_size(); ++i)
+        kinetic += 0.5 * m.local_element(i) * previous_velocity.local_element(i) * v.local_element(i);
+      kinetic = dealii::Utilities::MPI::sum(kinetic, communicator);
+    }
+    double strain = 0;
+    const auto &                elements = solver.get_elements();
+    for (unsigned int k = 0; k < elements.size(); ++k)
+      strain += elements.reference_volume[k] *
+                bodies[0].material->strain_energy_density(elements.states[k].stress);
+    strain = dealii::Utilities::MPI::sum(strain, communicator);
+    const double independent_total = kinetic + strain + e.plastic +
+                                     e.contact + e.hourglass + e.bulk_viscosity;
+    r.balance_error     = e.relative_error();
+    r.independent_error = (independent_total - e.initial_kinetic - e.external_work) / r.kinetic0;
+    r.contact_energy    = e.contact;
+    return r;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
+  const double       c       = std::sqrt(E / rho);
+  for (const std::string method : {"kinematic", "penalty"})
+    for (const bool viscosity : {false, true})
+      {
+        const Result      r    = run(MPI_COMM_WORLD, method, viscosity);
+        const std::string what = method + (viscosity ? ", bulk viscosity" : ", no bulk viscosity");
+        if (rank == 0)
+          {
+            check(std::abs(r.momentum - r.momentum0) <= 1e-9 * r.momentum0, what + ": momentum exact");
+            check(std::abs(r.balance_error) <= 5e-3,
+                  what + ": energy balance within 0.5 % (" + fmt(100 * r.balance_error, 1) + " %)");
+            check(std::abs(r.independent_error - r.balance_error) <= 1e-3,
+                  what + ": nodal velocities + stress energy give the same error within 0.1 % (" +
+                    fmt(100 * r.independent_error, 1) + " %)");
+            check(r.contact_energy >= -1e-3 * r.kinetic0,
+                  what + ": the contact creates no energy (its work " +
+                    fmt(r.contact_energy / r.kinetic0, 1) + " of the impact energy)");
+            if (method == "kinematic")
+              {
+                const double duration = r.contact_end - r.contact_start;
+                const double force    = 0.5 * rho * c * a * a * v0;
+                check(testing::relatively_close(r.plateau, force, 0.02),
+                      what + ": contact force " + fmt(r.plateau / 1e3, 3) + " kN, ½ ρ c A v0 = " +
+                        fmt(force / 1e3, 3) + " kN (within 2 %)");
+                check(testing::relatively_close(duration, 2 * L_s / c, 0.02),
+                      what + ": contact lasts " + fmt(duration * 1e6, 3) + " us at half force, 2 L_s/c = " +
+                        fmt(2 * L_s / c * 1e6, 3) + " us (within 2 %)");
+                check(std::abs(r.v_short) <= 0.05 * v0 && std::abs(r.v_long - v0 * L_s / L_l) <= 0.05 * v0,
+                      what + ": short bar " + fmt(r.v_short, 2) + " m/s (theory 0), long bar " +
+                        fmt(r.v_long, 2) + " m/s (theory 0.5, within 5 % of v0)");
+              }
+          }
+        if (n_ranks > 1)
+          if (const auto serial = testing::on_rank_zero_alone(
+                [&](const MPI_Comm comm) { return run(comm, method, viscosity); }))
+            check(testing::worst_relative_to_peak(r.force, serial->force) <= 1e-6,
+                  what + ": 1 and " + std::to_string(n_ranks) +
+                    " ranks: contact force history within 1e-6 of its peak");
+      }
+  return rank == 0 ? testing::finish() : 0;
+}
