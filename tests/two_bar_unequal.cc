@@ -4,12 +4,13 @@
 // material and section): contact lasts 2 L_s / c, after which the short
 // bar is at rest and the long one carries the momentum, v_l = v0 L_s / L_l.
 // Checks, for the kinematic method with bulk viscosity on and off: contact
-// duration within 2 %, bar velocities within 5 % of v0 of the theory,
-// momentum exact, energy balance within 0.5 %, and the account's error
-// equal to an independent one -- ½ Σ m v² from the nodal velocities plus the
-// strain energy of the element stresses -- within 0.1 % of the impact
-// energy; for the penalty method (the default) the same energy checks and
-// no energy created by the contact. On 2 ranks the contact face is the
+// duration (at half force) within 2 % of 2 L_s / c and the force within 2 %
+// of ½ ρ c A v0, bar velocities within 5 % of v0 of the theory, momentum
+// exact, energy balance within 0.5 %, and the account's error equal to an
+// independent one -- the scheme's kinetic energy from the nodal velocities
+// plus the strain energy of the element stresses -- within 0.1 % of the
+// impact energy; for the penalty method (the default) the same energy
+// checks and no energy created by the contact. On 2 ranks the contact face is the
 // partition boundary; reference there: the serial run.
 
 #include <deal.II/base/mpi.h>
@@ -106,7 +107,6 @@ namespace
         force = dealii::Utilities::MPI::sum(force, communicator);
         r.force.push_back(force);
         r.time.push_back(solver.get_time());
-        if (getenv("DBG") && bulk_viscosity && method == "kinematic") std::cout << solver.get_time()*1e6 << " " << force << " | ";
       }
     // Contact duration: the width of the force pulse at half its plateau,
     // ½ ρ c A v0 (the impedance formula), between the linearly
