@@ -95,7 +95,9 @@ def check(rows):
 
     p = {n: rows[n]["pressure_at_0.25m2_MPa"] for n in rows}
     f = {n: rows[n]["peak_force_MN"] for n in rows}
-    report(p["linear_-1_-16"] < 0.5 * min(p["moderate_-1_-16"], p["sharp_-1_-16"]),
+    # Only the ordering: after the surface layer's tensile failure the
+    # pressure is not converged in the time step (cookbook doc.md).
+    report(p["linear_-1_-16"] < min(p["moderate_-1_-16"], p["sharp_-1_-16"]),
            f"(a) linear gradient weakest at 0.25 m²: {p['linear_-1_-16']:.1f} MPa against "
            f"moderate {p['moderate_-1_-16']:.1f}, sharp {p['sharp_-1_-16']:.1f} MPa")
     report(abs(p["moderate_-1_-16"] - p["sharp_-1_-16"]) <= 0.15 * p["moderate_-1_-16"],

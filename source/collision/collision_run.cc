@@ -128,7 +128,8 @@ namespace IceImpact
         for (const auto &interface : solver.get_contact_interfaces())
           {
             const std::string name = column_name(interface->name());
-            columns += ",contact_energy:" + name + ",contact_nodes:" + name;
+            columns += ",contact_energy:" + name + ",contact_nodes:" + name + ",force_x:" + name +
+                       ",force_y:" + name + ",force_z:" + name;
           }
         for (const auto &part : solver.get_parts())
           {
@@ -501,8 +502,13 @@ namespace IceImpact
         const auto                  part_energy = solver->part_energies();
         const auto                  body_motion = solver->body_motions();
         std::vector<unsigned int>   interface_nodes;
+        std::vector<Tensor<1, 3>>   interface_force;
         for (unsigned int k = 0; k < interface_energy.size(); ++k)
-          interface_nodes.push_back(solver->interface_report(k).n_contact_nodes);
+          {
+            const Solver::ContactReport report = solver->interface_report(k);
+            interface_nodes.push_back(report.n_contact_nodes);
+            interface_force.push_back(report.force);
+          }
         StructureResponse::Values r;
         if (structure.enabled())
           {
@@ -525,7 +531,9 @@ namespace IceImpact
                 << e.relative_error() << ',' << solver->n_eroded() << ',' << c.n_contact_nodes << ','
                 << added_mass;
             for (unsigned int k = 0; k < interface_energy.size(); ++k)
-              csv << ',' << interface_energy[k] << ',' << interface_nodes[k];
+              csv << ',' << interface_energy[k] << ',' << interface_nodes[k] << ','
+                  << interface_force[k][0] << ',' << interface_force[k][1] << ','
+                  << interface_force[k][2];
             for (const auto &p : part_energy)
               csv << ',' << p.internal << ',' << p.plastic << ',' << p.eroded;
             for (const auto &b : body_motion)

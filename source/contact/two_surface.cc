@@ -46,6 +46,25 @@ namespace IceImpact
         return "two surface";
       }
 
+      /**
+       * The force on the first body of 'Bodies' (the second feels the
+       * opposite), summed over its surface nodes, and the nodes in contact
+       * (as LS-DYNA's RCFORC per interface).
+       */
+      ContactReport
+      report(const double, const NodalHistory &history, const bool) const override
+      {
+        const unsigned int        first = body_index(view, names[0], "Contact/two surface/Bodies");
+        std::vector<unsigned int> nodes;
+        for (unsigned int k = 0; k < view.surface->owned_nodes.size(); ++k)
+          if (view.surface->owned_node_bodies[k] == first)
+            nodes.push_back(view.surface->owned_nodes[k]);
+        ContactReport on_first = sum_nodal_forces(view.communicator, nodes, history.force);
+        on_first.n_contact_nodes =
+          sum_nodal_forces(view.communicator, view.surface->owned_nodes, history.force).n_contact_nodes;
+        return on_first;
+      }
+
     private:
       NodeToSurface::PairingRule
       pairing_rule(const SolverView &view) const override
