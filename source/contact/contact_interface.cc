@@ -21,6 +21,40 @@ namespace IceImpact
       prm.declare_entry("Friction coefficient", "0.15", dealii::Patterns::Double(),
                         "Coulomb friction coefficient of every interface, static = "
                         "dynamic (paper §3.1: 0.15).");
+      prm.declare_entry("Contact damping", "0", dealii::Patterns::Double(),
+                        "xi: viscous damping of the penalty springs of the node-to-surface "
+                        "interfaces as a fraction of critical, a normal force "
+                        "2 xi sqrt(k m) v_n against the relative normal velocity while in "
+                        "contact (never pulling), m the reduced mass of node and face point "
+                        "(LS-DYNA's VDC = 100 xi). 0 (as LS-DYNA's default): an elastic "
+                        "contact, a dropped body bounces back; 1: critical, no rebound. "
+                        "0 <= xi <= 1 (doc/formulation.md, 'Contact damping').");
+    }
+
+
+    void
+    ContactSettings::declare_overrides(dealii::ParameterHandler &prm)
+    {
+      for (const char *entry : {"Penalty scale", "Friction coefficient", "Contact damping"})
+        prm.declare_entry(entry, "", dealii::Patterns::Anything(),
+                          std::string("This interface's own '") + entry +
+                            "'; empty: 'Contact/" + entry + "'.");
+    }
+
+
+    ContactSettings
+    ContactSettings::overridden(dealii::ParameterHandler &prm) const
+    {
+      ContactSettings result = *this;
+      const auto      own    = [&](const char *entry, double &value) {
+        if (prm.get(entry).find_first_not_of(" 	") != std::string::npos)
+          value = get_number(prm, entry);
+      };
+      own("Penalty scale", result.penalty_scale);
+      own("Friction coefficient", result.friction_coefficient);
+      own("Contact damping", result.damping);
+      result.check();
+      return result;
     }
 
 
@@ -29,6 +63,15 @@ namespace IceImpact
     {
       penalty_scale        = get_number(prm, "Penalty scale");
       friction_coefficient = get_number(prm, "Friction coefficient");
+      damping              = get_number(prm, "Contact damping");
+      check();
+    }
+
+
+    void
+    ContactSettings::check() const
+    {
+      require(damping >= 0 && damping <= 1, "Contact damping", "must lie in [0, 1]");
       require(penalty_scale > 0 && penalty_scale <= 0.5, "Penalty scale",
               "must lie in (0, 0.5]; larger values make the contact spring unstable "
               "at the stable time step");
@@ -80,6 +123,11 @@ namespace IceImpact
                           Registry::documentation());
       ContactSettings::declare_parameters(prm);
       Registry::declare_plugin_parameters(prm);
+      for (const std::string &name : Registry::names())
+        {
+          const ScopedSubsection scope(prm, name);
+          ContactSettings::declare_overrides(prm);
+        }
     }
 
 
@@ -111,7 +159,8 @@ namespace IceImpact
       for (const auto &n : names)
         {
           interfaces.push_back(Registry::create(n, prm));
-          interfaces.back()->settings = settings;
+          const ScopedSubsection scope(prm, n);
+          interfaces.back()->settings = settings.overridden(prm);
         }
       return interfaces;
     }

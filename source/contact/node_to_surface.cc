@@ -676,9 +676,16 @@ namespace IceImpact
           if (!(depth < 0))
             continue;
 
-          const double m_node = mass.local_element(i);
-          const double k      = contact.penalty_scale * std::min(m_node, face_mass) / (dt * dt);
-          const double fn     = -k * depth;
+          const double m_node  = mass.local_element(i);
+          const double k       = contact.penalty_scale * std::min(m_node, face_mass) / (dt * dt);
+          const double reduced = m_node * face_mass / (m_node + face_mass);
+          // Spring and dashpot 2 ξ sqrt(k m_red) against the relative
+          // normal velocity (LS-DYNA's VDC), at most ½ m_red / Δt, which
+          // would stop the relative normal motion within two steps: a pair
+          // is seen from both sides (two passes), and an explicit dashpot
+          // of more than m_red / Δt per side overshoots. The pair never pulls.
+          const double dashpot = std::min(2 * contact.damping * std::sqrt(k * reduced), 0.5 * reduced / dt);
+          const double fn      = std::max(0., -k * depth - dashpot * vn);
           double vt[3], slip = 0;
           for (unsigned int d = 0; d < 3; ++d)
             {
@@ -689,7 +696,6 @@ namespace IceImpact
           // Coulomb, at most the force that ends the relative sliding in
           // this step (reduced mass of node and face point; ½ for safety
           // when several pairs act on one node).
-          const double reduced  = m_node * face_mass / (m_node + face_mass);
           const double friction = slip > 0 ? std::min(mu * fn, 0.5 * reduced * slip / dt) : 0.;
           double       f[3];
           for (unsigned int d = 0; d < 3; ++d)

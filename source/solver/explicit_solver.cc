@@ -140,7 +140,7 @@ namespace IceImpact
           const BoundingBox<3> box(bodies[overlap.outer].mesh->get_vertices());
           const double size = box.get_boundary_points().first.distance(box.get_boundary_points().second);
           if (overlap.depth > 1e-6 * size)
-            throw InputError("Bodies/" + bodies[overlap.inner].name + "/Placement",
+            throw InputError("Bodies/" + bodies[overlap.inner].name + "/Placement/Translation",
                              "a node of body '" + bodies[overlap.inner].name + "' at (" +
                                format(overlap.point[0]) + ", " + format(overlap.point[1]) + ", " +
                                format(overlap.point[2]) + ") lies inside body '" +

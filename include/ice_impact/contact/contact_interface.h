@@ -29,11 +29,32 @@ namespace IceImpact
       double penalty_scale        = 0.1;
       /** Coulomb coefficient, static = dynamic (paper §3.1: 0.15). */
       double friction_coefficient = 0.15;
+      /**
+       * ξ: viscous damping of the penalty springs as a fraction of critical
+       * (LS-DYNA's VDC = 100 ξ), 0 <= ξ <= 1.
+       */
+      double damping = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+
+      /**
+       * Declare, in an interface's own subsection, the entries that
+       * override the shared ones for that interface (empty: the shared
+       * value), as LS-DYNA's *CONTACT cards.
+       */
+      static void
+      declare_overrides(dealii::ParameterHandler &prm);
+      /** These settings with the overrides of the current (interface) subsection. */
+      ContactSettings
+      overridden(dealii::ParameterHandler &prm) const;
+
+    private:
+      /** The ranges, naming the entry of the current subsection. */
+      void
+      check() const;
     };
 
     /**

@@ -56,6 +56,16 @@ namespace IceImpact
       return names;
     }
 
+    /** The registered names, in order. */
+    static std::vector<std::string>
+    names()
+    {
+      std::vector<std::string> result;
+      for (const auto &[name, plugin] : plugins())
+        result.push_back(name);
+      return result;
+    }
+
     /** One line per plugin, "name: description", for entry documentation. */
     static std::string
     documentation()
