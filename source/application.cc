@@ -224,13 +224,13 @@ namespace IceImpact
     catch (const InputError &error)
       {
         if (root)
-          std::cerr << program_name << ": " << describe_input_error(error, input_file) << '\n';
+          std::cerr << program_name << ": " << describe_input_error(error, input_file, forced_mode) << '\n';
         return 1;
       }
     catch (const dealii::ExceptionBase &error)
       {
         if (root)
-          std::cerr << program_name << ": " << describe_input_error(error, input_file) << '\n';
+          std::cerr << program_name << ": " << describe_input_error(error, input_file, forced_mode) << '\n';
         return 1;
       }
     catch (const std::exception &error)

@@ -101,6 +101,25 @@ main(int argc, char **argv)
     testing::log() << message;
   }
 
+  // ice-impact-material (the material-point mode forced, no 'Mode' in the
+  // file) on the material-point layout of an earlier version.
+  {
+    std::ofstream("old_material_point.prm") << "subsection Temperature profile\nend\n";
+    std::ostringstream captured;
+    std::streambuf *   old = std::cerr.rdbuf(captured.rdbuf());
+    std::vector<std::string> args = {"ice-impact-material", "old_material_point.prm"};
+    std::vector<char *>      argv;
+    for (auto &a : args)
+      argv.push_back(a.data());
+    const int code =
+      IceImpact::run_command_line(argv.size(), argv.data(), "ice-impact-material", "material point");
+    std::cerr.rdbuf(old);
+    check(code != 0 && captured.str().find("now goes into 'Material point/Temperature profile'") !=
+                         std::string::npos,
+          "ice-impact-material: an old-layout file is told where 'Temperature profile' moved");
+    testing::log() << captured.str();
+  }
+
   // A finished run's folder is not overwritten unless asked.
   {
     std::ofstream("first_run.prm") << "set Mode = material point\n"

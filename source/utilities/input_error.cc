@@ -165,8 +165,102 @@ namespace IceImpact
   }
 
 
+  namespace
+  {
+    /**
+     * What line @p line_number of @p filename names: the subsection path
+     * there and, on a 'set' or 'subsection' line, that entry or
+     * subsection ("Bodies/plate/Material models/j2 steel/Yield stress");
+     * @p depth is the number of enclosing subsections.
+     */
+    std::string
+    path_at_line(const std::string &filename, const unsigned int line_number, unsigned int &depth)
+    {
+      std::ifstream            in(filename);
+      std::string              line;
+      std::vector<std::string> sections;
+      const std::regex         subsection_re("^\\s*subsection\\s+(.*)$");
+      const std::regex         end_re("^\\s*end\\s*$");
+      const std::regex         set_re("^\\s*set\\s+([^=]*)=.*$");
+      for (unsigned int n = 1; std::getline(in, line); ++n)
+        {
+          const auto comment = line.find('#');
+          if (comment != std::string::npos)
+            line.erase(comment);
+          std::smatch match;
+          std::string named;
+          if (std::regex_match(line, match, subsection_re))
+            named = normalize_name(match[1]);
+          else if (std::regex_match(line, match, set_re))
+            named = normalize_name(match[1]);
+          if (n == line_number)
+            {
+              depth = sections.size();
+              std::string path;
+              for (const auto &section : sections)
+                path += section + "/";
+              return path + named;
+            }
+          if (std::regex_match(line, subsection_re))
+            sections.push_back(named);
+          else if (std::regex_match(line, end_re) && !sections.empty())
+            sections.pop_back();
+        }
+      depth = 0;
+      return "";
+    }
+
+    /** The value of the top-level 'set Mode' in @p filename ("collision" if none). */
+    std::string
+    mode_in_file(const std::string &filename)
+    {
+      std::ifstream     in(filename);
+      std::string       line, mode = "collision";
+      unsigned int      depth = 0;
+      const std::regex  mode_re("^\\s*set\\s+Mode\\s*=\\s*(.*?)\\s*$");
+      while (std::getline(in, line))
+        {
+          const auto comment = line.find('#');
+          if (comment != std::string::npos)
+            line.erase(comment);
+          std::smatch match;
+          if (std::regex_match(line, std::regex("^\\s*subsection\\s+.*$")))
+            ++depth;
+          else if (std::regex_match(line, std::regex("^\\s*end\\s*$")) && depth > 0)
+            --depth;
+          else if (depth == 0 && std::regex_match(line, match, mode_re))
+            mode = match[1];
+        }
+      return mode;
+    }
+
+    /**
+     * Where a top-level subsection of the layouts before several bodies
+     * went, for @p mode; empty if @p name is none of them.
+     */
+    std::string
+    moved_subsection(const std::string &name, const std::string &mode)
+    {
+      if (mode == "material point")
+        return name == "Material models" || name == "Temperature profile" ?
+                 "'Material point/" + name + "'" :
+                 "";
+      if (name == "Iceberg")
+        return "'Bodies/<name>' (its entries 'Shape', 'Material model', 'Shapes'; one "
+               "subsection per body of 'Bodies/Names', default 'iceberg')";
+      for (const char *moved : {"Temperature profile", "Boundary conditions", "Material models",
+                                "Shapes", "Placement", "Components"})
+        if (name == moved)
+          return "'Bodies/<name>/" + name + "' (one subsection per body of 'Bodies/Names', "
+                 "default 'iceberg')";
+      return "";
+    }
+  } // namespace
+
+
   std::string
-  describe_input_error(const std::exception &error, const std::string &filename)
+  describe_input_error(const std::exception &error, const std::string &filename,
+                       const std::string &mode)
   {
     std::ostringstream message;
     message << "error in parameter file '" << filename << "'";
@@ -187,7 +281,34 @@ namespace IceImpact
         // without deal.II's banner about its own source location.
         std::ostringstream info;
         deal->print_info(info);
-        message << ":\n  " << trim(info.str());
+        const std::string text = trim(info.str());
+        // deal.II names the line ("Line <n> of file <f>..."): name the
+        // entry there by its full path, as the InputErrors do.
+        std::smatch match;
+        if (std::regex_search(text, match, std::regex("Line <([0-9]+)>")))
+          {
+            const unsigned int line = std::stoul(match[1]);
+            unsigned int       depth = 0;
+            const std::string  path  = path_at_line(filename, line, depth);
+            message << ", line " << line;
+            std::smatch missing;
+            if (std::regex_search(text, missing,
+                                  std::regex("There is no such subsection to be entered: (.*)$")))
+              {
+                const std::string name  = normalize_name(missing[1]);
+                const std::string moved = depth == 0 ?
+                                            moved_subsection(name, mode.empty() ? mode_in_file(filename) : mode) :
+                                            "";
+                message << ": there is no subsection '" << (path.empty() ? name : path) << "'";
+                if (!moved.empty())
+                  message << ".\n  The file has the layout of an earlier version: '" << name
+                          << "' now goes into " << moved << "; see doc/running.md";
+                return message.str();
+              }
+            if (!path.empty())
+              message << ", entry '" << path << "'";
+          }
+        message << ":\n  " << text;
       }
     else
       message << ":\n  " << error.what();

@@ -85,10 +85,14 @@ namespace IceImpact
   /**
    * Human-readable message for any exception raised while reading or
    * checking the input file @p filename: names the file, the line where it
-   * can be found, and the parameter.
+   * can be found, and the parameter by its full path. A subsection of the
+   * layout of an earlier version, at the top of the file, is named with
+   * where it moved for the run's @p mode ("collision", "material point";
+   * empty: the file's 'Mode').
    */
   std::string
-  describe_input_error(const std::exception &error, const std::string &filename);
+  describe_input_error(const std::exception &error, const std::string &filename,
+                       const std::string &mode = "");
 
   /**
    * The number in @p text (all of it, surrounding blanks allowed); an
