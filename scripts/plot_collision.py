@@ -72,13 +72,12 @@ def main(directory):
 
     fig, ax = plt.subplots(figsize=(7.5, 5))
     t = [x * 1e3 for x in h["time"]]
-    for key in ("kinetic", "elastic", "plastic", "contact", "hourglass", "bulk_viscosity",
-                "eroded_kinetic", "eroded_internal", "external_work"):
+    terms = [k for k in ("kinetic", "elastic", "plastic", "contact", "hourglass", "bulk_viscosity",
+                         "damping", "eroded_kinetic", "eroded_internal") if k in h]
+    for key in terms + ["external_work"]:
         ax.plot(t, [v / 1e3 for v in h[key]], lw=1.2, ls="--" if key == "external_work" else "-",
                 label=key.replace("_", " "))
-    total = [sum(h[k][i] for k in ("kinetic", "elastic", "plastic", "contact", "hourglass",
-                                    "bulk_viscosity", "eroded_kinetic", "eroded_internal"))
-             for i in range(len(t))]
+    total = [sum(h[k][i] for k in terms) for i in range(len(t))]
     ax.plot(t, [v / 1e3 for v in total], "k:", lw=1.5, label="sum of the terms")
     ax.set_xlabel("time [ms]")
     ax.set_ylabel("energy [kJ]")

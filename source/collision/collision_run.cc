@@ -35,7 +35,7 @@ namespace IceImpact
       const char *history_header =
         "time,dt,penetration,force_x,force_y,force_z,normal_force,nominal_area,actual_area,"
         "nominal_pressure,actual_pressure,kinetic,elastic,plastic,contact,hourglass,"
-        "bulk_viscosity,external_work,eroded_kinetic,eroded_internal,energy_error,"
+        "bulk_viscosity,damping,external_work,eroded_kinetic,eroded_internal,energy_error,"
         "eroded_elements,contact_nodes,added_mass";
 
       /** A name as a CSV column suffix: blanks become underscores. */
@@ -527,7 +527,7 @@ namespace IceImpact
                 << c.nominal_area << ',' << c.actual_area << ',' << pressure(c.nominal_area) << ','
                 << pressure(c.actual_area) << ',' << e.kinetic << ',' << e.elastic << ',' << e.plastic
                 << ',' << e.contact << ',' << e.hourglass << ',' << e.bulk_viscosity << ','
-                << e.external_work << ',' << e.eroded_kinetic << ',' << e.eroded_internal << ','
+                << e.damping << ',' << e.external_work << ',' << e.eroded_kinetic << ',' << e.eroded_internal << ','
                 << e.relative_error() << ',' << solver->n_eroded() << ',' << c.n_contact_nodes << ','
                 << added_mass;
             for (unsigned int k = 0; k < interface_energy.size(); ++k)

@@ -36,7 +36,7 @@ namespace IceImpact
     ContactSettings::declare_overrides(dealii::ParameterHandler &prm)
     {
       for (const char *entry : {"Penalty scale", "Friction coefficient", "Contact damping"})
-        prm.declare_entry(entry, "", dealii::Patterns::Anything(),
+        prm.declare_entry(entry, "", dealii::Patterns::List(dealii::Patterns::Double(), 0, 1),
                           std::string("This interface's own '") + entry +
                             "'; empty: 'Contact/" + entry + "'.");
     }

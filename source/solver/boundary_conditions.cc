@@ -4,6 +4,7 @@
 #include <ice_impact/solver/boundary_conditions.h>
 #include <ice_impact/utilities/input_error.h>
 
+#include <cmath>
 #include <sstream>
 
 namespace IceImpact
@@ -80,6 +81,23 @@ namespace IceImpact
                         "-9.81': each of its nodes feels the body force m g (lumped mass m); "
                         "its work is external work. Leave 0 where buoyancy carries the "
                         "weight (a floating hull or iceberg).");
+      prm.declare_entry("Pressure boundaries", "", dealii::Patterns::List(dealii::Patterns::Integer(0, 255)),
+                        "Boundary ids of the faces that carry 'Pressure', e.g. '0'; empty: "
+                        "none.");
+      prm.declare_entry("Pressure", "0", dealii::Patterns::Anything(),
+                        "Pressure p [Pa] on the faces of 'Pressure boundaries' as a "
+                        "deal.II FunctionParser expression of the reference coordinates x, "
+                        "y, z [m] and the time t [s], e.g. '1e5*min(t/0.01, 1)' for a load "
+                        "ramped over 10 ms. Positive pushes into the body; a follower load: "
+                        "it acts along each face's current normal on its current area "
+                        "(doc/formulation.md, 'Pressure and mass damping'). Its work is "
+                        "external work.");
+      prm.declare_entry("Mass damping", "0", dealii::Patterns::Double(),
+                        "alpha [1/s] of a mass-proportional damping force -alpha m v on every "
+                        "node of the body (lumped mass m), for quasi-static checks: about "
+                        "2 xi omega damps the mode of angular frequency omega to the fraction "
+                        "xi of critical. Its dissipation is the 'damping' energy term. 0: "
+                        "none.");
     }
 
 
@@ -118,6 +136,29 @@ namespace IceImpact
         }
       const auto g = parse_number_list(prm.get("Gravity"), "Gravity");
       gravity      = dealii::Tensor<1, 3>({g[0], g[1], g[2]});
+      pressure_boundaries.clear();
+      for (const double id : parse_number_list(prm.get("Pressure boundaries"), "Pressure boundaries"))
+        pressure_boundaries.insert(static_cast<dealii::types::boundary_id>(id));
+      pressure.reset();
+      {
+        auto   function = std::make_shared<dealii::FunctionParser<3>>(1);
+        double probe    = 0;
+        try
+          {
+            function->initialize("x,y,z,t", prm.get("Pressure"), {}, /*time_dependent=*/true);
+            probe = function->value(dealii::Point<3>());
+          }
+        catch (const std::exception &error)
+          {
+            input_error("Pressure", "needs one expression in x, y, z, t; got '" + prm.get("Pressure") +
+                                      "' (" + reason(error) + ")");
+          }
+        require(std::isfinite(probe), "Pressure", "is not finite at x = y = z = t = 0");
+        if (!pressure_boundaries.empty())
+          pressure = function;
+      }
+      mass_damping = get_number(prm, "Mass damping");
+      require(mass_damping >= 0, "Mass damping", "must not be negative");
 
       std::stringstream planes(prm.get("Symmetry planes"));
       std::string       plane;

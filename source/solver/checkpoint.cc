@@ -264,6 +264,7 @@ namespace IceImpact
                                    accumulated.hourglass,      accumulated.bulk_viscosity,
                                    accumulated.external_work,  accumulated.eroded_kinetic,
                                    accumulated.eroded_internal, accumulated.initial_kinetic,
+                                   accumulated.damping,
                                    kinetic_product,            mass_eroded,
                                    static_cast<double>(failed_not_removed),
                                    static_cast<double>(failed_in_tension)};
@@ -436,7 +437,8 @@ namespace IceImpact
       for (double *x : {&accumulated.kinetic, &accumulated.elastic, &accumulated.plastic,
                         &accumulated.contact, &accumulated.hourglass, &accumulated.bulk_viscosity,
                         &accumulated.external_work, &accumulated.eroded_kinetic,
-                        &accumulated.eroded_internal, &accumulated.initial_kinetic, &kinetic_product,
+                        &accumulated.eroded_internal, &accumulated.initial_kinetic,
+                        &accumulated.damping, &kinetic_product,
                         &mass_eroded})
         *x = local.at(i++);
       failed_not_removed = local.at(i++);

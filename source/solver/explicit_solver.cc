@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <sstream>
 #include <tuple>
@@ -288,7 +289,7 @@ namespace IceImpact
       const IndexSet owned = dof_handler.locally_owned_dofs();
       interface_histories.resize(interfaces.size());
       std::vector<VectorType *> vectors = {&reference_position, &displacement, &velocity, &force,
-                                           &mass, &reaction};
+                                           &mass, &reaction, &damping_force};
       for (auto &h : interface_histories)
         {
           vectors.push_back(&h.force);
@@ -533,6 +534,57 @@ namespace IceImpact
                 add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_boundary_ids[vertex]);
               }
           }
+      // Mass damping rates per owned DoF.
+      damping_rate.clear();
+      if (std::any_of(bodies.begin(), bodies.end(),
+                      [](const Body &b) { return b.boundary_conditions.mass_damping > 0; }))
+        {
+          damping_rate.assign(displacement.locally_owned_size(), 0.);
+          for (unsigned int k = 0; k < owned_nodes.size(); ++k)
+            for (unsigned int c = 0; c < 3; ++c)
+              damping_rate[owned_nodes[k] + c] = bodies[owned_node_bodies[k]].boundary_conditions.mass_damping;
+        }
+      // Faces under pressure, of owned cells (each face once), with their
+      // last forces carried over by cell and face.
+      std::map<std::pair<CellId, unsigned int>, Tensor<1, 3>> previous;
+      for (unsigned int f = 0; f < pressure_faces.size(); ++f)
+        previous[pressure_face_keys[f]] = pressure_faces[f].force;
+      pressure_faces.clear();
+      pressure_face_keys.clear();
+      // deal.II numbers a face's vertices lexicographically; 0, 1, 3, 2 is cyclic.
+      constexpr unsigned int cyclic[4] = {0, 1, 3, 2};
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          if (!cell->is_locally_owned() || !has_element[cell->active_cell_index()])
+            continue;
+          const unsigned int b  = parts[cell->material_id()].body;
+          const auto &       bc = bodies[b].boundary_conditions;
+          if (!bc.pressure)
+            continue;
+          cell->get_dof_indices(dofs);
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && bc.pressure_boundaries.count(cell->face(f)->boundary_id()))
+              {
+                PressureFace face;
+                face.body   = b;
+                face.center = cell->face(f)->center();
+                for (unsigned int a = 0; a < 4; ++a)
+                  face.nodes[a] = partitioner.global_to_local(
+                    dofs[3 * GeometryInfo<3>::face_to_cell_vertices(f, cyclic[a])]);
+                // Outward: the area vector (diagonals' cross product) points
+                // away from the cell's centre.
+                const Point<3> x0 = cell->face(f)->vertex(cyclic[0]), x1 = cell->face(f)->vertex(cyclic[1]),
+                               x2 = cell->face(f)->vertex(cyclic[2]), x3 = cell->face(f)->vertex(cyclic[3]);
+                if (cross_product_3d(x2 - x0, x3 - x1) * (face.center - cell->center()) < 0)
+                  std::swap(face.nodes[1], face.nodes[3]);
+                const auto key = std::make_pair(cell->id(), f);
+                const auto old = previous.find(key);
+                face.force     = old != previous.end() ? old->second : Tensor<1, 3>();
+                pressure_faces.push_back(face);
+                pressure_face_keys.push_back(key);
+              }
+        }
+
       std::vector<unsigned int> body_of_part;
       for (const Part &part : parts)
         body_of_part.push_back(part.body);
@@ -762,6 +814,10 @@ namespace IceImpact
         // The ghost entries' forces travel to their owners while the
         // interior elements, which write owned entries only, are computed.
         compute(true);
+        // Surface pressure, also on ghost entries: with the boundary
+        // elements' forces, before they travel.
+        if (!pressure_faces.empty())
+          accumulated.external_work += add_pressure_forces(t_new, dt);
         auto exchange = Clock::now();
         force.compress_start(0, VectorOperation::add);
         double exchange_seconds = seconds_since(exchange);
@@ -806,6 +862,18 @@ namespace IceImpact
       const double dt_mean = 0.5 * (dt + dt_new);
       {
         const auto start = Clock::now();
+        // Mass-proportional damping f = -α m v^{n+½} at step n+1, booked
+        // with the trapezoidal work ½ (f^n + f^{n+1})·Δt v^{n+½}.
+        if (!damping_rate.empty())
+          for (unsigned int i = 0; i < damping_rate.size(); ++i)
+            if (damping_rate[i] > 0)
+              {
+                const double v = velocity.local_element(i);
+                const double f = -damping_rate[i] * mass.local_element(i) * v;
+                accumulated.damping -= 0.5 * (damping_force.local_element(i) + f) * dt * v;
+                damping_force.local_element(i) = f;
+                force.local_element(i) += f;
+              }
         if (!mass_scaling.empty())
           mass_scaling.effective_force(force, velocity, dt_mean);
         // Kinetic energy at the integer step, ½ m v^{n+½}·v^{n+3/2}: with
@@ -891,10 +959,43 @@ namespace IceImpact
     }
 
 
+    double
+    ExplicitSolver::add_pressure_forces(const double time, const double time_step)
+    {
+      // A follower load: p(X_c, t) on the current area vector of the face,
+      // ½ (x_3 − x_1) × (x_4 − x_2), the exact ∫ n dA of a bilinear face,
+      // a quarter to each node (exact for a parallelogram under uniform p).
+      // Its work is trapezoidal, ½ (F^n + F^{n+1})·Δu^{n+½} over the
+      // face's nodes, as every other force's (doc/formulation.md, "Pressure
+      // and mass damping").
+      double work = 0;
+      for (PressureFace &face : pressure_faces)
+        {
+          auto &function = const_cast<Function<3> &>(*bodies[face.body].boundary_conditions.pressure);
+          function.set_time(time);
+          const double p = function.value(face.center);
+          Point<3>     x[4];
+          for (unsigned int a = 0; a < 4; ++a)
+            for (unsigned int c = 0; c < 3; ++c)
+              x[a][c] = reference_position.local_element(face.nodes[a] + c) +
+                        displacement.local_element(face.nodes[a] + c);
+          const Tensor<1, 3> F = -0.125 * p * cross_product_3d(x[2] - x[0], x[3] - x[1]);
+          for (unsigned int a = 0; a < 4; ++a)
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                force.local_element(face.nodes[a] + c) += F[c];
+                work += 0.5 * (face.force[c] + F[c]) * time_step * velocity.local_element(face.nodes[a] + c);
+              }
+          face.force = F;
+        }
+      return work;
+    }
+
+
     std::vector<VectorType *>
     ExplicitSolver::nodal_fields()
     {
-      std::vector<VectorType *> fields = {&displacement, &velocity, &reaction};
+      std::vector<VectorType *> fields = {&displacement, &velocity, &reaction, &damping_force};
       for (auto &h : interface_histories)
         {
           fields.push_back(&h.force);
@@ -1154,6 +1255,7 @@ namespace IceImpact
         result.contact += sum(w, communicator);
       result.hourglass       = sum(accumulated.hourglass, communicator);
       result.bulk_viscosity  = sum(accumulated.bulk_viscosity, communicator);
+      result.damping         = sum(accumulated.damping, communicator);
       result.external_work   = sum(accumulated.external_work, communicator);
       result.eroded_kinetic  = sum(accumulated.eroded_kinetic, communicator);
       result.eroded_internal = sum(accumulated.eroded_internal, communicator);

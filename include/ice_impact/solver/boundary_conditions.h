@@ -8,6 +8,7 @@
 
 #include <array>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,12 @@ namespace IceImpact
       NodeSelector initial_velocity_region{"all", "Initial velocity region"};
       /** Gravitational acceleration [m/s²]: nodal body force m_i g (doc/formulation.md). */
       dealii::Tensor<1, 3> gravity;
+      /** Boundary ids of the faces that carry 'Pressure'. */
+      std::set<dealii::types::boundary_id> pressure_boundaries;
+      /** Pressure p(x, y, z, t) [Pa] on them, following the deformed faces; null: none. */
+      std::shared_ptr<const dealii::Function<3>> pressure;
+      /** α [1/s] of the mass-proportional damping force -α m v on every node. */
+      double mass_damping = 0;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

@@ -11,7 +11,7 @@ namespace IceImpact
      * The global energy account of an explicit run (as LS-DYNA's GLSTAT):
      * every term in J, summed over all ranks. Balance:
      *   kinetic + elastic + plastic + contact + hourglass + bulk viscosity
-     *   + eroded kinetic + eroded internal = initial kinetic + external work.
+     *   + damping + eroded kinetic + eroded internal = initial kinetic + external work.
      */
     struct EnergyBalance
     {
@@ -21,6 +21,7 @@ namespace IceImpact
       double contact         = 0; ///< stored in and dissipated by contact (penalty + friction)
       double hourglass       = 0;
       double bulk_viscosity  = 0;
+      double damping         = 0; ///< dissipated by mass-proportional damping
       double external_work   = 0; ///< by driven/fixed nodes and moving rigid bodies
       double eroded_kinetic  = 0; ///< of nodes removed with eroded elements
       double eroded_internal = 0; ///< internal + hourglass energy of eroded elements
@@ -29,8 +30,8 @@ namespace IceImpact
       double
       total() const
       {
-        return kinetic + elastic + plastic + contact + hourglass + bulk_viscosity + eroded_kinetic +
-               eroded_internal;
+        return kinetic + elastic + plastic + contact + hourglass + bulk_viscosity + damping +
+               eroded_kinetic + eroded_internal;
       }
 
       /** (total - initial kinetic - external work) / the largest term. */

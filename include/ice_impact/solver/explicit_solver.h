@@ -16,6 +16,7 @@
 #include <ice_impact/solver/selective_mass_scaling.h>
 #include <ice_impact/temperature/temperature_profile.h>
 
+#include <array>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -485,6 +486,24 @@ namespace IceImpact
       dealii::IndexSet                            locally_relevant;
 
       VectorType reference_position, displacement, velocity, force, mass, reaction;
+      /** Mass-proportional damping force -α m v^{n-½} of the last step (for its trapezoidal work). */
+      VectorType damping_force;
+      /** α of each owned DoF's body (empty if no body is damped). */
+      std::vector<double> damping_rate;
+      /** A face that carries its body's pressure: nodes (local, component 0, outward cyclic order). */
+      struct PressureFace
+      {
+        std::array<unsigned int, 4> nodes;
+        unsigned int                body;
+        dealii::Point<3>            center; ///< reference, where p(x, t) is evaluated
+        dealii::Tensor<1, 3>        force;  ///< on each node, last step
+      };
+      std::vector<PressureFace> pressure_faces;
+      /** Cell and face of each of pressure_faces, to carry its force through rebuilds. */
+      std::vector<std::pair<dealii::CellId, unsigned int>> pressure_face_keys;
+      /** Add the pressure forces at t^{n+1} to @p force (owned and ghost entries); returns their work. */
+      double
+      add_pressure_forces(const double time, const double time_step);
       /** Each interface's nodal forces of the last step and own nodal state. */
       std::vector<Contact::NodalHistory> interface_histories;
       /** Each interface's stored + dissipated energy (local sums). */
