@@ -1,6 +1,7 @@
 // A follower pressure on a boundary and mass-proportional damping
 // (doc/formulation.md, "Pressure and mass damping"): a thick hollow sphere,
-// a = 1 m, b = 2 m, of linear elastic ice, under an internal pressure ramped
+// a = 1 m, b = 2 m, 3072 cells of linear elastic ice (8 across the wall),
+// under an internal pressure ramped
 // to 1 MPa over 20 ms and held, damped to rest with α = 10⁴ /s. Reference:
 // Lamé's solution, u(r) = p a³ / (E (b³ - a³)) [(1 - 2ν) r + (1 + ν) b³ /
 // (2 r²)]. Checks: the mean radial displacement of the inner and the outer
@@ -44,10 +45,13 @@ main(int argc, char **argv)
   std::vector<Solver::Body> bodies(1);
   bodies[0].name     = "shell";
   bodies[0].material = Material::create("linear elastic", prm);
-  auto mesh          = std::make_shared<dealii::Triangulation<3>>();
-  // Boundary ids 0 (inner) and 1 (outer); refined on the spherical manifold.
-  dealii::GridGenerator::hyper_shell(*mesh, dealii::Point<3>(), a, b, 6, true);
-  mesh->refine_global(2);
+  // Boundary ids 0 (inner) and 1 (outer); refined on the spherical
+  // manifold, then flattened: the solver takes a body's coarse cells.
+  dealii::Triangulation<3> shell;
+  dealii::GridGenerator::hyper_shell(shell, dealii::Point<3>(), a, b, 6, true);
+  shell.refine_global(3);
+  auto mesh = std::make_shared<dealii::Triangulation<3>>();
+  dealii::GridGenerator::flatten_triangulation(shell, *mesh);
   bodies[0].mesh = mesh;
   auto &bc       = bodies[0].boundary_conditions;
   bc.pressure_boundaries = {0};
