@@ -4,9 +4,11 @@
 # agreement the paper's Fig. 5 reports for small areas, and the energy
 # account closes to 1 % of the external work. Exit status 0 when both hold.
 #   awk -F, -f iso_pressure_check.awk time_history.csv
-# Columns: 8 nominal_area, 10 nominal_pressure, 21 energy_error.
-NR == 1 { next }
-{ a = $8; if (a >= 0.09 && a <= 0.11) { s += $10; n++ } e = $21 }
+# Columns by their names in the header: nominal_area, nominal_pressure,
+# energy_error.
+NR == 1 { for (i = 1; i <= NF; i++) column[$i] = i; next }
+{ a = $column["nominal_area"]; if (a >= 0.09 && a <= 0.11) { s += $column["nominal_pressure"]; n++ }
+  e = $column["energy_error"] }
 END {
   ok = 1
   if (n == 0) { print "FAIL no row at A = 0.1 m^2 +- 10 %"; exit 1 }

@@ -17,10 +17,11 @@ sed -e "s#^set Additional shared libraries = .*#set Additional shared libraries 
     -e "s#set Plots *= .*##" \
     "$here/sphere_crushed_ice.prm" > $work/run.prm
 mpirun ${MPIEXEC_PREFLAGS} -n 2 "$exe" $work/run.prm > $work/log.txt 2>&1 || { cat $work/log.txt; exit 1; }
-# time_history.csv columns: 10 nominal_pressure, 18 external_work, 21 energy_error
-# (relative to the external work), 22 eroded_elements.
-awk -F, 'NR == 1 { next }
-         { split($0, v, ","); p = v[10]; e = v[21]; n = v[22]; w = v[18] }
+# time_history.csv columns, found by name: nominal_pressure, external_work,
+# energy_error (relative to the external work), eroded_elements.
+awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+         { p = $col["nominal_pressure"]; e = $col["energy_error"]; n = $col["eroded_elements"]
+           w = $col["external_work"] }
          END {
            ok = 1
            if (n != 0) { print "FAIL eroded elements " n " (the residual model never fails)"; ok = 0 }
