@@ -25,6 +25,7 @@
 #include <cmath>
 #include <map>
 
+#include "elastic_material.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -61,19 +62,8 @@ namespace
   run(const double xi)
   {
     dealii::ParameterHandler prm;
-    Material::declare_parameters(prm);
     Contact::declare_parameters(prm);
     prm.parse_input_from_string(R"(
-      subsection Material models
-        subsection linear elastic
-          set Young's modulus = 9.5e9
-          set Poisson's ratio = 0.3
-          set Density         = 900
-        end
-        subsection rigid
-          set Density = 900
-        end
-      end
       subsection Contact
         set Interfaces           = two surface
         set Friction coefficient = 0
@@ -94,8 +84,8 @@ namespace
                                                       dealii::Point<3>(3 * h, 3 * h, 0));
     bodies[0].mesh     = block;
     bodies[1].mesh     = slab;
-    bodies[0].material = Material::create("linear elastic", prm);
-    bodies[1].material = Material::create("rigid", prm);
+    bodies[0].material = testing::linear_elastic(9.5e9, 0.3, 900);
+    bodies[1].material = testing::rigid(900);
     bodies[0].boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({0., 0., -v0});
     std::vector<std::shared_ptr<Contact::Interface>> interfaces;
     for (auto &i : Contact::create_interfaces(prm))

@@ -19,6 +19,7 @@
 
 #include <cmath>
 
+#include "elastic_material.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -31,20 +32,9 @@ main(int argc, char **argv)
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   constexpr double a = 1, b = 2, E = 9.5e9, nu = 0.3, p = 1e6;
 
-  dealii::ParameterHandler prm;
-  Material::declare_parameters(prm);
-  prm.parse_input_from_string(R"(
-    subsection Material models
-      subsection linear elastic
-        set Young's modulus = 9.5e9
-        set Poisson's ratio = 0.3
-        set Density         = 900
-      end
-    end
-  )");
   std::vector<Solver::Body> bodies(1);
   bodies[0].name     = "shell";
-  bodies[0].material = Material::create("linear elastic", prm);
+  bodies[0].material = testing::linear_elastic(E, nu, 900);
   // Boundary ids 0 (inner) and 1 (outer); refined on the spherical
   // manifold, then flattened: the solver takes a body's coarse cells.
   dealii::Triangulation<3> shell;

@@ -20,6 +20,7 @@
 
 #include <cmath>
 
+#include "elastic_material.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -44,20 +45,9 @@ namespace
   run(const unsigned int n_x, const unsigned int n_yz, const bool bulk_viscosity,
       const unsigned int steps, const bool finite = true)
   {
-    dealii::ParameterHandler prm;
-    Material::declare_parameters(prm);
-    prm.parse_input_from_string(R"(
-      subsection Material models
-        subsection linear elastic
-          set Young's modulus = 9.5e9
-          set Poisson's ratio = 0.3
-          set Density         = 900
-        end
-      end
-    )");
     std::vector<Solver::Body> bodies(1);
     bodies[0].name     = "body";
-    bodies[0].material = Material::create("linear elastic", prm);
+    bodies[0].material = testing::linear_elastic(E, nu, rho);
     auto mesh          = std::make_shared<dealii::Triangulation<3>>();
     const dealii::Point<3> size(n_x * h, n_yz * h, n_yz * h);
     dealii::GridGenerator::subdivided_hyper_rectangle(*mesh, {n_x, n_yz, n_yz}, dealii::Point<3>(), size);

@@ -22,6 +22,7 @@
 
 #include <cmath>
 
+#include "elastic_material.h"
 #include "serial_reference.h"
 #include "tests.h"
 
@@ -47,16 +48,8 @@ namespace
   run(const MPI_Comm communicator, const std::string &method, const bool bulk_viscosity)
   {
     dealii::ParameterHandler prm;
-    Material::declare_parameters(prm);
     Contact::declare_parameters(prm);
     prm.parse_input_from_string(R"(
-      subsection Material models
-        subsection linear elastic
-          set Young's modulus = 9.5e9
-          set Poisson's ratio = 0
-          set Density         = 900
-        end
-      end
       subsection Contact
         set Interfaces = two surface
         set Friction coefficient = 0
@@ -76,7 +69,7 @@ namespace
           *mesh, {static_cast<unsigned int>(std::lround(length[k] / h)), 2, 2},
           dealii::Point<3>(x0[k], 0, 0), dealii::Point<3>(x0[k] + length[k], a, a));
         bodies[k].mesh     = mesh;
-        bodies[k].material = Material::create("linear elastic", prm);
+        bodies[k].material = testing::linear_elastic(E, 0, rho);
       }
     bodies[0].boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({v0, 0., 0.});
     std::vector<std::shared_ptr<Contact::Interface>> interfaces;
