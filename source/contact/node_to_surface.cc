@@ -772,6 +772,111 @@ namespace IceImpact
     }
 
 
+    void
+    NodeToSurface::collect_constraints()
+    {
+      // Every slave behind a face at t^{n+2} (approached_face()) asks for
+      // the impulse that closes its gap, shared by it and the face's nodes
+      // through their masses; C_i (constraints) counts Σ |β_i| per node.
+      const unsigned int n_local = partitioner->locally_owned_size() + partitioner->n_ghost_indices();
+      for (unsigned int i = 0; i < n_local; ++i)
+        predicted.local_element(i) = position.local_element(i) + predicted_step * velocity.local_element(i);
+      update_planes(candidate_faces, predicted, predicted_planes);
+      active.clear();
+      constraints = 0.;
+      for (unsigned int s = 0; s < slaves.size(); ++s)
+        {
+          Projection p;
+          double     now_gap;
+          const int  chosen = approached_face(s, p, now_gap);
+          if (chosen < 0)
+            continue;
+          const unsigned int i    = slaves[s];
+          const Face &       face = faces[chosen];
+          // A node that is already behind the face now (a face exposed by
+          // erosion across it) is held where it is, not shot out.
+          const double size   = predicted_planes[chosen].size;
+          const double target = now_gap < -1e-9 * size ? now_gap : 0.;
+          if (p.gap >= target - 1e-6 * size)
+            continue;
+          // A rigid body's nodes move as prescribed: infinite mass.
+          Constraint c;
+          c.slave       = s;
+          c.face        = chosen;
+          c.closing     = target - p.gap;
+          c.node_weight = view.body_is_rigid[slave_bodies[s]] ? 0. : 1 / mass.local_element(i);
+          c.face_weight = view.body_is_rigid[face.source.body] ? 0. : 1.;
+          if (c.node_weight == 0 && c.face_weight == 0)
+            continue;
+          double v_rel[3], vn = 0;
+          for (unsigned int d = 0; d < 3; ++d)
+            v_rel[d] = velocity.local_element(i + d);
+          for (unsigned int a = 0; a < 4; ++a)
+            {
+              c.N[a] = std::abs(p.N[a]) > 1e-12 ? p.N[a] : 0.;
+              for (unsigned int d = 0; d < 3; ++d)
+                v_rel[d] -= c.N[a] * velocity.local_element(face.nodes[a] + d);
+            }
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              c.normal[d] = p.normal[d];
+              vn += v_rel[d] * p.normal[d];
+            }
+          for (unsigned int d = 0; d < 3; ++d)
+            c.slip[d] = v_rel[d] - vn * p.normal[d];
+          constraints.local_element(i) += c.node_weight > 0 ? 1. : 0.;
+          for (unsigned int a = 0; a < 4; ++a)
+            constraints.local_element(face.nodes[a]) += c.face_weight * std::abs(c.N[a]);
+          touched[s] = true;
+          active.push_back(c);
+        }
+    }
+
+
+    void
+    NodeToSurface::apply_constraints()
+    {
+      // Each impulse divided by its row sum Σ_i |β_i| C_i / m_i (see
+      // correct_velocities()); the velocity changes summed over the ranks.
+      constraints.compress(VectorOperation::add);
+      constraints.update_ghost_values();
+      correction     = 0.;
+      const double mu = contact.friction_coefficient;
+      for (const Constraint &c : active)
+        {
+          const unsigned int i    = slaves[c.slave];
+          const Face &       face = faces[c.face];
+          double             row  = c.node_weight * constraints.local_element(i);
+          for (unsigned int a = 0; a < 4; ++a)
+            row += c.face_weight * std::abs(c.N[a]) * constraints.local_element(face.nodes[a]) /
+                   mass.local_element(face.nodes[a]);
+          // The normal impulse: Δg = Δt (Δv_node - Σ N_a Δv_a)·n.
+          const double J = c.closing / (predicted_step * row);
+          // Coulomb friction on the impulse: at most μ J, at most what
+          // stops the relative sliding.
+          double slip = 0;
+          for (unsigned int d = 0; d < 3; ++d)
+            slip += c.slip[d] * c.slip[d];
+          slip                  = std::sqrt(slip);
+          const double friction = slip > 0 ? std::min(mu * J, slip / row) / slip : 0.;
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              const double impulse = J * c.normal[d] - friction * c.slip[d];
+              correction.local_element(i + d) += impulse * c.node_weight;
+              for (unsigned int a = 0; a < 4; ++a)
+                correction.local_element(face.nodes[a] + d) -=
+                  c.face_weight * c.N[a] * impulse / mass.local_element(face.nodes[a]);
+            }
+        }
+      constraints.zero_out_ghost_values();
+      correction.compress(VectorOperation::add);
+      for (const unsigned int i : view.surface->owned_nodes)
+        for (unsigned int d = 0; d < 3; ++d)
+          velocity.local_element(i + d) += correction.local_element(i + d);
+      velocity.update_ghost_values();
+    }
+
+
     ContactTotals
     NodeToSurface::correct_velocities(const Step &      step,
                                       const double      next_step,
@@ -790,122 +895,25 @@ namespace IceImpact
         for (unsigned int d = 0; d < 3; ++d)
           velocity.local_element(i + d) = solver_velocity.local_element(i + d);
       velocity.update_ghost_values();
-      const unsigned int n_local =
-        partitioner->locally_owned_size() + partitioner->n_ghost_indices();
-      const double mu = contact.friction_coefficient;
+      predicted_step = next_step;
 
       // Jacobi sweeps (doc/formulation.md, "Kinematic node-to-surface
-      // contact"): every node behind a face at t^{n+2} asks for the impulse
-      // J that puts it on the face, shared by it and the face's nodes
-      // through their masses. Constraints that share nodes (a pair seen
-      // from both sides, two passes; neighbouring nodes on one face) would
-      // each close the same gap, so J is divided, instead of by the
-      // constraint's own weight w = Σ_i β_i² / m_i (β = 1 for the node, -N_a
-      // for the face's nodes), by the row sum Σ_i |β_i| C_i / m_i with C_i =
-      // Σ |β_i| over the constraints at node i: the Jacobi iteration then
-      // never overshoots, momentum stays exact, and a pair seen from both
-      // sides closes in one sweep. Repeated until no node is behind by more
-      // than 10⁻⁹ of its face size.
-      struct Constraint
-      {
-        unsigned int slave, face;
-        double       N[4], normal[3], closing, slip[3], node_weight, face_weight;
-      };
-      std::vector<Constraint> active;
-      std::vector<bool>       touched(slaves.size(), false);
-      constexpr unsigned int  max_sweeps = 50;
+      // contact"). Constraints that share nodes (a pair seen from both
+      // sides, two passes; neighbouring nodes on one face) would each close
+      // the same gap, so an impulse is divided, instead of by its own
+      // weight w = Σ_i β_i² / m_i (β = 1 for the node, -N_a for the face's
+      // nodes), by the row sum Σ_i |β_i| C_i / m_i with C_i = Σ |β_i| over
+      // the constraints at node i: the iteration never overshoots, momentum
+      // stays exact, and a pair seen from both sides closes in one sweep.
+      // Repeated until no node is behind by more than 10⁻⁶ of its face size.
+      touched.assign(slaves.size(), false);
+      constexpr unsigned int max_sweeps = 50;
       for (unsigned int sweep = 0; sweep < max_sweeps; ++sweep)
         {
-          for (unsigned int i = 0; i < n_local; ++i)
-            predicted.local_element(i) = position.local_element(i) + next_step * velocity.local_element(i);
-          update_planes(candidate_faces, predicted, predicted_planes);
-          active.clear();
-          constraints = 0.;
-          for (unsigned int s = 0; s < slaves.size(); ++s)
-            {
-              Projection   p;
-              double       now_gap;
-              const int    chosen = approached_face(s, p, now_gap);
-              if (chosen < 0)
-                continue;
-              const unsigned int i    = slaves[s];
-              const Face &       face = faces[chosen];
-              // A node that is already behind the face now (a face exposed
-              // by erosion across it) is held where it is, not shot out.
-              const double size   = predicted_planes[chosen].size;
-              const double target = now_gap < -1e-9 * size ? now_gap : 0.;
-              if (p.gap >= target - 1e-6 * size)
-                continue;
-              // A rigid body's nodes move as prescribed: infinite mass.
-              Constraint c;
-              c.slave       = s;
-              c.face        = chosen;
-              c.closing     = target - p.gap;
-              c.node_weight = view.body_is_rigid[slave_bodies[s]] ? 0. : 1 / mass.local_element(i);
-              c.face_weight = view.body_is_rigid[face.source.body] ? 0. : 1.;
-              if (c.node_weight == 0 && c.face_weight == 0)
-                continue;
-              double v_rel[3], vn = 0;
-              for (unsigned int d = 0; d < 3; ++d)
-                v_rel[d] = velocity.local_element(i + d);
-              for (unsigned int a = 0; a < 4; ++a)
-                {
-                  c.N[a] = std::abs(p.N[a]) > 1e-12 ? p.N[a] : 0.;
-                  for (unsigned int d = 0; d < 3; ++d)
-                    v_rel[d] -= c.N[a] * velocity.local_element(face.nodes[a] + d);
-                }
-              for (unsigned int d = 0; d < 3; ++d)
-                {
-                  c.normal[d] = p.normal[d];
-                  vn += v_rel[d] * p.normal[d];
-                }
-              for (unsigned int d = 0; d < 3; ++d)
-                c.slip[d] = v_rel[d] - vn * p.normal[d];
-              constraints.local_element(i) += c.node_weight > 0 ? 1. : 0.;
-              for (unsigned int a = 0; a < 4; ++a)
-                constraints.local_element(face.nodes[a]) += c.face_weight * std::abs(c.N[a]);
-              touched[s] = true;
-              active.push_back(c);
-            }
+          collect_constraints();
           if (Utilities::MPI::sum(static_cast<unsigned int>(active.size()), view.communicator) == 0)
             break;
-          // Every node's C_i, where its owner and the ranks that see it as a
-          // ghost can read it.
-          constraints.compress(VectorOperation::add);
-          constraints.update_ghost_values();
-          correction = 0.;
-          for (const Constraint &c : active)
-            {
-              const unsigned int i    = slaves[c.slave];
-              const Face &       face = faces[c.face];
-              double             row  = c.node_weight * constraints.local_element(i);
-              for (unsigned int a = 0; a < 4; ++a)
-                row += c.face_weight * std::abs(c.N[a]) * constraints.local_element(face.nodes[a]) /
-                       mass.local_element(face.nodes[a]);
-              // The normal impulse: Δg = Δt (Δv_node - Σ N_a Δv_a)·n.
-              const double J = c.closing / (next_step * row);
-              // Coulomb friction on the impulse: at most μ J, at most what
-              // stops the relative sliding.
-              double slip = 0;
-              for (unsigned int d = 0; d < 3; ++d)
-                slip += c.slip[d] * c.slip[d];
-              slip                  = std::sqrt(slip);
-              const double friction = slip > 0 ? std::min(mu * J, slip / row) / slip : 0.;
-              for (unsigned int d = 0; d < 3; ++d)
-                {
-                  const double impulse = J * c.normal[d] - friction * c.slip[d];
-                  correction.local_element(i + d) += impulse * c.node_weight;
-                  for (unsigned int a = 0; a < 4; ++a)
-                    correction.local_element(face.nodes[a] + d) -=
-                      c.face_weight * c.N[a] * impulse / mass.local_element(face.nodes[a]);
-                }
-            }
-          constraints.zero_out_ghost_values();
-          correction.compress(VectorOperation::add);
-          for (const unsigned int i : view.surface->owned_nodes)
-            for (unsigned int d = 0; d < 3; ++d)
-              velocity.local_element(i + d) += correction.local_element(i + d);
-          velocity.update_ghost_values();
+          apply_constraints();
         }
 
       // The velocity changes as forces m Δv / Δt_mean of step n+1, booked
@@ -914,21 +922,19 @@ namespace IceImpact
       for (const unsigned int i : view.surface->owned_nodes)
         for (unsigned int d = 0; d < 3; ++d)
           {
-            const double m      = view.mass->local_element(i + d);
-            const double dv     = velocity.local_element(i + d) - solver_velocity.local_element(i + d);
-            const double v_old  = solver_velocity.local_element(i + d) - step_mean * force.local_element(i + d) / m;
-            const double f_new  = m * dv / step_mean;
-            const double f_old  = history.force.local_element(i + d);
+            const double m     = view.mass->local_element(i + d);
+            const double dv    = velocity.local_element(i + d) - solver_velocity.local_element(i + d);
+            const double v_old = solver_velocity.local_element(i + d) - step_mean * force.local_element(i + d) / m;
+            const double f_new = m * dv / step_mean;
+            const double f_old = history.force.local_element(i + d);
             if (f_new == 0 && f_old == 0)
               continue;
             kinetic_correction += 0.5 * m * v_old * dv;
             totals.contact_work -= 0.5 * (f_old + f_new) * step.time_step * v_old;
-            if (dv != 0)
-              solver_velocity.local_element(i + d) += dv;
+            solver_velocity.local_element(i + d) += dv;
             history.force.local_element(i + d) = f_new;
           }
-      for (const bool t : touched)
-        totals.n_contact_nodes += t;
+      totals.n_contact_nodes = std::count(touched.begin(), touched.end(), true);
       return totals;
     }
 

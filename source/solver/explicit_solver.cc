@@ -862,18 +862,8 @@ namespace IceImpact
       const double dt_mean = 0.5 * (dt + dt_new);
       {
         const auto start = Clock::now();
-        // Mass-proportional damping f = -α m v^{n+½} at step n+1, booked
-        // with the trapezoidal work ½ (f^n + f^{n+1})·Δt v^{n+½}.
         if (!damping_rate.empty())
-          for (unsigned int i = 0; i < damping_rate.size(); ++i)
-            if (damping_rate[i] > 0)
-              {
-                const double v = velocity.local_element(i);
-                const double f = -damping_rate[i] * mass.local_element(i) * v;
-                accumulated.damping -= 0.5 * (damping_force.local_element(i) + f) * dt * v;
-                damping_force.local_element(i) = f;
-                force.local_element(i) += f;
-              }
+          add_mass_damping();
         if (!mass_scaling.empty())
           mass_scaling.effective_force(force, velocity, dt_mean);
         // Kinetic energy at the integer step, ½ m v^{n+½}·v^{n+3/2}: with
@@ -971,7 +961,7 @@ namespace IceImpact
       double work = 0;
       for (PressureFace &face : pressure_faces)
         {
-          auto &function = const_cast<Function<3> &>(*bodies[face.body].boundary_conditions.pressure);
+          Function<3> &function = *bodies[face.body].boundary_conditions.pressure;
           function.set_time(time);
           const double p = function.value(face.center);
           Point<3>     x[4];
@@ -989,6 +979,24 @@ namespace IceImpact
           face.force = F;
         }
       return work;
+    }
+
+
+    void
+    ExplicitSolver::add_mass_damping()
+    {
+      // f = -α m v^{n+½} at step n+1, booked as dissipation with the
+      // trapezoidal work ½ (f^n + f^{n+1})·Δt v^{n+½} (doc/formulation.md,
+      // "Pressure and mass damping").
+      for (unsigned int i = 0; i < damping_rate.size(); ++i)
+        if (damping_rate[i] > 0)
+          {
+            const double v = velocity.local_element(i);
+            const double f = -damping_rate[i] * mass.local_element(i) * v;
+            accumulated.damping -= 0.5 * (damping_force.local_element(i) + f) * dt * v;
+            damping_force.local_element(i) = f;
+            force.local_element(i) += f;
+          }
     }
 
 

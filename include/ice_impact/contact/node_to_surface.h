@@ -249,6 +249,22 @@ namespace IceImpact
       /** Kinematic method: predicted positions, velocity changes and their counts. */
       VectorType predicted, correction, constraints;
       std::vector<FacePlane> predicted_planes;
+      /** A kinematic constraint of one sweep: slave, face and what its impulse needs. */
+      struct Constraint
+      {
+        unsigned int slave, face;
+        double       N[4], normal[3], closing, slip[3], node_weight, face_weight;
+      };
+      /** Kept between steps, so that the time loop does not allocate. */
+      std::vector<Constraint> active;
+      std::vector<bool>       touched; ///< slaves in a constraint this step
+      double                  predicted_step = 0; ///< Δt^{n+3/2} of the prediction
+      /** One sweep's constraints at the predicted positions (active, constraints). */
+      void
+      collect_constraints();
+      /** Apply the sweep's impulses, scaled by their row sums, to velocity. */
+      void
+      apply_constraints();
 
       /** Candidate faces of slave i: candidates[offsets[i] .. offsets[i+1]). */
       std::vector<unsigned int> offsets, candidates;

@@ -44,8 +44,11 @@ namespace IceImpact
       dealii::Tensor<1, 3> gravity;
       /** Boundary ids of the faces that carry 'Pressure'. */
       std::set<dealii::types::boundary_id> pressure_boundaries;
-      /** Pressure p(x, y, z, t) [Pa] on them, following the deformed faces; null: none. */
-      std::shared_ptr<const dealii::Function<3>> pressure;
+      /**
+       * Pressure p(x, y, z, t) [Pa] on them, following the deformed faces;
+       * null: none. Not const: the solver sets its time.
+       */
+      std::shared_ptr<dealii::Function<3>> pressure;
       /** α [1/s] of the mass-proportional damping force -α m v on every node. */
       double mass_damping = 0;
 

@@ -501,6 +501,9 @@ namespace IceImpact
       std::vector<PressureFace> pressure_faces;
       /** Cell and face of each of pressure_faces, to carry its force through rebuilds. */
       std::vector<std::pair<dealii::CellId, unsigned int>> pressure_face_keys;
+      /** Add the mass damping forces of step n+1 to the owned entries of force; book their work. */
+      void
+      add_mass_damping();
       /** Add the pressure forces at t^{n+1} to @p force (owned and ghost entries); returns their work. */
       double
       add_pressure_forces(const double time, const double time_step);
