@@ -32,6 +32,15 @@ add_test(NAME restart_after_sigkill
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart_after_sigkill.sh $<TARGET_FILE:ice-impact>)
 set_tests_properties(restart_after_sigkill PROPERTIES TIMEOUT 300)
 
+# A run stopped by SIGTERM at an arbitrary step and resumed, on 1 and 2
+# ranks, with self-contact, two-surface contact and a pressure load.
+foreach(_n 1 2)
+  add_test(NAME restart_after_sigterm.mpirun=${_n}
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart_after_sigterm.sh $<TARGET_FILE:ice-impact>
+                   mpirun ${DEAL_II_MPIEXEC_PREFLAGS} -n ${_n})
+  set_tests_properties(restart_after_sigterm.mpirun=${_n} PROPERTIES TIMEOUT 300)
+endforeach()
+
 # The sanitizer build's own tests ('ctest -L sanitize'), only there.
 if(ICE_IMPACT_SANITIZE)
   add_subdirectory(sanitize)

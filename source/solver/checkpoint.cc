@@ -241,13 +241,21 @@ namespace IceImpact
             AssertThrow(position(cell) - first < owned_cells, ExcInternalError());
             char *record = &bytes[(position(cell) - first) * size];
             // 2: a departed cell, which keeps its DoFs until compaction.
+            // Its nodal values are written too: a node may be owned by
+            // this rank through departed cells only, while another rank's
+            // element uses it as a ghost, and on resume the owner's value
+            // is the one every rank gets.
             if (e < 0)
               {
                 record[0] = cell->active_fe_index() == active_fe ? 2 : 0;
-                continue;
+                if (record[0] == 0)
+                  continue;
               }
-            record[0] = 1;
-            elements.record(e).pack(record + 1);
+            else
+              {
+                record[0] = 1;
+                elements.record(e).pack(record + 1);
+              }
             cell->get_dof_indices(dofs);
             double *values = reinterpret_cast<double *>(record + 1 + record_size);
             for (unsigned int v = 0; v < 8; ++v)
@@ -394,7 +402,7 @@ namespace IceImpact
       exchange_element_flags();
       departed_cells = Utilities::MPI::sum(departed, communicator);
       for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && has_element[cell->active_cell_index()])
+        if (cell->is_locally_owned() && record_of(cell)[0] != 0)
           {
             const char *  record = record_of(cell);
             const double *values = reinterpret_cast<const double *>(record + 1 + record_size);
@@ -403,6 +411,8 @@ namespace IceImpact
               for (unsigned int k = 0; k < fields.size(); ++k)
                 for (unsigned int c = 0; c < 3; ++c)
                   (*fields[k])(dofs[3 * v + c]) = values[v * n_values + 3 * k + c];
+            if (record[0] != 1)
+              continue;
             const unsigned int e = previous.size();
             previous.resize(e + 1);
             previous.assign(e, ElementArrays::Record::unpack(record + 1, stride));
@@ -463,6 +473,11 @@ namespace IceImpact
       steps_since_removal   = file.value("steps_since_removal");
       total_eroded          = file.value("total_eroded");
       body_eroded           = file.value("body_eroded") != 0;
+      // The pressure faces' forces of the last step, for the trapezoidal
+      // work of the next: they were computed from the state just restored,
+      // so computing them again gives the same bits.
+      for (PressureFace &face : pressure_faces)
+        face.force = pressure_face_force(face, current_time);
       // A resume after a failure may ask for a smaller step.
       if (time.fixed_time_step > 0)
         dt = time.fixed_time_step;

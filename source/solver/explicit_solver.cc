@@ -949,6 +949,21 @@ namespace IceImpact
     }
 
 
+    Tensor<1, 3>
+    ExplicitSolver::pressure_face_force(const PressureFace &face, const double time) const
+    {
+      Function<3> &function = *bodies[face.body].boundary_conditions.pressure;
+      function.set_time(time);
+      const double p = function.value(face.center);
+      Point<3>     x[4];
+      for (unsigned int a = 0; a < 4; ++a)
+        for (unsigned int c = 0; c < 3; ++c)
+          x[a][c] = reference_position.local_element(face.nodes[a] + c) +
+                    displacement.local_element(face.nodes[a] + c);
+      return -0.125 * p * cross_product_3d(x[2] - x[0], x[3] - x[1]);
+    }
+
+
     double
     ExplicitSolver::add_pressure_forces(const double time, const double time_step)
     {
@@ -961,15 +976,7 @@ namespace IceImpact
       double work = 0;
       for (PressureFace &face : pressure_faces)
         {
-          Function<3> &function = *bodies[face.body].boundary_conditions.pressure;
-          function.set_time(time);
-          const double p = function.value(face.center);
-          Point<3>     x[4];
-          for (unsigned int a = 0; a < 4; ++a)
-            for (unsigned int c = 0; c < 3; ++c)
-              x[a][c] = reference_position.local_element(face.nodes[a] + c) +
-                        displacement.local_element(face.nodes[a] + c);
-          const Tensor<1, 3> F = -0.125 * p * cross_product_3d(x[2] - x[0], x[3] - x[1]);
+          const Tensor<1, 3> F = pressure_face_force(face, time);
           for (unsigned int a = 0; a < 4; ++a)
             for (unsigned int c = 0; c < 3; ++c)
               {

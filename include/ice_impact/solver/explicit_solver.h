@@ -504,6 +504,9 @@ namespace IceImpact
       /** Add the mass damping forces of step n+1 to the owned entries of force; book their work. */
       void
       add_mass_damping();
+      /** The force on each node of @p face at @p time, in the present configuration (a quarter of -p ∫ n dA). */
+      dealii::Tensor<1, 3>
+      pressure_face_force(const PressureFace &face, const double time) const;
       /** Add the pressure forces at t^{n+1} to @p force (owned and ghost entries); returns their work. */
       double
       add_pressure_forces(const double time, const double time_step);

@@ -1,0 +1,122 @@
+#!/bin/sh
+# A run stopped by SIGTERM at an arbitrary step (no checkpoint interval:
+# the signal writes the checkpoint) and resumed with 'ice-impact --resume'
+# ends with a time_history.csv identical, row by row and digit by digit,
+# to that of an uninterrupted run (doc/running.md, "Checkpoint and
+# restart"). The scenario has everything whose state a resume must carry:
+# an eroding iceberg in self-contact (single surface), a heavy elastic
+# plate one element thick that strikes it through two-surface contact, and
+# a ramped pressure on the plate (its last forces enter the next step's
+# work). The signal comes once 200 elements have eroded, while erosion
+# goes on. On 2 ranks a node may belong to a rank only through cells whose
+# elements have eroded; a resume that dropped their nodal values gave the
+# other rank's element a stale node and turned it inside out.
+# Usage: restart_after_sigterm.sh ICE-IMPACT [MPIEXEC ARGS...]
+set -u
+exe=$1
+shift
+fail() {
+  echo "FAILED $*"
+  exit 1
+}
+work=restart_after_sigterm.$$
+rm -rf "$work" && mkdir "$work" && cd "$work" || exit 1
+write_prm() {
+  cat > "$1.prm" <<PRM
+set Mode = collision
+subsection Bodies
+  set Names = iceberg, plate
+  subsection iceberg
+    set Shape = sphere
+    subsection Shapes
+      subsection sphere
+        set Radius = 1
+        set Element size = 0.15
+      end
+    end
+    subsection Material models
+      subsection tsai-wu ice
+        subsection Failure
+          set Initial failure strain = 0.005
+        end
+      end
+    end
+    subsection Boundary conditions
+      set Fixed nodes = boundary 1
+    end
+  end
+  subsection plate
+    set Shape = block
+    set Material model = linear elastic
+    subsection Material models
+      subsection linear elastic
+        # Heavy, so that it crushes the ice instead of bouncing off it.
+        set Density = 100000
+      end
+    end
+    subsection Shapes
+      subsection block
+        set Size = 1.2, 1.2, 0.1
+        set Origin = -0.6, -0.6, -1.11
+        set Element size = 0.1
+      end
+    end
+    subsection Boundary conditions
+      set Initial velocity = 0, 0, 6
+      set Pressure boundaries = 4
+      set Pressure = 2e6 * min(t / 0.01, 1)
+    end
+  end
+end
+subsection Contact
+  set Interfaces = single surface, two surface
+  subsection two surface
+    set Bodies = plate, iceberg
+  end
+end
+subsection Time
+  set End time = 0.07
+end
+subsection Checkpoint
+  set Interval = 0
+end
+subsection Output
+  set Directory = $1
+  set Plots = false
+  set Time history interval = 5
+  set VTU interval = 0.01
+end
+PRM
+}
+write_prm uninterrupted
+write_prm stopped
+"$@" "$exe" uninterrupted.prm > uninterrupted.log 2>&1 || fail "uninterrupted run (see uninterrupted.log)"
+
+# The column of the eroded elements, by name.
+column=$(head -1 uninterrupted/time_history.csv | tr , '\n' | grep -n '^eroded_elements$' | cut -d: -f1)
+[ -n "$column" ] || fail "time_history.csv has no eroded_elements column"
+"$@" "$exe" stopped.prm > stopped.log 2>&1 &
+pid=$!
+while ! awk -F, -v c="$column" 'NR > 1 && $c >= 200 { found = 1 } END { exit !found }' \
+  stopped/time_history.csv 2> /dev/null; do
+  kill -0 $pid 2> /dev/null || fail "the run ended before 200 elements eroded"
+  sleep 0.02
+done
+kill -TERM $pid
+wait $pid
+status=$?
+[ "$status" -ne 0 ] || fail "the stopped run exits with 0: it finished before the signal, make it longer"
+grep -q "stopped by signal 15" stopped.log || fail "the stopped run does not name the signal (see stopped.log)"
+[ -f stopped/checkpoint/solver.txt ] || fail "the signal wrote no checkpoint"
+step=$(sed -n 's/.*checkpoint at t = .* (step \([0-9]*\)).*/\1/p' stopped.log)
+rows_at_stop=$(wc -l < stopped/time_history.csv)
+rows_total=$(wc -l < uninterrupted/time_history.csv)
+[ "$rows_at_stop" -lt "$rows_total" ] || fail "stopped run already complete"
+echo "OK    stopped by SIGTERM while eroding (a checkpoint at the step of the signal)"
+
+"$@" "$exe" --resume stopped > resumed.log 2>&1 || fail "resume from step $step (see resumed.log)"
+cmp -s uninterrupted/time_history.csv stopped/time_history.csv ||
+  { diff uninterrupted/time_history.csv stopped/time_history.csv | head -3 | cut -c1-200
+    fail "time histories differ after a resume from step $step"; }
+echo "OK    resumed run's time_history.csv is identical to the uninterrupted run's ($rows_total rows)"
+cd .. && rm -rf "$work"
