@@ -142,6 +142,10 @@ namespace IceImpact
             columns += ",kinetic:" + name + ",momentum_x:" + name + ",momentum_y:" + name +
                        ",momentum_z:" + name;
           }
+        for (const auto &body : solver.get_bodies())
+          for (const Solver::Probe &probe : body.probes)
+            for (const char *column : {"ux", "uy", "uz", "vx", "vy", "vz"})
+              columns += "," + std::string(column) + ":" + probe.name;
         return columns;
       }
 
@@ -266,6 +270,7 @@ namespace IceImpact
                         "on the pressure-area plot, 'name: C, e' separated by ';'. "
                         "Default: the ISO 19906 abnormal-level ice event curve of Masterson "
                         "et al. (2007), p = 7.40 A^-0.70, as commonly cited.");
+      ProbeSettings::declare_parameters(prm);
       StructureResponse::declare_parameters(prm);
     }
 
@@ -338,6 +343,7 @@ namespace IceImpact
       {
         const ScopedSubsection scope(prm, "Output");
         response.parse_parameters(prm, names);
+        probes.parse_parameters(prm, names);
       }
 
       std::ostringstream text;
@@ -351,10 +357,11 @@ namespace IceImpact
     {
       std::vector<Solver::Body> solver_bodies;
       std::vector<std::string>  names;
-      for (const BodyDescription &b : bodies)
+      for (unsigned int b = 0; b < bodies.size(); ++b)
         {
-          solver_bodies.push_back(b.make_body());
-          names.push_back(b.name());
+          solver_bodies.push_back(bodies[b].make_body());
+          solver_bodies.back().probes = probes.probes[b];
+          names.push_back(bodies[b].name());
         }
 
       // Each solver gets interfaces of its own (they keep state); parsing
@@ -501,6 +508,7 @@ namespace IceImpact
         const std::vector<double>   interface_energy = solver->interface_energies();
         const auto                  part_energy = solver->part_energies();
         const auto                  body_motion = solver->body_motions();
+        const auto                  probe_motion = solver->probe_motions();
         std::vector<unsigned int>   interface_nodes;
         std::vector<Tensor<1, 3>>   interface_force;
         for (unsigned int k = 0; k < interface_energy.size(); ++k)
@@ -539,6 +547,9 @@ namespace IceImpact
             for (const auto &b : body_motion)
               csv << ',' << b.kinetic << ',' << b.momentum[0] << ',' << b.momentum[1] << ','
                   << b.momentum[2];
+            for (const auto &p : probe_motion)
+              csv << ',' << p.displacement[0] << ',' << p.displacement[1] << ',' << p.displacement[2]
+                  << ',' << p.velocity[0] << ',' << p.velocity[1] << ',' << p.velocity[2];
             if (structure.enabled())
               csv << ',' << r.deformation << ',' << r.travel << ',' << r.penetration << ','
                   << r.ice_ratio;

@@ -158,6 +158,11 @@ namespace IceImpact
       distribute_and_build();
       build_elements(nullptr, {});
       build_nodal_data();
+      const std::vector<ProbeMotion> probes = probe_motions();
+      for (unsigned int p = 0; p < probes.size(); ++p)
+        if (probes[p].nodes == 0)
+          throw InputError("Output/Probes", "probe '" + probes[p].name + "' selects no node of body '" +
+                                              bodies[probe_nodes[p].body].name + "'");
       set_temperatures();
       release_body_meshes();
       for (const auto &interface : interfaces)
@@ -509,6 +514,10 @@ namespace IceImpact
     void
     ExplicitSolver::build_node_sets()
     {
+      probe_nodes.clear();
+      for (unsigned int b = 0; b < bodies.size(); ++b)
+        for (unsigned int k = 0; k < bodies[b].probes.size(); ++k)
+          probe_nodes.push_back({b, k, {}});
       prescribed.clear();
       prescribed_is_driven.clear();
       owned_nodes.clear();
@@ -532,6 +541,13 @@ namespace IceImpact
 
                 owned_node_bodies.push_back(parts[cell->material_id()].body);
                 add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_boundary_ids[vertex]);
+                for (ProbeNodes &probe : probe_nodes)
+                  {
+                    const Probe &p = bodies[probe.body].probes[probe.probe];
+                    if (probe.body == owned_node_bodies.back() && !p.nearest &&
+                        p.nodes.selects(x, vertex_boundary_ids[vertex], length_scale))
+                      probe.nodes.push_back(node);
+                  }
               }
           }
       // Mass damping rates per owned DoF.
@@ -590,6 +606,44 @@ namespace IceImpact
         body_of_part.push_back(part.body);
       surface = Contact::extract_exterior_surface(dof_handler, has_element, face_neighbors,
                                                   *displacement.get_partitioner(), body_of_part);
+      find_probe_nodes();
+    }
+
+
+    void
+    ExplicitSolver::find_probe_nodes()
+    {
+      // Selector probes were filled while the owned nodes were listed; a
+      // nearest-node probe takes the node closest to its point on all
+      // ranks, the lowest rank on a tie (the node of the lowest index there).
+      const unsigned int rank = Utilities::MPI::this_mpi_process(communicator);
+      for (ProbeNodes &probe : probe_nodes)
+        {
+          const Probe &p = bodies[probe.body].probes[probe.probe];
+          if (!p.nearest)
+            continue;
+          double       closest = std::numeric_limits<double>::infinity();
+          unsigned int best    = 0;
+          for (unsigned int k = 0; k < owned_nodes.size(); ++k)
+            if (owned_node_bodies[k] == probe.body)
+              {
+                const unsigned int i = owned_nodes[k];
+                const Point<3>     X(reference_position.local_element(i), reference_position.local_element(i + 1),
+                                     reference_position.local_element(i + 2));
+                if (X.distance(p.point) < closest)
+                  {
+                    closest = X.distance(p.point);
+                    best    = i;
+                  }
+              }
+          const double       global  = Utilities::MPI::min(closest, communicator);
+          const unsigned int chooser = Utilities::MPI::min(closest == global && std::isfinite(closest) ?
+                                                             rank :
+                                                             std::numeric_limits<unsigned int>::max(),
+                                                           communicator);
+          if (chooser == rank)
+            probe.nodes.push_back(best);
+        }
     }
 
 
@@ -1329,6 +1383,43 @@ namespace IceImpact
           for (unsigned int c = 0; c < 3; ++c)
             result[b].momentum[c] = global[5 * b + 1 + c];
           result[b].kinetic = global[5 * b + 4];
+        }
+      return result;
+    }
+
+
+    std::vector<ExplicitSolver::ProbeMotion>
+    ExplicitSolver::probe_motions() const
+    {
+      // Σ m, Σ m u, Σ m v and the node count per probe, over owned nodes.
+      std::vector<double> local(8 * probe_nodes.size(), 0.);
+      for (unsigned int p = 0; p < probe_nodes.size(); ++p)
+        for (const unsigned int i : probe_nodes[p].nodes)
+          {
+            double *     row = &local[8 * p];
+            const double m   = mass.local_element(i);
+            row[0] += m;
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                row[1 + c] += m * displacement.local_element(i + c);
+                row[4 + c] += m * velocity.local_element(i + c);
+              }
+            row[7] += 1;
+          }
+      std::vector<double> global(local.size());
+      Utilities::MPI::sum(local, communicator, global);
+      std::vector<ProbeMotion> result(probe_nodes.size());
+      for (unsigned int p = 0; p < probe_nodes.size(); ++p)
+        {
+          const double *row = &global[8 * p];
+          result[p].name    = bodies[probe_nodes[p].body].probes[probe_nodes[p].probe].name;
+          result[p].nodes   = static_cast<unsigned int>(row[7]);
+          if (row[0] > 0)
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                result[p].displacement[c] = row[1 + c] / row[0];
+                result[p].velocity[c]     = row[4 + c] / row[0];
+              }
         }
       return result;
     }

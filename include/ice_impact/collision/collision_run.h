@@ -3,6 +3,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <ice_impact/collision/body_description.h>
+#include <ice_impact/collision/probes.h>
 #include <ice_impact/collision/structure_response.h>
 #include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/solver/checkpoint.h>
@@ -109,6 +110,7 @@ namespace IceImpact
       HistorySettings                                      history;
       Solver::CheckpointSettings                           checkpoint;
       StructureResponse                                    response;
+      ProbeSettings                                        probes;
     };
   } // namespace Collision
 } // namespace IceImpact

@@ -4,6 +4,7 @@
 
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/boundary_conditions.h>
+#include <ice_impact/solver/node_selector.h>
 #include <ice_impact/temperature/temperature_profile.h>
 
 #include <memory>
@@ -33,6 +34,20 @@ namespace IceImpact
       solid_shell
     };
 
+    /**
+     * Nodes of a body whose motion the time history reports ('Output/Probes',
+     * as LS-DYNA's NODOUT): the nodes a selector chooses, or the node
+     * nearest a reference point. Reported as the mass-weighted mean
+     * displacement and velocity of the nodes that still belong to elements.
+     */
+    struct Probe
+    {
+      std::string  name;
+      NodeSelector nodes;          ///< which nodes, unless @p nearest
+      bool         nearest = false; ///< the one node nearest @p point
+      dealii::Point<3> point;      ///< reference coordinates [m]
+    };
+
     struct Body
     {
       /** Name from 'Bodies/Names', used by contact interfaces and reports. */
@@ -56,6 +71,8 @@ namespace IceImpact
        * selects it): rigid bodies have prescribed motion.
        */
       BoundaryConditions boundary_conditions;
+      /** Its probes ('Output/Probes'). */
+      std::vector<Probe> probes;
       /** 'Bodies/<name>/Element technology'. */
       ElementTechnology technology = ElementTechnology::hexahedron;
 

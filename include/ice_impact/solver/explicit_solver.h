@@ -192,6 +192,18 @@ namespace IceImpact
       std::vector<BodyMotion>
       body_motions() const;
 
+      /** Mass-weighted mean motion of a probe's nodes (Body::probes). */
+      struct ProbeMotion
+      {
+        std::string          name;
+        unsigned int         nodes = 0;    ///< that still belong to elements
+        dealii::Tensor<1, 3> displacement; ///< u^n [m]
+        dealii::Tensor<1, 3> velocity;     ///< v^{n+½} [m/s]
+      };
+      /** Every body's probes, bodies in order (collective). */
+      std::vector<ProbeMotion>
+      probe_motions() const;
+
       /** The bodies, in the order of 'Bodies/Names'. */
       const std::vector<Body> &
       get_bodies() const
@@ -539,6 +551,16 @@ namespace IceImpact
       std::vector<unsigned int> owned_nodes;
       /** Body of each of owned_nodes. */
       std::vector<unsigned int> owned_node_bodies;
+      /** Every body's probes in order: the body, the probe, and its owned nodes (local, component 0). */
+      struct ProbeNodes
+      {
+        unsigned int              body, probe;
+        std::vector<unsigned int> nodes;
+      };
+      std::vector<ProbeNodes> probe_nodes;
+      /** Find the owned nodes of every probe (part of build_node_sets()). */
+      void
+      find_probe_nodes();
       /** The exterior surface of the active cells. */
       Contact::ExteriorSurface surface;
       /** Selective mass scaling of the solid-shell thickness modes. */
