@@ -1,17 +1,23 @@
 // Head-on impact of a short bar on a long one at rest (doc/formulation.md,
 // "Kinematic node-to-surface contact"), two elements across (h = 50 mm),
-// through 'two surface' contact. One-dimensional wave theory (ν = 0, equal
-// material and section): contact lasts 2 L_s / c, after which the short
-// bar is at rest and the long one carries the momentum, v_l = v0 L_s / L_l.
+// through 'two surface' contact, and again through 'single surface'
+// contact (the same engine, another pairing rule); and the short bar alone
+// on the rigid plate. One-dimensional wave theory (ν = 0, equal material
+// and section): contact lasts 2 L_s / c, after which the short bar is at
+// rest and the long one carries the momentum, v_l = v0 L_s / L_l; on the
+// rigid plate the short bar leaves at -v0 after the same time, under the
+// force ρ c A v0 (within 5 % and 10 % there: the kinematic plate stops the
+// bar's end layer of nodes inelastically, see below).
 // Checks, for the kinematic method with bulk viscosity on and off: contact
 // duration (at half force) within 2 % of 2 L_s / c and the force within 2 %
-// of ½ ρ c A v0, bar velocities within 5 % of v0 of the theory, momentum
-// exact, energy balance within 0.5 %, and the account's error equal to an
-// independent one -- the scheme's kinetic energy from the nodal velocities
-// plus the strain energy of the element stresses -- within 0.1 % of the
-// impact energy; for the penalty method (the default) the same energy
-// checks and no energy created by the contact. On 2 ranks the contact face is the
-// partition boundary; reference there: the serial run.
+// of ½ ρ c A v0 (ρ c A v0 on the plate), bar velocities within 5 % of v0
+// of the theory, momentum exact between the bars, energy balance within
+// 0.5 %, and the account's error equal to an independent one -- the
+// scheme's kinetic energy from the nodal velocities plus the strain energy
+// of the element stresses -- within 0.1 % of the impact energy; for the
+// penalty method (the default) the same energy checks and no energy created
+// by the contact. On 2 ranks the contact face is the partition boundary;
+// reference there: the serial run.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
@@ -45,23 +51,35 @@ namespace
   };
 
   Result
-  run(const MPI_Comm communicator, const std::string &method, const bool bulk_viscosity)
+  run(const MPI_Comm communicator, const std::string &interface, const std::string &method,
+      const bool bulk_viscosity)
   {
+    const bool plate = interface == "rigid plate";
     dealii::ParameterHandler prm;
     Contact::declare_parameters(prm);
     prm.parse_input_from_string(R"(
       subsection Contact
-        set Interfaces = two surface
+        set Interfaces = )" + interface + R"(
         set Friction coefficient = 0
         subsection two surface
           set Bodies = short, long
           set Method = )" + method + R"(
         end
+        subsection single surface
+          set Method = )" + method + R"(
+        end
+        subsection rigid plate
+          # Where the long bar's end would be, facing the short bar.
+          set Point = )" + std::to_string(L_s + gap) + R"(, 0, 0
+          set Normal = -1, 0, 0
+          set Velocity = 0, 0, 0
+          set Method = )" + method + R"(
+        end
       end
     )");
-    std::vector<Solver::Body> bodies(2);
+    std::vector<Solver::Body> bodies(plate ? 1 : 2);
     const double              x0[2] = {0, L_s + gap}, length[2] = {L_s, L_l};
-    for (unsigned int k = 0; k < 2; ++k)
+    for (unsigned int k = 0; k < bodies.size(); ++k)
       {
         bodies[k].name = k == 0 ? "short" : "long";
         auto mesh      = std::make_shared<dealii::Triangulation<3>>();
@@ -93,10 +111,11 @@ namespace
         solver.advance();
         const auto &X     = solver.get_reference_position();
         const auto &f     = solver.get_interface_force(0);
+        // On the long bar (or the plate): the opposite of the short bar's.
         double      force = 0;
         for (unsigned int i = 0; i < X.locally_owned_size(); i += 3)
-          if (X.local_element(i) > L_s + gap / 2)
-            force += f.local_element(i);
+          if (X.local_element(i) < L_s + gap / 2)
+            force -= f.local_element(i);
         force = dealii::Utilities::MPI::sum(force, communicator);
         r.force.push_back(force);
         r.time.push_back(solver.get_time());
@@ -105,7 +124,7 @@ namespace
     // ½ ρ c A v0 (the impedance formula), between the linearly
     // interpolated crossings -- the mesh smears the pulse's fronts over a
     // few steps each.
-    const double plateau = 0.5 * rho * std::sqrt(E / rho) * a * a * v0;
+    const double plateau = (plate ? 1 : 0.5) * rho * std::sqrt(E / rho) * a * a * v0;
     for (unsigned int k = 1; k < r.force.size(); ++k)
       {
         const double f0 = r.force[k - 1] - plateau / 2, f1 = r.force[k] - plateau / 2;
@@ -125,8 +144,8 @@ namespace
     r.plateau = n > 0 ? sum / n : 0;
     const auto motion = solver.body_motions();
     r.v_short         = motion[0].momentum[0] / motion[0].mass;
-    r.v_long          = motion[1].momentum[0] / motion[1].mass;
-    r.momentum        = motion[0].momentum[0] + motion[1].momentum[0];
+    r.v_long          = plate ? 0 : motion[1].momentum[0] / motion[1].mass;
+    r.momentum        = motion[0].momentum[0] + (plate ? 0 : motion[1].momentum[0]);
 
     // The independent account: the kinetic energy of the scheme,
     // ½ Σ m v^{n+½}·v^{n+3/2}, from the nodal velocities, and Σ_e V_e w(σ_e)
@@ -164,43 +183,59 @@ main(int argc, char **argv)
   const unsigned int rank    = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   const double       c       = std::sqrt(E / rho);
-  for (const std::string method : {"kinematic", "penalty"})
-    for (const bool viscosity : {false, true})
-      {
-        const Result      r    = run(MPI_COMM_WORLD, method, viscosity);
-        const std::string what = method + (viscosity ? ", bulk viscosity" : ", no bulk viscosity");
-        if (rank == 0)
-          {
-            check(std::abs(r.momentum - r.momentum0) <= 1e-9 * r.momentum0, what + ": momentum exact");
-            check(std::abs(r.balance_error) <= 5e-3,
-                  what + ": energy balance within 0.5 % (" + fmt(100 * r.balance_error, 1) + " %)");
-            check(std::abs(r.independent_error - r.balance_error) <= 1e-3,
-                  what + ": nodal velocities + stress energy give the same error within 0.1 % (" +
-                    fmt(100 * r.independent_error, 1) + " %)");
-            check(r.contact_energy >= -1e-3 * r.kinetic0,
-                  what + ": the contact creates no energy (its work " +
-                    fmt(r.contact_energy / r.kinetic0, 1) + " of the impact energy)");
-            if (method == "kinematic")
-              {
-                const double duration = r.contact_end - r.contact_start;
-                const double force    = 0.5 * rho * c * a * a * v0;
-                check(testing::relatively_close(r.plateau, force, 0.02),
-                      what + ": contact force " + fmt(r.plateau / 1e3, 3) + " kN, ½ ρ c A v0 = " +
-                        fmt(force / 1e3, 3) + " kN (within 2 %)");
-                check(testing::relatively_close(duration, 2 * L_s / c, 0.02),
-                      what + ": contact lasts " + fmt(duration * 1e6, 3) + " us at half force, 2 L_s/c = " +
-                        fmt(2 * L_s / c * 1e6, 3) + " us (within 2 %)");
-                check(std::abs(r.v_short) <= 0.05 * v0 && std::abs(r.v_long - v0 * L_s / L_l) <= 0.05 * v0,
-                      what + ": short bar " + fmt(r.v_short, 2) + " m/s (theory 0), long bar " +
-                        fmt(r.v_long, 2) + " m/s (theory 0.5, within 5 % of v0)");
-              }
-          }
-        if (n_ranks > 1)
-          if (const auto serial = testing::on_rank_zero_alone(
-                [&](const MPI_Comm comm) { return run(comm, method, viscosity); }))
-            check(testing::worst_relative_to_peak(r.force, serial->force) <= 1e-6,
-                  what + ": 1 and " + std::to_string(n_ranks) +
-                    " ranks: contact force history within 1e-6 of its peak");
-      }
+  for (const std::string interface : {"two surface", "single surface", "rigid plate"})
+    for (const std::string method : {"kinematic", "penalty"})
+      for (const bool viscosity : {false, true})
+        {
+          const bool        plate = interface == "rigid plate";
+          const Result      r     = run(MPI_COMM_WORLD, interface, method, viscosity);
+          const std::string what  = interface + ", " + method +
+                                   (viscosity ? ", bulk viscosity" : ", no bulk viscosity");
+          if (rank == 0)
+            {
+              if (!plate)
+                check(std::abs(r.momentum - r.momentum0) <= 1e-9 * r.momentum0, what + ": momentum exact");
+              check(std::abs(r.balance_error) <= 5e-3,
+                    what + ": energy balance within 0.5 % (" + fmt(100 * r.balance_error, 1) + " %)");
+              check(std::abs(r.independent_error - r.balance_error) <= 1e-3,
+                    what + ": nodal velocities + stress energy give the same error within 0.1 % (" +
+                      fmt(100 * r.independent_error, 1) + " %)");
+              check(r.contact_energy >= -1e-3 * r.kinetic0,
+                    what + ": the contact creates no energy (its work " +
+                      fmt(r.contact_energy / r.kinetic0, 1) + " of the impact energy)");
+              if (method == "kinematic")
+                {
+                  const double duration = r.contact_end - r.contact_start;
+                  const double force    = (plate ? 1 : 0.5) * rho * c * a * a * v0;
+                  check(testing::relatively_close(r.plateau, force, 0.02),
+                        what + ": contact force " + fmt(r.plateau / 1e3, 3) + " kN, " +
+                          (plate ? "ρ c A v0 = " : "½ ρ c A v0 = ") + fmt(force / 1e3, 3) +
+                          " kN (within 2 %)");
+                  // On the plate the end layer of nodes (h / (2 L_s) = 5 % of
+                  // the bar's mass) is stopped within one step, inelastically:
+                  // the contact dissipates about that share of the energy
+                  // (it books it), which shortens the pulse and slows the
+                  // rebound; both converge with h.
+                  const double tolerance = plate ? 0.05 : 0.02;
+                  check(testing::relatively_close(duration, 2 * L_s / c, tolerance),
+                        what + ": contact lasts " + fmt(duration * 1e6, 3) + " us at half force, 2 L_s/c = " +
+                          fmt(2 * L_s / c * 1e6, 3) + " us (within " + fmt(100 * tolerance, 1) + " %)");
+                  if (plate)
+                    check(std::abs(r.v_short + v0) <= 0.1 * v0 && r.contact_energy <= 0.1 * r.kinetic0,
+                          what + ": the bar leaves at " + fmt(r.v_short, 2) +
+                            " m/s (theory -1, within 10 %: the end layer's loss)");
+                  else
+                    check(std::abs(r.v_short) <= 0.05 * v0 && std::abs(r.v_long - v0 * L_s / L_l) <= 0.05 * v0,
+                          what + ": short bar " + fmt(r.v_short, 2) + " m/s (theory 0), long bar " +
+                            fmt(r.v_long, 2) + " m/s (theory 0.5, within 5 % of v0)");
+                }
+            }
+          if (n_ranks > 1)
+            if (const auto serial = testing::on_rank_zero_alone(
+                  [&](const MPI_Comm comm) { return run(comm, interface, method, viscosity); }))
+              check(testing::worst_relative_to_peak(r.force, serial->force) <= 1e-6,
+                    what + ": 1 and " + std::to_string(n_ranks) +
+                      " ranks: contact force history within 1e-6 of its peak");
+        }
   return rank == 0 ? testing::finish() : 0;
 }
