@@ -22,12 +22,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <map>
 #include <sstream>
 #include <tuple>
 
 #include "tests.h"
+#include "time_history.h"
 
 using namespace IceImpact;
 using testing::check;
@@ -93,27 +92,11 @@ main(int argc, char **argv)
   if (!root)
     return 0;
 
-  std::ifstream            in("probes_output/time_history.csv");
-  std::string              line, word;
-  std::map<std::string, unsigned int> column;
-  std::getline(in, line);
-  {
-    std::istringstream words(line);
-    for (unsigned int k = 0; std::getline(words, word, ','); ++k)
-      column[word] = k;
-  }
+  const testing::TimeHistory history("probes_output/time_history.csv");
   for (const char *name : {"ux:bar", "vx:bar", "ux:end", "ux:corner", "uy:corner", "momentum_x:bar"})
-    check(column.count(name) == 1, std::string("time_history.csv has the column ") + name);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line))
-    {
-      std::istringstream  words(line);
-      std::vector<double> row;
-      while (std::getline(words, word, ','))
-        row.push_back(std::stod(word));
-      rows.push_back(row);
-    }
-  const auto at = [&](const std::vector<double> &row, const std::string &name) { return row[column.at(name)]; };
+    check(history.has(name), std::string("time_history.csv has the column ") + name);
+  const auto &rows = history.rows;
+  const auto &at   = history;
 
   const double mass = rho * L * A, c = std::sqrt(E / rho), transit = L / c;
   double       worst_momentum = 0, worst_flight = 0;
