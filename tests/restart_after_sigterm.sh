@@ -7,7 +7,7 @@
 # an eroding iceberg in self-contact (single surface), a heavy elastic
 # plate one element thick that strikes it through two-surface contact, and
 # a ramped pressure on the plate (its last forces enter the next step's
-# work). The signal comes once 200 elements have eroded, while erosion
+# work), and a second VTU series (its schedule and snapshot list). The signal comes once 200 elements have eroded, while erosion
 # goes on. On 2 ranks a node may belong to a rank only through cells whose
 # elements have eroded; a resume that dropped their nodal values gave the
 # other rank's element a stale node and turned it inside out.
@@ -85,6 +85,7 @@ subsection Output
   set Plots = false
   set Time history interval = 5
   set VTU interval = 0.01
+  set Additional VTU series = plate: 0.005: displacement: plate
 end
 PRM
 }
@@ -119,4 +120,10 @@ cmp -s uninterrupted/time_history.csv stopped/time_history.csv ||
   { diff uninterrupted/time_history.csv stopped/time_history.csv | head -3 | cut -c1-200
     fail "time histories differ after a resume from step $step"; }
 echo "OK    resumed run's time_history.csv is identical to the uninterrupted run's ($rows_total rows)"
+for series in solution plate; do
+  grep "<DataSet" "uninterrupted/$series.pvd" > uninterrupted.list
+  grep "<DataSet" "stopped/$series.pvd" > stopped.list
+  cmp -s uninterrupted.list stopped.list || fail "$series.pvd lists other snapshots after the resume"
+done
+echo "OK    solution.pvd and plate.pvd list the same snapshots, at the same times"
 cd .. && rm -rf "$work"

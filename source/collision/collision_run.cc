@@ -155,40 +155,57 @@ namespace IceImpact
        */
       struct RunState
       {
-        unsigned int                                 vtu_counter = 0;
-        std::vector<std::pair<double, std::string>> snapshots; ///< of solution.pvd
-        double                                       next_vtu        = 0;
-        double                                       peak_force      = 0;
-        double                                       max_penetration = 0;
-        unsigned int                                 csv_rows        = 0; ///< rows of time_history.csv
+        /** Per VTU series, 'solution' first. */
+        std::vector<VtuSeries::State> series;
+        double                        peak_force      = 0;
+        double                        max_penetration = 0;
+        unsigned int                  csv_rows        = 0; ///< rows of time_history.csv
         double travel_at_contact = -1; ///< of the structure response (-1: no contact yet)
         /** Wall time of the run up to this state, over the segments it resumed from. */
         double wall_seconds = 0;
+
+        explicit RunState(const unsigned int n_series)
+          : series(n_series)
+        {}
 
         std::string
         text() const
         {
           std::ostringstream out;
-          out << std::setprecision(17) << "vtu_counter " << vtu_counter << "\nnext_vtu " << next_vtu
-              << "\npeak_force " << peak_force << "\nmax_penetration " << max_penetration
-              << "\ncsv_rows " << csv_rows << "\ntravel_at_contact " << travel_at_contact
-              << "\nwall_seconds " << wall_seconds << '\n';
-          for (const auto &[t, name] : snapshots)
+          out << std::setprecision(17) << "vtu_counter " << series[0].counter << "\nnext_vtu "
+              << series[0].next << "\npeak_force " << peak_force << "\nmax_penetration "
+              << max_penetration << "\ncsv_rows " << csv_rows << "\ntravel_at_contact "
+              << travel_at_contact << "\nwall_seconds " << wall_seconds << '\n';
+          for (const auto &[t, name] : series[0].snapshots)
             out << "snapshot " << t << ' ' << name << '\n';
+          for (unsigned int k = 1; k < series.size(); ++k)
+            {
+              out << "series " << k << ' ' << series[k].counter << ' ' << series[k].next << '\n';
+              for (const auto &[t, name] : series[k].snapshots)
+                out << "series_snapshot " << k << ' ' << t << ' ' << name << '\n';
+            }
           return out.str();
         }
 
         static RunState
-        parse(const std::string &text)
+        parse(const std::string &text, const unsigned int n_series)
         {
-          RunState           state;
+          RunState           state(n_series);
           std::istringstream in(text);
           std::string        key;
+          const auto         series_of = [&](std::istream &in) -> VtuSeries::State & {
+            unsigned int k = 0;
+            in >> k;
+            if (!in || k >= state.series.size())
+              throw std::runtime_error("the checkpoint's run state has a VTU series that the "
+                                       "parameters ('Output/Additional VTU series') do not");
+            return state.series[k];
+          };
           while (in >> key)
             if (key == "vtu_counter")
-              in >> state.vtu_counter;
+              in >> state.series[0].counter;
             else if (key == "next_vtu")
-              in >> state.next_vtu;
+              in >> state.series[0].next;
             else if (key == "peak_force")
               in >> state.peak_force;
             else if (key == "max_penetration")
@@ -199,11 +216,17 @@ namespace IceImpact
               in >> state.travel_at_contact;
             else if (key == "wall_seconds")
               in >> state.wall_seconds;
-            else if (key == "snapshot")
+            else if (key == "snapshot" || key == "series_snapshot")
               {
+                VtuSeries::State &series = key == "snapshot" ? state.series[0] : series_of(in);
                 std::pair<double, std::string> snapshot;
                 in >> snapshot.first >> snapshot.second;
-                state.snapshots.push_back(snapshot);
+                series.snapshots.push_back(snapshot);
+              }
+            else if (key == "series")
+              {
+                VtuSeries::State &series = series_of(in);
+                in >> series.counter >> series.next;
               }
             else
               throw std::runtime_error("the checkpoint's run state has an unknown entry '" + key + "'");
@@ -271,6 +294,7 @@ namespace IceImpact
                         "Default: the ISO 19906 abnormal-level ice event curve of Masterson "
                         "et al. (2007), p = 7.40 A^-0.70, as commonly cited.");
       ProbeSettings::declare_parameters(prm);
+      VtuSeries::declare_parameters(prm);
       StructureResponse::declare_parameters(prm);
     }
 
@@ -344,6 +368,11 @@ namespace IceImpact
         const ScopedSubsection scope(prm, "Output");
         response.parse_parameters(prm, names);
         probes.parse_parameters(prm, names);
+        std::vector<std::string> history_names;
+        for (const BodyDescription &b : bodies)
+          for (const std::string &name : b.material_model().history_names())
+            history_names.push_back(name);
+        vtu_series = VtuSeries::parse_parameters(prm, history.vtu_interval, names, history_names);
       }
 
       std::ostringstream text;
@@ -395,7 +424,7 @@ namespace IceImpact
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
       };
       // The run's own counters, stored with each checkpoint.
-      RunState state;
+      RunState state(vtu_series.size());
       // Set up first: a scenario that cannot start leaves no output behind.
       std::unique_ptr<Solver::ExplicitSolver> solver;
       // The wall time of the segments before the checkpoint resumed from
@@ -408,7 +437,7 @@ namespace IceImpact
             throw InputError("Output/Directory", "'" + output.directory +
                                                    "' holds no checkpoint to resume from");
           solver = create_solver(communicator);
-          state  = RunState::parse(solver->resume(folder));
+          state  = RunState::parse(solver->resume(folder), vtu_series.size());
           wall_before_resume = state.wall_seconds;
         }
       else
@@ -483,20 +512,17 @@ namespace IceImpact
             }
           csv << std::setprecision(9);
         }
+      // The main series, 'solution', also takes the state of a failed step.
       const auto write_snapshot = [&](const std::string &basename) {
-        const std::string name = solver->write_vtu(output.directory, basename, state.vtu_counter++);
-        state.snapshots.emplace_back(solver->get_time(), name);
-        if (root)
-          {
-            std::ofstream pvd(output.directory + "/solution.pvd");
-            DataOutBase::write_pvd_record(pvd, state.snapshots);
-          }
+        vtu_series[0].write(*solver, output.directory, basename, state.series[0]);
+      };
+      const auto write_every_series = [&]() {
+        for (unsigned int k = 0; k < vtu_series.size(); ++k)
+          vtu_series[k].write(*solver, output.directory, vtu_series[k].name, state.series[k]);
       };
       if (root && resume)
-        {
-          std::ofstream pvd(output.directory + "/solution.pvd");
-          DataOutBase::write_pvd_record(pvd, state.snapshots);
-        }
+        for (unsigned int k = 0; k < vtu_series.size(); ++k)
+          vtu_series[k].write_record(output.directory, state.series[k]);
 
       StructureResponse structure = response;
       if (resume)
@@ -579,21 +605,23 @@ namespace IceImpact
         {
           if (!resume)
             {
-              write_snapshot("solution");
+              write_every_series();
               record();
-              state.next_vtu = history.vtu_interval;
+              for (unsigned int k = 0; k < vtu_series.size(); ++k)
+                state.series[k].next = vtu_series[k].interval;
             }
           while (!solver->finished())
             {
               solver->advance();
               if (solver->get_step() % history.history_interval == 0)
                 record();
-              if (history.vtu_interval > 0 && solver->get_time() >= state.next_vtu &&
-                  !solver->finished())
-                {
-                  write_snapshot("solution");
-                  state.next_vtu += history.vtu_interval;
-                }
+              for (unsigned int k = 0; k < vtu_series.size(); ++k)
+                if (vtu_series[k].interval > 0 && solver->get_time() >= state.series[k].next &&
+                    !solver->finished())
+                  {
+                    vtu_series[k].write(*solver, output.directory, vtu_series[k].name, state.series[k]);
+                    state.series[k].next += vtu_series[k].interval;
+                  }
               // One collective word per step: a signal arrived on some rank,
               // or rank 0's clock says a checkpoint is due.
               int flags = signals.received() ? 1 : 0;
@@ -662,11 +690,11 @@ namespace IceImpact
           if (root)
             out << "The last good state (step " << solver->get_step() << ", t = " << solver->get_time()
                 << " s) is in " << output.directory << "/checkpoint and "
-                << state.snapshots.back().second << "; the failed one in "
-                << state.snapshots[state.snapshots.size() - 2].second << std::endl;
+                << state.series[0].snapshots.back().second << "; the failed one in "
+                << state.series[0].snapshots[state.series[0].snapshots.size() - 2].second << std::endl;
           throw;
         }
-      write_snapshot("solution");
+      write_every_series();
       if (root && solver->whole_body_eroded())
         out << "Every deformable element has eroded at t = " << solver->get_time()
             << " s: the run ends before its end time.\n";

@@ -14,9 +14,10 @@ namespace IceImpact
     using namespace dealii;
 
     std::string
-    ExplicitSolver::write_vtu(const std::string &directory,
-                              const std::string &basename,
-                              const unsigned int counter) const
+    ExplicitSolver::write_vtu(const std::string & directory,
+                              const std::string & basename,
+                              const unsigned int  counter,
+                              const VtuSelection &selection) const
     {
       // Cell data, indexed by active cell index; eroded cells are not written.
       // The fields every model has, then the history fields that the
@@ -43,7 +44,7 @@ namespace IceImpact
       for (unsigned int e = 0; e < elements.size(); ++e)
         {
           const Material::PointState &s = elements.states[e];
-          if (s.failed)
+          if (s.failed || !selection.shows_body(parts[element_cells[e]->material_id()].body))
             continue;
           const unsigned int c = element_cells[e]->active_cell_index();
           shown[c]             = true;
@@ -93,13 +94,18 @@ namespace IceImpact
       // deal.II cannot ghost an empty vector, so the snapshot is cells only.
       if (dof_handler.n_dofs() > 0)
         {
-          data_out.add_data_vector(u, std::vector<std::string>(3, "displacement"),
-                                   DataOut<3>::type_dof_data, vector_field);
-          data_out.add_data_vector(v, std::vector<std::string>(3, "velocity"),
-                                   DataOut<3>::type_dof_data, vector_field);
+          if (selection.shows("displacement"))
+            data_out.add_data_vector(u, std::vector<std::string>(3, "displacement"),
+                                     DataOut<3>::type_dof_data, vector_field);
+          if (selection.shows("velocity"))
+            data_out.add_data_vector(v, std::vector<std::string>(3, "velocity"),
+                                     DataOut<3>::type_dof_data, vector_field);
         }
+      // The first 14 are the fields every model has; the six stresses are
+      // the group 'stress', the rest the models' history fields.
       for (unsigned int k = 0; k < n_fields; ++k)
-        data_out.add_data_vector(cell_data[k], names[k], DataOut<3>::type_cell_data);
+        if (selection.shows(names[k], k < 6 ? "stress" : k >= 14 ? "history" : ""))
+          data_out.add_data_vector(cell_data[k], names[k], DataOut<3>::type_cell_data);
       data_out.build_patches();
       return data_out.write_vtu_with_pvtu_record(directory + "/", basename, counter, communicator, 5);
     }

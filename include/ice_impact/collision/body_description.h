@@ -47,6 +47,11 @@ namespace IceImpact
       {
         return material->is_rigid();
       }
+      const Material::Interface &
+      material_model() const
+      {
+        return *material;
+      }
 
       /**
        * The shape's element count, estimated before meshing, with the full

@@ -4,6 +4,7 @@
 
 #include <ice_impact/collision/body_description.h>
 #include <ice_impact/collision/probes.h>
+#include <ice_impact/collision/vtu_series.h>
 #include <ice_impact/collision/structure_response.h>
 #include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/solver/checkpoint.h>
@@ -111,6 +112,8 @@ namespace IceImpact
       Solver::CheckpointSettings                           checkpoint;
       StructureResponse                                    response;
       ProbeSettings                                        probes;
+      /** 'solution' first. */
+      std::vector<VtuSeries>                               vtu_series;
     };
   } // namespace Collision
 } // namespace IceImpact

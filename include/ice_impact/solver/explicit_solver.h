@@ -14,6 +14,7 @@
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/energy_balance.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
+#include <ice_impact/solver/vtu_selection.h>
 #include <ice_impact/temperature/temperature_profile.h>
 
 #include <array>
@@ -290,10 +291,13 @@ namespace IceImpact
       double
       eroded_mass() const;
 
-      /** Write the current state as VTU/PVTU (collective); returns the .pvtu name. */
+      /**
+       * Write the current state as VTU/PVTU (collective), the fields and
+       * bodies of @p selection; returns the .pvtu name.
+       */
       std::string
-      write_vtu(const std::string &directory, const std::string &basename,
-                const unsigned int counter) const;
+      write_vtu(const std::string &directory, const std::string &basename, const unsigned int counter,
+                const VtuSelection &selection = VtuSelection()) const;
 
       // Access for tests and postprocessing.
       const dealii::DoFHandler<3> &
