@@ -67,5 +67,28 @@ namespace IceImpact
     {
       return std::sqrt(p_wave_modulus / density);
     }
+
+
+    double
+    ElasticConstants::rayleigh_wave_speed() const
+    {
+      const double c_s = std::sqrt(shear_modulus / density);
+      const double k2  = shear_modulus / p_wave_modulus; // κ²
+      // R(ξ) = (2 - ξ²)² - 4 sqrt(1 - κ²ξ²) sqrt(1 - ξ²) has the trivial
+      // root ξ = 0 and the Rayleigh root, with R(0.5) < 0 < R(1) for every
+      // ν in (-1, 0.5) (the root runs from 0.69 at ν = -1 to 0.955 at
+      // ν = 0.5): bisect there.
+      const auto R = [k2](const double x) {
+        const double x2 = x * x;
+        return (2 - x2) * (2 - x2) - 4 * std::sqrt(1 - k2 * x2) * std::sqrt(1 - x2);
+      };
+      double low = 0.5, high = 1.;
+      for (unsigned int i = 0; i < 60; ++i)
+        {
+          const double mid = 0.5 * (low + high);
+          (R(mid) < 0 ? low : high) = mid;
+        }
+      return 0.5 * (low + high) * c_s;
+    }
   } // namespace Material
 } // namespace IceImpact

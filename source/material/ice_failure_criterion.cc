@@ -2,6 +2,7 @@
 #include <ice_impact/utilities/input_error.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace IceImpact
 {
@@ -27,9 +28,16 @@ namespace IceImpact
                         "element with p below it (tension) fails. Not stated in the "
                         "paper; -2 MPa is the literature value.");
       prm.declare_entry("Tensile failure", "erode",
-                        dealii::Patterns::Selection("erode|pressure only|pressure cap"),
-                        "What meeting the cut-off pressure does. 'erode': the element "
-                        "is deleted (paper §2.3, the default). 'pressure only': the ice "
+                        dealii::Patterns::Selection(
+                          "erode|erode (instant)|erode (crack speed)|pressure only|pressure cap"),
+                        "What meeting the cut-off pressure does. 'erode' or 'erode (instant)': "
+                        "the element is deleted at once (paper §2.3, the default). 'erode "
+                        "(crack speed)': the element fades over the time a crack takes to "
+                        "cross it, h_e / v_c (h_e = V^(1/3), v_c = 'Crack speed'): its "
+                        "damage d grows by dt v_c / h_e per step, its stress is (1 - d) "
+                        "sigma + d min(sigma_m, 0) I (tension released, compression kept), "
+                        "and it erodes when d reaches 1 (doc/ice_model.md, 'Tensile "
+                        "failure at crack speed'). 'pressure only': the ice "
                         "cracks -- its stress drops to zero and from then on it carries "
                         "hydrostatic compression only (p = max(0, p - K tr(de))), "
                         "like crushed ice that stays in the load path; all its "
@@ -41,6 +49,14 @@ namespace IceImpact
                         "(it counts in eps_eq). No erosion by tension; the strain "
                         "criterion still erodes. Every choice acts only with "
                         "Erosion = true (doc/ice_model.md).");
+      prm.declare_entry("Crack speed", "0.3 c_R", dealii::Patterns::Anything(),
+                        "v_c of 'Tensile failure = erode (crack speed)': 'F c_R', a fraction "
+                        "F of the material's Rayleigh wave speed (the limit of a brittle "
+                        "crack), or a speed in m/s. Default 0.3 c_R (560 m/s for the paper's "
+                        "ice): within the few hundred to a thousand m/s measured for cracks "
+                        "in fresh-water ice (Gluschenkov & Petrenko 1994); cracks in sea ice "
+                        "and in double-cantilever specimens run at 10-20 m/s (Parsons et al. "
+                        "1987). doc/ice_model.md.");
       prm.declare_entry("Equivalent plastic strain", "accumulated",
                         dealii::Patterns::Selection("accumulated|total"),
                         "Strain compared with eps_f. 'accumulated': sum over steps of "
@@ -60,9 +76,27 @@ namespace IceImpact
       pressure_shift         = get_number(prm, "Pressure shift");
       cutoff_pressure        = get_number(prm, "Cut-off pressure");
       const std::string tensile = prm.get("Tensile failure");
-      tensile_failure = tensile == "pressure only" ? TensileFailure::pressure_only :
-                        tensile == "pressure cap"  ? TensileFailure::pressure_cap :
-                                                     TensileFailure::erode;
+      tensile_failure = tensile == "pressure only"       ? TensileFailure::pressure_only :
+                        tensile == "pressure cap"        ? TensileFailure::pressure_cap :
+                        tensile == "erode (crack speed)" ? TensileFailure::erode_at_crack_speed :
+                                                           TensileFailure::erode;
+      {
+        const std::string  text = prm.get("Crack speed");
+        std::istringstream words(text);
+        double             value = 0;
+        std::string        unit, rest;
+        require(read_number(words, value) && value > 0, "Crack speed",
+                "must be a positive number, 'F c_R' or a speed in m/s, got '" + text + "'");
+        words >> unit;
+        std::getline(words, rest);
+        require((unit.empty() || unit == "c_R") && rest.find_first_not_of(" \t") == std::string::npos,
+                "Crack speed", "must be 'F c_R' or a speed in m/s, got '" + text + "'");
+        crack_speed_of_rayleigh = unit == "c_R" ? value : 0.;
+        crack_speed             = unit == "c_R" ? 0. : value;
+        require(unit != "c_R" || value <= 1, "Crack speed",
+                "a crack cannot outrun the Rayleigh wave: the fraction must be at most 1, got '" +
+                  text + "'");
+      }
       strain_measure         = prm.get("Equivalent plastic strain") == "total" ?
                                  StrainMeasure::total :
                                  StrainMeasure::accumulated;

@@ -300,6 +300,23 @@ namespace IceImpact
                                                Material::FailureMode::none;
                     fails[l]   = failure[l] != Material::FailureMode::none;
                   }
+                // Tensile failure at crack speed (doc/ice_model.md): once the
+                // tensile criterion has held, the element's damage d grows by
+                // fade_rate Δt each step, whatever the stress does then (the
+                // crack has formed), and the element erodes when d reaches 1.
+                double fade_old[W], fade_new[W];
+                for (unsigned int l = 0; l < W; ++l)
+                  {
+                    const unsigned int e = s.element[l];
+                    fade_old[l] = fade_new[l] = s.active[l] ? elements.fade[e] : 0.;
+                    if (!s.active[l] || elements.fade_rate[e] == 0. ||
+                        (fade_old[l] == 0. && failure[l] != Material::FailureMode::tension))
+                      continue;
+                    fade_new[l] = std::min(1., fade_old[l] + elements.fade_rate[e] * dt);
+                    if (failure[l] == Material::FailureMode::tension || fade_new[l] == 1.)
+                      failure[l] = fade_new[l] == 1. ? Material::FailureMode::tension : Material::FailureMode::none;
+                    fails[l] = failure[l] != Material::FailureMode::none;
+                  }
                 // 0 in a lane whose element fails now, else 1: a failing
                 // element exerts no end-of-step force.
                 double keep_lanes[W];
@@ -307,14 +324,45 @@ namespace IceImpact
                   keep_lanes[l] = fails[l] ? 0. : 1.;
                 const Number keep = Lane::load(keep_lanes);
 
-                Number stress[6], plastic_strain_change[6], end_stress_sum[6];
+                Number stress[6], plastic_strain_change[6], end_stress_sum[6], old_stress[6];
                 for (unsigned int k = 0; k < 6; ++k)
                   {
-                    stress[k] = Lane::gather(stress_base + k, s.state_offset);
+                    stress[k]     = Lane::gather(stress_base + k, s.state_offset);
+                    old_stress[k] = s.rotated_old_stress[k];
                     plastic_strain_change[k] =
                       Lane::gather(plastic_base + k, s.state_offset) - s.rotated_old_plastic_strain[k];
-                    end_stress_sum[k] = (s.mid_volume * 0.5) * (s.rotated_old_stress[k] + keep * stress[k]);
                   }
+                // A fading element acts with (1 - d) σ + d min(σ_m, 0) I: the
+                // crack releases tension and shear, closed it carries
+                // compression. The model keeps the undamaged σ.
+                double fade_dissipation[W] = {};
+                if (std::any_of(fade_new, fade_new + W, [](const double d) { return d > 0.; }))
+                  {
+                    for (unsigned int l = 0; l < W; ++l)
+                      if (fade_new[l] > fade_old[l])
+                        {
+                          // The energy the growth of d releases: Δd (w(σ) - w(σ_c)).
+                          SymmetricTensor<2, 3> sigma, compression;
+                          for (unsigned int k = 0; k < 6; ++k)
+                            sigma[row[k]][column[k]] = Lane::get(stress[k], l);
+                          const double mean = std::min(trace(sigma) / 3., 0.);
+                          for (unsigned int d = 0; d < 3; ++d)
+                            compression[d][d] = mean;
+                          fade_dissipation[l] = (fade_new[l] - fade_old[l]) * Lane::get(s.mid_volume, l) *
+                                                (model.strain_energy_density(sigma) -
+                                                 model.strain_energy_density(compression));
+                        }
+                    const auto faded = [](Number *sigma, const Number d) {
+                      const Number mean = (sigma[0] + sigma[1] + sigma[2]) * (1. / 3.);
+                      const Number closed = -lane_max(-mean, Number(0.));
+                      for (unsigned int k = 0; k < 6; ++k)
+                        sigma[k] = (1. - d) * sigma[k] + (k < 3 ? d * closed : Number(0.));
+                    };
+                    faded(stress, Lane::load(fade_new));
+                    faded(old_stress, Lane::load(fade_old));
+                  }
+                for (unsigned int k = 0; k < 6; ++k)
+                  end_stress_sum[k] = (s.mid_volume * 0.5) * (old_stress[k] + keep * stress[k]);
                 // Trapezoidal work over the step of the stress, the hourglass
                 // forces Q_α and the bulk viscosity q: each acted with its old
                 // value in the forces at the start of the step and acts with its
@@ -372,7 +420,8 @@ namespace IceImpact
                       for (unsigned int i = 0; i < 3; ++i)
                         elements.hourglass[e][3 * m + i] = Q_lanes[m][i][l];
                     elements.bulk_viscosity[e] = q_lanes[l];
-                    elements.plastic_energy[e] += plastic_work_lanes[l];
+                    elements.plastic_energy[e] += plastic_work_lanes[l] + fade_dissipation[l];
+                    elements.fade[e] = fade_new[l];
                     if (tracks_release && elements.history_row(e)[release_flag] != 0. &&
                         !s.had_released_stress[l])
                       elements.plastic_energy[e] = elements.internal_energy[e];

@@ -462,10 +462,15 @@ namespace IceImpact
           // erosion, so for old elements too; doc/formulation.md, "Stable
           // time step of poorly connected elements").
           next.step_factor[e] = 1.;
+          next.fade_rate[e]   = 0.;
           if (!is_shell(cells[e]))
             {
               const Material::Interface &material =
                 *bodies[parts[cells[e]->material_id()].body].material;
+              // A crack crosses the element, of size h_e = V^(1/3), in
+              // h_e / v_c (doc/ice_model.md, "Tensile failure at crack speed").
+              if (material.crack_speed() > 0)
+                next.fade_rate[e] = material.crack_speed() / std::cbrt(next.reference_volume[e]);
               std::array<Support, 3> support;
               for (unsigned int d = 0; d < 3; ++d)
                 {

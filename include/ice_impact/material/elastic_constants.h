@@ -63,6 +63,14 @@ namespace IceImpact
       /** Dilatational wave speed sqrt((λ + 2G) / ρ). */
       double
       wave_speed() const;
+      /**
+       * Rayleigh surface wave speed c_R, the root in (0, c_s) of
+       * (2 - ξ²)² = 4 sqrt(1 - κ² ξ²) sqrt(1 - ξ²), ξ = c_R / c_s,
+       * κ = c_s / c_p (e.g. Achenbach 1973, §5.11): the limit of a crack's
+       * speed in a brittle solid. 0.926 c_s at ν = 0.3.
+       */
+      double
+      rayleigh_wave_speed() const;
     };
   } // namespace Material
 } // namespace IceImpact

@@ -38,8 +38,14 @@ namespace IceImpact
       /** What the tensile cut-off p_cutoff does (doc/ice_model.md). */
       enum class TensileFailure
       {
-        /** The element erodes (paper §2.3): the default. */
+        /** The element erodes at once (paper §2.3): the default. */
         erode,
+        /**
+         * The element fades over the time a crack takes to cross it,
+         * h_e / v_c, then erodes (the solver's part, see
+         * Interface::crack_speed()).
+         */
+        erode_at_crack_speed,
         /**
          * The point cracks: from then on it carries hydrostatic compression
          * only, like crushed ice, and erodes by the strain criterion once
@@ -55,6 +61,22 @@ namespace IceImpact
       };
 
       TensileFailure tensile_failure = TensileFailure::erode;
+      /**
+       * Crack speed v_c of 'erode (crack speed)': a fraction of the
+       * material's Rayleigh wave speed (crack_speed_of_rayleigh > 0) or,
+       * if that is 0, crack_speed [m/s].
+       */
+      double crack_speed_of_rayleigh = 0.3;
+      double crack_speed             = 0.;
+
+      /** v_c [m/s] for a material of Rayleigh wave speed @p c_R; 0 unless the tensile failure fades. */
+      double
+      crack_speed_for(const double c_R) const
+      {
+        if (!enabled || tensile_failure != TensileFailure::erode_at_crack_speed)
+          return 0.;
+        return crack_speed_of_rayleigh > 0 ? crack_speed_of_rayleigh * c_R : crack_speed;
+      }
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -79,7 +101,8 @@ namespace IceImpact
       {
         if (!enabled)
           return FailureMode::none;
-        if (p < cutoff_pressure && tensile_failure == TensileFailure::erode)
+        if (p < cutoff_pressure && (tensile_failure == TensileFailure::erode ||
+                                    tensile_failure == TensileFailure::erode_at_crack_speed))
           return FailureMode::tension;
         if (eps_eq > failure_strain(p))
           return FailureMode::plastic_strain;

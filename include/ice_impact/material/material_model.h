@@ -146,6 +146,18 @@ namespace IceImpact
       virtual double
       yield_function(const PointState &state, const double *history) const;
 
+      /**
+       * Speed v_c [m/s] at which a tensile crack crosses an element of this
+       * material (doc/ice_model.md, "Tensile failure at crack speed"): the
+       * solver fades an element whose failure_mode() is tension over
+       * h_e / v_c before it erodes. 0 (default): it erodes at once.
+       */
+      virtual double
+      crack_speed() const
+      {
+        return 0.;
+      }
+
       /** The strain measure that the failure criterion uses. */
       virtual double
       failure_strain_measure(const PointState &state) const

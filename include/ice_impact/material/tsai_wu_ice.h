@@ -95,6 +95,12 @@ namespace IceImpact
         return failure_at_mean;
       }
 
+      double
+      crack_speed() const override
+      {
+        return failure.crack_speed_for(elastic.rayleigh_wave_speed());
+      }
+
       /** The coefficients of a point prepared by initialize_point(). */
       static TsaiWuCoefficients
       coefficients_of(const double *history)

@@ -40,6 +40,8 @@ namespace IceImpact
           double reference_volume = 0, density = 0, internal_energy = 0, hourglass_energy = 0,
                  bulk_viscosity = 0, plastic_energy = 0;
           std::array<double, 3> pair_mass{};
+          /** Tensile damage d of an element fading at crack speed (see fade). */
+          double fade = 0;
           /** Thickness points of a solid-shell element (0 for a hexahedron). */
           unsigned int n_points = 0;
         };
@@ -141,6 +143,17 @@ namespace IceImpact
        */
       std::vector<double> step_factor;
       /**
+       * Tensile failure at crack speed (doc/ice_model.md, "Tensile failure
+       * at crack speed"): the damage d in [0, 1) of an element whose tensile
+       * criterion has held (0: intact), which grows by fade_rate Δt each
+       * step; the element erodes when it reaches 1. fade_rate = v_c / h_e,
+       * the crack speed of the element's material over its size h_e = V^(1/3)
+       * (0: the material erodes at once). Set whenever the element list is
+       * built.
+       */
+      std::vector<double> fade;
+      std::vector<double> fade_rate;
+      /**
        * Selective mass scaling of a solid-shell element: the mass β added
        * to the relative motion of each node pair across its local direction
        * ξ, η, ζ (selective_mass_scaling.h); 0 for hexahedra and for the
@@ -201,7 +214,7 @@ namespace IceImpact
       record(const unsigned int e) const
       {
         Record r{{states[e], hourglass[e], reference_volume[e], density[e], internal_energy[e],
-                  hourglass_energy[e], bulk_viscosity[e], plastic_energy[e], pair_mass[e],
+                  hourglass_energy[e], bulk_viscosity[e], plastic_energy[e], pair_mass[e], fade[e],
                   n_points[e]},
                  std::vector<double>(history_row(e), history_row(e) + history_stride),
                  {},
@@ -231,6 +244,7 @@ namespace IceImpact
         bulk_viscosity[e]   = r.fixed.bulk_viscosity;
         plastic_energy[e]   = r.fixed.plastic_energy;
         pair_mass[e]        = r.fixed.pair_mass;
+        fade[e]             = r.fixed.fade;
         std::copy(r.history.begin(), r.history.end(), history_row(e));
         if (r.fixed.n_points > 0)
           {
@@ -269,6 +283,8 @@ namespace IceImpact
         plastic_energy.resize(n);
         cell_index.resize(n);
         step_factor.resize(n, 1.);
+        fade.resize(n, 0.);
+        fade_rate.resize(n, 0.);
         pair_mass.resize(n);
         first_point.resize(n);
         n_points.resize(n);
