@@ -293,10 +293,12 @@ def main():
     parser.add_argument("--tensile-failure", default="",
                         help="the ice's 'Failure/Tensile failure' (default: the model's "
                              "'erode'); e.g. 'pressure cap' for the sensitivity run of "
-                             "doc/validation_fpso.md (its own default study folder)")
+                             "doc/validation_fpso.md, or 'erode (crack speed)' (its own "
+                             "default study folder)")
     args = parser.parse_args()
     if not args.study_dir:
-        suffix = "_" + args.tensile_failure.replace(" ", "_") if args.tensile_failure else ""
+        suffix = "_" + re.sub(r"[^a-z0-9]+", "_", args.tensile_failure).strip("_") \
+            if args.tensile_failure else ""
         args.study_dir = os.path.join(ROOT, "output", f"fpso_study_{args.resolution}{suffix}")
     args.study_dir = os.path.abspath(args.study_dir)
     os.makedirs(args.study_dir, exist_ok=True)

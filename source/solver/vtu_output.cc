@@ -27,7 +27,7 @@ namespace IceImpact
       std::vector<std::string> names   = {"sigma_xx", "sigma_yy", "sigma_zz",    "sigma_yz",
                                         "sigma_xz", "sigma_xy", "von_mises",   "pressure",
                                         "J2",       "eps_eq",   "temperature", "depth",
-                                        "part",     "mpi_rank"};
+                                        "part",     "mpi_rank",    "damage"};
       std::vector<std::vector<unsigned int>> history_columns(bodies.size());
       for (unsigned int b = 0; b < bodies.size(); ++b)
         for (const std::string &name : bodies[b].material->history_names())
@@ -60,6 +60,8 @@ namespace IceImpact
           cell_data[11][c] = s.depth;
           cell_data[12][c] = element_cells[e]->material_id();
           cell_data[13][c] = rank;
+          // Tensile damage of 'erode (crack speed)' (0: intact).
+          cell_data[14][c] = elements.fade[e];
           const double *history = elements.history_row(e);
           const auto &  columns = history_columns[parts[element_cells[e]->material_id()].body];
           for (unsigned int k = 0; k < columns.size(); ++k)
@@ -101,10 +103,10 @@ namespace IceImpact
             data_out.add_data_vector(v, std::vector<std::string>(3, "velocity"),
                                      DataOut<3>::type_dof_data, vector_field);
         }
-      // The first 14 are the fields every model has; the six stresses are
+      // The first 15 are the fields every model has; the six stresses are
       // the group 'stress', the rest the models' history fields.
       for (unsigned int k = 0; k < n_fields; ++k)
-        if (selection.shows(names[k], k < 6 ? "stress" : k >= 14 ? "history" : ""))
+        if (selection.shows(names[k], k < 6 ? "stress" : k >= 15 ? "history" : ""))
           data_out.add_data_vector(cell_data[k], names[k], DataOut<3>::type_cell_data);
       data_out.build_patches();
       return data_out.write_vtu_with_pvtu_record(directory + "/", basename, counter, communicator, 5);

@@ -30,7 +30,8 @@ namespace IceImpact
         static const std::vector<std::string> names = {"displacement", "velocity", "stress",
                                                         "von_mises",    "pressure", "J2",
                                                         "eps_eq",       "temperature", "depth",
-                                                        "part",         "mpi_rank", "history"};
+                                                        "part",         "mpi_rank", "damage",
+                                                        "history"};
         return names;
       }
 
