@@ -37,7 +37,7 @@ set_tests_properties(restart_after_sigkill PROPERTIES TIMEOUT 300)
 # ranks a stop before about step 3 000 still diverges later (at t = 0.06 s,
 # in the single-surface contact; doc/running.md, "Checkpoint and restart"):
 # that variant is labelled 'known_divergence' and left out of the default
-# suite until the contact's candidate lists are restored from the checkpoint.
+# suite until the state that a checkpoint misses there is found.
 foreach(_n 1 2)
   add_test(NAME restart_after_sigterm.mpirun=${_n}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart_after_sigterm.sh $<TARGET_FILE:ice-impact>
