@@ -313,8 +313,11 @@ namespace IceImpact
                         (fade_old[l] == 0. && failure[l] != Material::FailureMode::tension))
                       continue;
                     fade_new[l] = std::min(1., fade_old[l] + elements.fade_rate[e] * dt);
-                    if (failure[l] == Material::FailureMode::tension || fade_new[l] == 1.)
-                      failure[l] = fade_new[l] == 1. ? Material::FailureMode::tension : Material::FailureMode::none;
+                    // A tensile failure waits for d = 1; one by plastic strain stays.
+                    if (fade_new[l] == 1.)
+                      failure[l] = Material::FailureMode::tension;
+                    else if (failure[l] == Material::FailureMode::tension)
+                      failure[l] = Material::FailureMode::none;
                     fails[l] = failure[l] != Material::FailureMode::none;
                   }
                 // 0 in a lane whose element fails now, else 1: a failing
