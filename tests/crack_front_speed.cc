@@ -9,6 +9,9 @@
 // Reference: the same run at 'Safety factor' 0.9 and 0.45 -- with 'erode
 // (crack speed)' the first failure and the front's passage at x = 0.6 m
 // agree within 5 % and the crack stops at the same element within one.
+// With 'Nonlocal length' = h (one element) the paper's instant erosion at
+// safety factor 0.9 and 0.45: the crack crosses the whole ligament at both,
+// passes x = 0.6 m within 5 % and runs below the Rayleigh wave speed.
 // Printed, not checked: the front speed against v_c = 0.3 c_R (c_R from
 // Viktorov's approximation). The front runs at about 1.2 v_c: an element
 // ahead of the tip meets the cut-off, and starts to fade, before the tip
@@ -40,7 +43,7 @@ namespace
   };
 
   Front
-  run(const std::string &tensile_failure, const double safety)
+  run(const std::string &tensile_failure, const double safety, const double nonlocal_length = 0)
   {
     dealii::ParameterHandler prm;
     declare_parameters(prm);
@@ -59,6 +62,7 @@ namespace
             subsection tsai-wu ice
               subsection Failure
                 set Tensile failure = )" + tensile_failure + R"(
+                set Nonlocal length = )" + std::to_string(nonlocal_length) + R"(
               end
             end
           end
@@ -142,5 +146,19 @@ main(int argc, char **argv)
           fmt(b.first * 1e3, 4) + " ms, front at x = 0.6 m " + fmt(a.at_06 * 1e3, 4) + " / " +
           fmt(b.at_06 * 1e3, 4) + " ms (within 5 %), the crack stops at x = " + fmt(a.x_last, 3) + " / " +
           fmt(b.x_last, 3) + " m (within one element)");
+  // A non-local tensile test over l = h (doc/ice_model.md, "Non-local
+  // tension"): instant erosion whose crack no longer depends on the step.
+  const double c_R = v_c / 0.3;
+  const Front  c = run("erode", 0.9, h), d = run("erode", 0.45, h);
+  check(c.failure_time.size() >= 16 && d.failure_time.size() >= 16 && c.at_06 > 0 &&
+          testing::relatively_close(d.at_06, c.at_06, 0.05) && std::abs(c.x_last - d.x_last) <= 1.01 * h &&
+          speed(c) < c_R && speed(d) < c_R,
+        "erode, Nonlocal length = h, safety factor 0.9 / 0.45: " + std::to_string(c.failure_time.size()) +
+          " / " + std::to_string(d.failure_time.size()) + " elements of the row fail (of 17), front at x = 0.6 m " +
+          fmt(c.at_06 * 1e3, 4) + " / " + fmt(d.at_06 * 1e3, 4) + " ms (within 5 %), " + fmt(speed(c), 3) +
+          " / " + fmt(speed(d), 3) + " m/s below c_R = " + fmt(c_R, 4) + " m/s");
+  const Front e = run("erode (crack speed)", 0.9, h), f = run("erode (crack speed)", 0.45, h);
+  testing::log() << "      erode (crack speed), Nonlocal length = h: the front runs at " << fmt(speed(e), 3)
+                 << " / " << fmt(speed(f), 3) << " m/s, v_c = " << fmt(v_c, 3) << " m/s\n";
   return testing::finish();
 }

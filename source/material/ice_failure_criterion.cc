@@ -78,6 +78,17 @@ namespace IceImpact
                         "(paper §3.1, after Gao et al. 2015). 0 (default): eps_f as Eq. (2) "
                         "states it, for every element size. doc/ice_model.md, 'Size-"
                         "regularised strain criterion'.");
+      prm.declare_entry("Nonlocal length", "0", dealii::Patterns::Double(0),
+                        "l [m]: the tensile test of the erosion choices of 'Tensile failure' "
+                        "compares the cut-off with the pressure averaged over a length l "
+                        "around the element (Pijaudier-Cabot & Bazant 1987), so that a crack "
+                        "needs a tensile zone of size l, not one element's stress, to start "
+                        "and to grow; the strain criterion keeps the element's own pressure. "
+                        "The solver averages by repeated node-element passes, "
+                        "round(2 l^2 / h^2) of them for the body's mean element size h "
+                        "(at least one), each widening the kernel's variance by h^2 / 2 per "
+                        "direction; the average lags one step. 0 (default): each element's "
+                        "own pressure, as the paper. doc/ice_model.md, 'Non-local tension'.");
       prm.declare_entry("Equivalent plastic strain", "accumulated",
                         dealii::Patterns::Selection("accumulated|total"),
                         "Strain compared with eps_f. 'accumulated': sum over steps of "
@@ -121,6 +132,7 @@ namespace IceImpact
       }
       fracture_energy        = get_number(prm, "Fracture energy");
       regularisation_size    = get_number(prm, "Regularisation size");
+      nonlocal_length        = get_number(prm, "Nonlocal length");
       require(tensile_failure != TensileFailure::erode_in_crack_band || fracture_energy > 0,
               "Fracture energy", "must be positive for 'Tensile failure = erode (crack band)'");
       require(tensile_failure != TensileFailure::erode_in_crack_band || cutoff_pressure < 0,

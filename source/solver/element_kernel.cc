@@ -182,6 +182,7 @@ namespace IceImpact
         const auto hourglass_moduli =
           AssumedStrainHourglass::Moduli::from_lame(model.lame_lambda(), wave_modulus);
         const Material::CrackBand crack_band(model);
+        const bool                nonlocal = model.nonlocal_failure_length() > 0;
         // The model's crack flag, if it has one (a virtual call per range, not per point).
         const unsigned int release_flag   = model.stress_release_flag();
         const bool         tracks_release = release_flag != dealii::numbers::invalid_unsigned_int;
@@ -385,11 +386,15 @@ namespace IceImpact
                 bool                  fails[W];
                 for (unsigned int l = 0; l < W; ++l)
                   {
-                    const Material::PointState &state = states[s.element[l]];
+                    const unsigned int          e     = s.element[l];
+                    const Material::PointState &state = states[e];
+                    const double                p     = Material::pressure(state.stress);
+                    // A non-local tensile test reads the averaged pressure
+                    // (doc/ice_model.md, "Non-local tension").
                     failure[l] = s.active[l] ?
-                                   model.failure_mode(Material::pressure(state.stress),
+                                   model.failure_mode(p, nonlocal ? elements.nonlocal_pressure[e] : p,
                                                       model.failure_strain_measure(state) *
-                                                        elements.failure_strain_scale[s.element[l]]) :
+                                                        elements.failure_strain_scale[e]) :
                                    Material::FailureMode::none;
                     fails[l]   = failure[l] != Material::FailureMode::none;
                   }

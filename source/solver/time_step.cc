@@ -221,6 +221,13 @@ namespace IceImpact
         std::fill(force.begin(), force.begin() + force.locally_owned_size() + force.get_partitioner()->n_ghost_indices(),
                   0.);
       }
+      // The non-local tensile test reads the averaged pressure of the
+      // step's start (doc/ice_model.md, "Non-local tension").
+      if (!nonlocal_pressure.empty())
+        {
+          const AddElapsed timer(timings.internal_force);
+          nonlocal_pressure.compute(elements);
+        }
       // The ghost entries' forces travel to their owners while the
       // interior elements, which write owned entries only, are computed.
       compute(true);

@@ -84,6 +84,23 @@ namespace IceImpact
        * at failure, ε_f h_e, is that of an element of size h_ref (0: off).
        */
       double regularisation_size = 0.;
+      /**
+       * ℓ [m] of a non-local tensile test: the cut-off is compared with the
+       * element pressure averaged over a length ℓ (the solver's part, see
+       * Interface::nonlocal_failure_length()); 0: the element's own
+       * pressure (the paper's).
+       */
+      double nonlocal_length = 0.;
+
+      /** ℓ if the tensile test is non-local and erodes, else 0. */
+      double
+      nonlocal_tension_length() const
+      {
+        const bool erodes = tensile_failure == TensileFailure::erode ||
+                            tensile_failure == TensileFailure::erode_at_crack_speed ||
+                            tensile_failure == TensileFailure::erode_in_crack_band;
+        return enabled && erodes ? nonlocal_length : 0.;
+      }
 
       /** G_f if the tensile failure softens in a crack band, else 0. */
       double
@@ -122,9 +139,20 @@ namespace IceImpact
       FailureMode
       evaluate(const double p, const double eps_eq) const
       {
+        return evaluate(p, p, eps_eq);
+      }
+
+      /**
+       * Eq. (2) with the tensile test on @p p_tension (a non-local
+       * pressure, doc/ice_model.md, "Non-local tension") and ε_f at the
+       * element's own pressure @p p.
+       */
+      FailureMode
+      evaluate(const double p, const double p_tension, const double eps_eq) const
+      {
         if (!enabled)
           return FailureMode::none;
-        if (p < cutoff_pressure && (tensile_failure == TensileFailure::erode ||
+        if (p_tension < cutoff_pressure && (tensile_failure == TensileFailure::erode ||
                                     tensile_failure == TensileFailure::erode_at_crack_speed ||
                                     tensile_failure == TensileFailure::erode_in_crack_band))
           return FailureMode::tension;

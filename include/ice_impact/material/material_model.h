@@ -208,6 +208,31 @@ namespace IceImpact
       }
 
       /**
+       * Failure with the tensile test on @p tension_pressure, the element
+       * pressure averaged over nonlocal_failure_length() (doc/ice_model.md,
+       * "Non-local tension"), and the rest of the criterion at the
+       * element's own @p pressure. Default: failure_mode(pressure,
+       * strain_measure), for a model whose criterion is local.
+       */
+      virtual FailureMode
+      failure_mode(const double pressure, const double /*tension_pressure*/,
+                   const double strain_measure) const
+      {
+        return failure_mode(pressure, strain_measure);
+      }
+
+      /**
+       * ℓ [m] over which the solver averages the element pressure for the
+       * tensile test of failure_mode() (doc/ice_model.md, "Non-local
+       * tension"). 0 (default): each element's own pressure.
+       */
+      virtual double
+      nonlocal_failure_length() const
+      {
+        return 0.;
+      }
+
+      /**
        * True (default) if failure is judged on the element means of p and
        * the strain measure; false if any single point meeting the criterion
        * fails the element.

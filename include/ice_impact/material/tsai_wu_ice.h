@@ -89,6 +89,19 @@ namespace IceImpact
         return failure.evaluate(pressure, strain_measure);
       }
 
+      FailureMode
+      failure_mode(const double pressure, const double tension_pressure,
+                   const double strain_measure) const override
+      {
+        return failure.evaluate(pressure, tension_pressure, strain_measure);
+      }
+
+      double
+      nonlocal_failure_length() const override
+      {
+        return failure.nonlocal_tension_length();
+      }
+
       bool
       evaluates_failure_at_mean() const override
       {

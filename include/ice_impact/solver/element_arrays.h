@@ -168,6 +168,13 @@ namespace IceImpact
        */
       std::vector<double> failure_strain_scale;
       /**
+       * The element pressure averaged over the non-local length of its
+       * material (nonlocal_pressure.h), from the stresses at the start of
+       * the step; read by the tensile test. Recomputed each step, so not
+       * part of a Record.
+       */
+      std::vector<double> nonlocal_pressure;
+      /**
        * Selective mass scaling of a solid-shell element: the mass β added
        * to the relative motion of each node pair across its local direction
        * ξ, η, ζ (selective_mass_scaling.h); 0 for hexahedra and for the
@@ -301,6 +308,7 @@ namespace IceImpact
         fade_rate.resize(n, 0.);
         softening_strain.resize(n, 0.);
         failure_strain_scale.resize(n, 1.);
+        nonlocal_pressure.resize(n, 0.);
         pair_mass.resize(n);
         first_point.resize(n);
         n_points.resize(n);

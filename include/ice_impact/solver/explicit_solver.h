@@ -13,6 +13,7 @@
 #include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/energy_balance.h>
+#include <ice_impact/solver/nonlocal_pressure.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
 #include <ice_impact/solver/vtu_selection.h>
 #include <ice_impact/temperature/temperature_profile.h>
@@ -582,6 +583,8 @@ namespace IceImpact
       std::vector<double> interface_work;
 
       ElementArrays                                                      elements;
+      /** The averaged pressure of a non-local tensile test (elements.nonlocal_pressure). */
+      NonlocalPressure                                                   nonlocal_pressure;
       /** The boundary, then the interior elements of each part on this rank. */
       std::vector<ElementRange>                                          ranges;
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>  element_cells;

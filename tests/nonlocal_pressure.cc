@@ -1,0 +1,182 @@
+// The element pressure averaged over a length (doc/ice_model.md,
+// "Non-local tension"), on all ranks of MPI_COMM_WORLD: a 7 x 7 x 7 grid of
+// 0.1 m cubes, distributed by p4est, its nodes numbered as the solver's
+// (3 components per node, the element's nodes at component 0).
+// References, independent of the implementation:
+// - a uniform pressure is its own average, at the boundary too, and with
+//   an eroded element among its neighbours (the average is normalised by
+//   the volume that is there);
+// - one element at -8 MPa among elements at 0: one pass is, per direction,
+//   the kernel [1/4 1/2 1/4], so the element itself keeps 1/8 of its
+//   pressure, a face neighbour gets 1/16, an edge neighbour 1/32, a corner
+//   neighbour 1/64; two passes are [1/16 4/16 6/16 4/16 1/16] per direction;
+// - the number of passes is round(2 l^2 / h^2): 1 for l = h / sqrt(2),
+//   2 for l = h, 8 for l = 2 h;
+// - a fading element (damage d) acts with (1 - d) p in tension.
+// On 2 ranks the grid is split between them and the same values must come
+// out: the passes cross the ranks through the nodal sums.
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <ice_impact/solver/nonlocal_pressure.h>
+
+#include <cmath>
+
+#include "tests.h"
+
+using namespace dealii;
+using namespace IceImpact::Solver;
+using testing::check;
+using testing::fmt;
+
+namespace
+{
+  constexpr double h = 0.1;
+
+  struct Grid
+  {
+    explicit Grid(MPI_Comm communicator)
+      : tria(communicator)
+      , dofs(tria)
+      , fe(FE_Q<3>(1), 3)
+    {
+      GridGenerator::subdivided_hyper_rectangle(tria, {7, 7, 7}, Point<3>(), Point<3>(0.7, 0.7, 0.7));
+      dofs.distribute_dofs(fe);
+      IndexSet relevant;
+      DoFTools::extract_locally_relevant_dofs(dofs, relevant);
+      layout.reinit(dofs.locally_owned_dofs(), relevant, communicator);
+      std::vector<types::global_dof_index> indices(fe.n_dofs_per_cell());
+      for (const auto &cell : dofs.active_cell_iterators())
+        if (cell->is_locally_owned())
+          cells.push_back(cell);
+      elements.history_stride = 0;
+      elements.resize(cells.size());
+      for (unsigned int e = 0; e < cells.size(); ++e)
+        {
+          cells[e]->get_dof_indices(indices);
+          for (unsigned int I = 0; I < 8; ++I)
+            elements.nodes[e][I] = layout.get_partitioner()->global_to_local(indices[3 * I]);
+          elements.reference_volume[e] = h * h * h;
+        }
+    }
+
+    /** The cell's integer position (i, j, k). */
+    std::array<int, 3>
+    position(const unsigned int e) const
+    {
+      std::array<int, 3> ijk;
+      for (unsigned int d = 0; d < 3; ++d)
+        ijk[d] = static_cast<int>(std::floor(cells[e]->center()[d] / h));
+      return ijk;
+    }
+
+    void
+    set_pressure(const unsigned int e, const double p)
+    {
+      elements.states[e].stress = -p * unit_symmetric_tensor<3>();
+    }
+
+    parallel::distributed::Triangulation<3>          tria;
+    DoFHandler<3>                                    dofs;
+    FESystem<3>                                      fe;
+    NonlocalPressure::VectorType                     layout;
+    std::vector<DoFHandler<3>::active_cell_iterator> cells;
+    ElementArrays                                    elements;
+  };
+
+  /** The largest |p̄ - reference(i, j, k)| over all ranks' elements. */
+  template <typename Reference>
+  double
+  largest_error(const Grid &grid, const Reference &reference)
+  {
+    double error = 0;
+    for (unsigned int e = 0; e < grid.cells.size(); ++e)
+      if (!grid.elements.states[e].failed)
+        error = std::max(error, std::abs(grid.elements.nonlocal_pressure[e] - reference(grid.position(e))));
+    return Utilities::MPI::max(error, MPI_COMM_WORLD);
+  }
+
+  /** Per-direction weight of two cells @p offset apart after @p passes passes. */
+  double
+  weight(const int offset, const unsigned int passes)
+  {
+    static const double one[]{0.5, 0.25}, two[]{6. / 16, 4. / 16, 1. / 16};
+    const int           a = std::abs(offset);
+    if (passes == 1)
+      return a < 2 ? one[a] : 0.;
+    return a < 3 ? two[a] : 0.;
+  }
+} // namespace
+
+
+int
+main(int argc, char **argv)
+{
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  Grid                             grid(MPI_COMM_WORLD);
+  check(Utilities::MPI::sum(static_cast<unsigned int>(grid.cells.size()), MPI_COMM_WORLD) == 343,
+        "343 elements in all");
+
+  NonlocalPressure nonlocal;
+  const auto       reinit = [&](const double length) {
+    nonlocal.reinit({{0, static_cast<unsigned int>(grid.cells.size()), 0, length}}, grid.elements,
+                    grid.layout, MPI_COMM_WORLD);
+    return nonlocal.passes_of(0);
+  };
+  check(reinit(h / std::sqrt(2.)) == 1 && reinit(h) == 2 && reinit(2 * h) == 8,
+        "passes round(2 l^2/h^2): 1, 2, 8 for l = h/sqrt(2), h, 2h");
+  NonlocalPressure off;
+  off.reinit({{0, static_cast<unsigned int>(grid.cells.size()), 0, 0.}}, grid.elements, grid.layout,
+             MPI_COMM_WORLD);
+  check(off.empty(), "l = 0 averages nothing");
+
+  // A uniform pressure, one element (at the corner of the block, so that
+  // its neighbours' averages are also normalised at the boundary) eroded.
+  for (unsigned int e = 0; e < grid.cells.size(); ++e)
+    {
+      grid.set_pressure(e, -3e6);
+      grid.elements.states[e].failed = grid.position(e) == std::array<int, 3>{{0, 0, 1}};
+    }
+  reinit(2 * h);
+  nonlocal.compute(grid.elements);
+  const double uniform_error = largest_error(grid, [](const std::array<int, 3> &) { return -3e6; });
+  check(uniform_error < 1e-6, "uniform -3 MPa, one element eroded: every average -3 MPa (error " +
+                                fmt(uniform_error) + " Pa)");
+
+  // One element at -8 MPa at the centre (3, 3, 3).
+  for (unsigned int e = 0; e < grid.cells.size(); ++e)
+    {
+      grid.elements.states[e].failed = false;
+      grid.set_pressure(e, grid.position(e) == std::array<int, 3>{{3, 3, 3}} ? -8e6 : 0.);
+    }
+  for (const unsigned int passes : {1u, 2u})
+    {
+      reinit(passes == 1 ? h / std::sqrt(2.) : h);
+      nonlocal.compute(grid.elements);
+      const auto reference = [&](const std::array<int, 3> &ijk) {
+        return -8e6 * weight(ijk[0] - 3, passes) * weight(ijk[1] - 3, passes) * weight(ijk[2] - 3, passes);
+      };
+      const double error = largest_error(grid, reference);
+      check(error < 1e-6, std::to_string(passes) + " pass(es): every element's average the tensor-product kernel's (centre " +
+                            fmt(reference({{3, 3, 3}})) + " Pa, largest error " + fmt(error) + " Pa)");
+    }
+
+  // The centre element half faded: it acts with (1 - d) p = -4 MPa.
+  for (unsigned int e = 0; e < grid.cells.size(); ++e)
+    if (grid.position(e) == std::array<int, 3>{{3, 3, 3}})
+      grid.elements.fade[e] = 0.5;
+  reinit(h / std::sqrt(2.));
+  nonlocal.compute(grid.elements);
+  const double faded_error = largest_error(grid, [&](const std::array<int, 3> &ijk) {
+    return -4e6 * weight(ijk[0] - 3, 1) * weight(ijk[1] - 3, 1) * weight(ijk[2] - 3, 1);
+  });
+  check(faded_error < 1e-6, "a fading element (d = 0.5) acts with half its tension (error " + fmt(faded_error) + " Pa)");
+
+  return testing::finish();
+}
