@@ -19,11 +19,13 @@
 //
 // 'scalar' after the steps runs the one-point hexahedra one at a time
 // (Element/Vectorized kernel = false), the reference of the vectorised kernel;
-// 'assumed-strain' runs them with Element/Hourglass control = assumed strain.
+// 'assumed-strain' runs them with Element/Hourglass control = assumed strain;
+// 'nonlocal' runs the ice with the non-local failure criterion
+// (Failure/Nonlocal length = 0.1, Nonlocal strain = true; doc/ice_model.md).
 //
 //   cmake --build build --target collision-benchmark
 //   mpirun -n N build/bench/collision-benchmark block|block:N|sphere|sphere-self [steps]
-//       [scalar|assumed-strain]
+//       [scalar|assumed-strain|nonlocal]
 
 #include <deal.II/base/mpi.h>
 
@@ -154,14 +156,15 @@ main(int argc, char **argv)
   const std::string variant = argc > 3 ? argv[3] : "";
   const bool        scalar  = variant == "scalar";
   const bool        assumed_strain = variant == "assumed-strain";
+  const bool        nonlocal       = variant == "nonlocal";
   const bool        block  = name == "block" || name.rfind("block:", 0) == 0;
   const int         block_cells = name.rfind("block:", 0) == 0 ? std::atoi(name.c_str() + 6) : 32;
   if ((!block && name != "sphere" && name != "sphere-self") || block_cells < 1 ||
-      (argc > 3 && !scalar && !assumed_strain) || argc > 4)
+      (argc > 3 && !scalar && !assumed_strain && !nonlocal) || argc > 4)
     {
       if (root)
         std::cerr << "usage: collision-benchmark block|block:N|sphere|sphere-self [steps] "
-                     "[scalar|assumed-strain]\n";
+                     "[scalar|assumed-strain|nonlocal]\n";
       return 2;
     }
   const unsigned int max_steps =
@@ -203,6 +206,20 @@ main(int argc, char **argv)
         prm.set("Hourglass control", "assumed strain");
       prm.leave_subsection();
     }
+  if (nonlocal)
+    prm.parse_input_from_string(R"(
+      subsection Bodies
+        subsection iceberg
+          subsection Material models
+            subsection tsai-wu ice
+              subsection Failure
+                set Nonlocal length = 0.1
+                set Nonlocal strain = true
+              end
+            end
+          end
+        end
+      end)");
   Collision::Run run;
   run.parse_parameters(prm);
 
@@ -260,7 +277,8 @@ main(int argc, char **argv)
                 << solver->get_step() << " steps to t = " << solver->get_time() << " s, " << ranks
                 << " rank(s), " << solver->n_eroded() << " eroded, "
                 << (scalar ? "scalar kernel" : "vectorised kernel")
-                << (assumed_strain ? ", assumed-strain hourglass control" : "") << '\n'
+                << (assumed_strain ? ", assumed-strain hourglass control" : "")
+                << (nonlocal ? ", non-local failure (l = 0.1 m)" : "") << '\n'
                 << std::fixed << std::setprecision(1)
                 << "  ns per element-cycle per core (wall x ranks / element-cycles):\n"
                 << "    total                " << std::setw(8) << total << '\n'

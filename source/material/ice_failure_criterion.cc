@@ -88,7 +88,15 @@ namespace IceImpact
                         "round(2 l^2 / h^2) of them for the body's mean element size h "
                         "(at least one), each widening the kernel's variance by h^2 / 2 per "
                         "direction; the average lags one step. 0 (default): each element's "
-                        "own pressure, as the paper. doc/ice_model.md, 'Non-local tension'.");
+                        "own pressure, as the paper. doc/ice_model.md, 'Non-local failure'.");
+      prm.declare_entry("Nonlocal strain", "false", dealii::Patterns::Bool(),
+                        "With 'Nonlocal length' > 0: whether the strain criterion, too, "
+                        "reads averaged values -- the equivalent plastic strain measure and "
+                        "the pressure of eps_f(p), each averaged over the same length -- so "
+                        "that a crushed layer thinner than l erodes when its crushing "
+                        "displacement, not its strain, reaches eps_f l. false (default): "
+                        "only the tensile test is non-local. doc/ice_model.md, 'Non-local "
+                        "failure'.");
       prm.declare_entry("Equivalent plastic strain", "accumulated",
                         dealii::Patterns::Selection("accumulated|total"),
                         "Strain compared with eps_f. 'accumulated': sum over steps of "
@@ -133,6 +141,7 @@ namespace IceImpact
       fracture_energy        = get_number(prm, "Fracture energy");
       regularisation_size    = get_number(prm, "Regularisation size");
       nonlocal_length        = get_number(prm, "Nonlocal length");
+      nonlocal_strain        = prm.get_bool("Nonlocal strain");
       require(tensile_failure != TensileFailure::erode_in_crack_band || fracture_energy > 0,
               "Fracture energy", "must be positive for 'Tensile failure = erode (crack band)'");
       require(tensile_failure != TensileFailure::erode_in_crack_band || cutoff_pressure < 0,

@@ -183,6 +183,7 @@ namespace IceImpact
           AssumedStrainHourglass::Moduli::from_lame(model.lame_lambda(), wave_modulus);
         const Material::CrackBand crack_band(model);
         const bool                nonlocal = model.nonlocal_failure_length() > 0;
+        const bool                nonlocal_strain = nonlocal && model.nonlocal_failure_strain();
         // The model's crack flag, if it has one (a virtual call per range, not per point).
         const unsigned int release_flag   = model.stress_release_flag();
         const bool         tracks_release = release_flag != dealii::numbers::invalid_unsigned_int;
@@ -388,14 +389,17 @@ namespace IceImpact
                   {
                     const unsigned int          e     = s.element[l];
                     const Material::PointState &state = states[e];
-                    const double                p     = Material::pressure(state.stress);
-                    // A non-local tensile test reads the averaged pressure
-                    // (doc/ice_model.md, "Non-local tension").
-                    failure[l] = s.active[l] ?
-                                   model.failure_mode(p, nonlocal ? elements.nonlocal_pressure[e] : p,
-                                                      model.failure_strain_measure(state) *
-                                                        elements.failure_strain_scale[e]) :
-                                   Material::FailureMode::none;
+                    // A non-local criterion reads the averaged measures of
+                    // the step's start (doc/ice_model.md, "Non-local failure").
+                    const double p         = Material::pressure(state.stress);
+                    const double p_tension = nonlocal ? elements.nonlocal_pressure[e] : p;
+                    failure[l] =
+                      !s.active[l] ? Material::FailureMode::none :
+                      nonlocal_strain ?
+                                     model.failure_mode(p_tension, p_tension, elements.nonlocal_strain[e]) :
+                                     model.failure_mode(p, p_tension,
+                                                        model.failure_strain_measure(state) *
+                                                          elements.failure_strain_scale[e]);
                     fails[l]   = failure[l] != Material::FailureMode::none;
                   }
                 double fade_old[W], fade_new[W];

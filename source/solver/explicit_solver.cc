@@ -452,12 +452,13 @@ namespace IceImpact
       elements      = std::move(next);
       element_cells = std::move(cells);
 
-      std::vector<NonlocalPressure::Range> averaged;
+      std::vector<NonlocalAverage::Range> averaged;
       for (const ElementRange &range : ranges)
         if (!range.solid_shell)
           averaged.push_back({range.begin, range.end, parts[range.part].body,
-                              material_of(range).nonlocal_failure_length()});
-      nonlocal_pressure.reinit(averaged, elements, displacement, communicator);
+                              material_of(range).nonlocal_failure_length(),
+                              material_of(range).nonlocal_failure_strain()});
+      nonlocal_average.reinit(averaged, elements, displacement, communicator);
     }
 
 

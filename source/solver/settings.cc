@@ -154,6 +154,14 @@ namespace IceImpact
                         "they leave the model in one batch: out of the element arrays, "
                         "their mass off their nodes, their faces off the contact "
                         "surfaces.");
+      prm.declare_entry("Nonlocal interval", "1", dealii::Patterns::Integer(1),
+                        "Steps between updates of the averaged failure measures of a "
+                        "non-local criterion ('Failure/Nonlocal length' of the ice): the "
+                        "criterion reads the last update, at most this many steps old. "
+                        "Each update costs round(2 l^2 / h^2) passes over the elements. "
+                        "1 (default): every step; a crack crosses an element in a few "
+                        "steps, and at 10 the crack of test crack_front_speed depends on "
+                        "the step again (doc/ice_model.md, 'Non-local failure').");
       prm.declare_entry("Compaction fraction", "0.1", dealii::Patterns::Double(0),
                         "Cells of departed elements keep their DoFs until this fraction "
                         "of the active elements has departed since the last compaction; "
@@ -201,6 +209,7 @@ namespace IceImpact
       }
       const ScopedSubsection scope(prm, "Erosion");
       erosion_interval = prm.get_integer("Removal interval");
+      nonlocal_interval = prm.get_integer("Nonlocal interval");
       repartition      = prm.get_bool("Repartition");
       initially_eroded = NodeSelector(prm.get("Initially eroded"), "Initially eroded");
       repartition_imbalance = get_number(prm, "Repartition imbalance");

@@ -86,6 +86,29 @@ namespace IceImpact
     } // namespace
 
 
+    void
+    ExplicitSolver::average_failure_measures()
+    {
+      for (const NonlocalAverage::Range &r : nonlocal_average.averaged_ranges())
+        {
+          const Material::Interface &model = *bodies[r.body].material;
+          for (unsigned int e = r.begin; e < r.end; ++e)
+            {
+              // The pressure the element acts with: a fading element's
+              // released tension is gone (element_kernel.cc, apply_fade).
+              const Material::PointState &state = elements.states[e];
+              const double                p     = Material::pressure(state.stress);
+              const double                d     = elements.fade[e];
+              elements.nonlocal_pressure[e]     = (1. - d) * p + d * std::max(p, 0.);
+              if (r.strain)
+                elements.nonlocal_strain[e] =
+                  model.failure_strain_measure(state) * elements.failure_strain_scale[e];
+            }
+        }
+      nonlocal_average.average(elements);
+    }
+
+
     double
     ExplicitSolver::estimate_stable_time_step() const
     {
@@ -221,12 +244,10 @@ namespace IceImpact
         std::fill(force.begin(), force.begin() + force.locally_owned_size() + force.get_partitioner()->n_ghost_indices(),
                   0.);
       }
-      // The non-local tensile test reads the averaged pressure of the
-      // step's start (doc/ice_model.md, "Non-local tension").
-      if (!nonlocal_pressure.empty())
+      if (!nonlocal_average.empty() && step_number % time.nonlocal_interval == 0)
         {
           const AddElapsed timer(timings.internal_force);
-          nonlocal_pressure.compute(elements);
+          average_failure_measures();
         }
       // The ghost entries' forces travel to their owners while the
       // interior elements, which write owned entries only, are computed.

@@ -91,6 +91,8 @@ namespace IceImpact
        * pressure (the paper's).
        */
       double nonlocal_length = 0.;
+      /** Whether the strain criterion, too, reads the averaged strain and pressure. */
+      bool nonlocal_strain = false;
 
       /** ℓ if the tensile test is non-local and erodes, else 0. */
       double
@@ -144,8 +146,8 @@ namespace IceImpact
 
       /**
        * Eq. (2) with the tensile test on @p p_tension (a non-local
-       * pressure, doc/ice_model.md, "Non-local tension") and ε_f at the
-       * element's own pressure @p p.
+       * pressure, doc/ice_model.md, "Non-local failure") and the strain
+       * criterion ε_eq > ε_f(p) at @p p.
        */
       FailureMode
       evaluate(const double p, const double p_tension, const double eps_eq) const

@@ -210,8 +210,7 @@ namespace IceImpact
       /**
        * Failure with the tensile test on @p tension_pressure, the element
        * pressure averaged over nonlocal_failure_length() (doc/ice_model.md,
-       * "Non-local tension"), and the rest of the criterion at the
-       * element's own @p pressure. Default: failure_mode(pressure,
+       * "Non-local failure"), and the strain criterion at @p pressure. Default: failure_mode(pressure,
        * strain_measure), for a model whose criterion is local.
        */
       virtual FailureMode
@@ -224,12 +223,24 @@ namespace IceImpact
       /**
        * ℓ [m] over which the solver averages the element pressure for the
        * tensile test of failure_mode() (doc/ice_model.md, "Non-local
-       * tension"). 0 (default): each element's own pressure.
+       * failure"). 0 (default): each element's own pressure.
        */
       virtual double
       nonlocal_failure_length() const
       {
         return 0.;
+      }
+
+      /**
+       * Whether the strain criterion, too, reads values averaged over
+       * nonlocal_failure_length(): the solver then passes the averaged
+       * strain measure and the averaged pressure (for ε_f(p)) to
+       * failure_mode() (doc/ice_model.md, "Non-local failure").
+       */
+      virtual bool
+      nonlocal_failure_strain() const
+      {
+        return false;
       }
 
       /**

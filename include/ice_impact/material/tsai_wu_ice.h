@@ -103,6 +103,12 @@ namespace IceImpact
       }
 
       bool
+      nonlocal_failure_strain() const override
+      {
+        return failure.nonlocal_tension_length() > 0 && failure.nonlocal_strain;
+      }
+
+      bool
       evaluates_failure_at_mean() const override
       {
         return failure_at_mean;

@@ -42,6 +42,8 @@ namespace IceImpact
           std::array<double, 3> pair_mass{};
           /** Tensile damage d of an element fading at crack speed (see fade). */
           double fade = 0;
+          /** The non-local failure measures of the last update (see nonlocal_pressure). */
+          double nonlocal_pressure = 0, nonlocal_strain = 0;
           /** Thickness points of a solid-shell element (0 for a hexahedron). */
           unsigned int n_points = 0;
         };
@@ -168,12 +170,14 @@ namespace IceImpact
        */
       std::vector<double> failure_strain_scale;
       /**
-       * The element pressure averaged over the non-local length of its
-       * material (nonlocal_pressure.h), from the stresses at the start of
-       * the step; read by the tensile test. Recomputed each step, so not
-       * part of a Record.
+       * The element pressure and failure strain measure (scaled by
+       * failure_strain_scale) averaged over the non-local length of the
+       * material (nonlocal_average.h), from the states at the start of the
+       * step of the last update (every 'Erosion/Nonlocal interval' steps);
+       * read by the failure criterion.
        */
       std::vector<double> nonlocal_pressure;
+      std::vector<double> nonlocal_strain;
       /**
        * Selective mass scaling of a solid-shell element: the mass β added
        * to the relative motion of each node pair across its local direction
@@ -236,7 +240,7 @@ namespace IceImpact
       {
         Record r{{states[e], hourglass[e], reference_volume[e], density[e], internal_energy[e],
                   hourglass_energy[e], bulk_viscosity[e], plastic_energy[e], pair_mass[e], fade[e],
-                  n_points[e]},
+                  nonlocal_pressure[e], nonlocal_strain[e], n_points[e]},
                  std::vector<double>(history_row(e), history_row(e) + history_stride),
                  {},
                  {}};
@@ -266,6 +270,8 @@ namespace IceImpact
         plastic_energy[e]   = r.fixed.plastic_energy;
         pair_mass[e]        = r.fixed.pair_mass;
         fade[e]             = r.fixed.fade;
+        nonlocal_pressure[e] = r.fixed.nonlocal_pressure;
+        nonlocal_strain[e]   = r.fixed.nonlocal_strain;
         std::copy(r.history.begin(), r.history.end(), history_row(e));
         if (r.fixed.n_points > 0)
           {
@@ -309,6 +315,7 @@ namespace IceImpact
         softening_strain.resize(n, 0.);
         failure_strain_scale.resize(n, 1.);
         nonlocal_pressure.resize(n, 0.);
+        nonlocal_strain.resize(n, 0.);
         pair_mass.resize(n);
         first_point.resize(n);
         n_points.resize(n);

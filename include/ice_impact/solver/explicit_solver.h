@@ -13,7 +13,7 @@
 #include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/energy_balance.h>
-#include <ice_impact/solver/nonlocal_pressure.h>
+#include <ice_impact/solver/nonlocal_average.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
 #include <ice_impact/solver/vtu_selection.h>
 #include <ice_impact/temperature/temperature_profile.h>
@@ -39,6 +39,7 @@ namespace IceImpact
       double       fixed_time_step  = 0; ///< 0: stable step, re-estimated
       unsigned int update_interval  = 10; ///< steps between stable-step estimates
       unsigned int erosion_interval = 10; ///< steps between removals of failed elements
+      unsigned int nonlocal_interval = 1; ///< steps between updates of the non-local failure measures
       bool         repartition      = true; ///< rebalance ranks when elements are removed
       double       repartition_imbalance = 0.1; ///< ... if max/mean elements per rank exceeds 1 + this
       /** Switch departed cells to FE_Nothing once this share of the elements has departed. */
@@ -374,6 +375,13 @@ namespace IceImpact
       /** u^{n+1} = u^n + Δt v^{n+½}. */
       void
       update_displacements();
+      /**
+       * The non-local failure measures of the step's start (doc/ice_model.md,
+       * "Non-local failure"): each averaged element's pressure, with a fading
+       * element's released tension taken off, and strain measure, averaged.
+       */
+      void
+      average_failure_measures();
       /** f^{n+1}: the elements' internal forces and the surface pressure, summed over the ranks. */
       KernelTotals
       compute_element_forces(const double t_new);
@@ -583,8 +591,8 @@ namespace IceImpact
       std::vector<double> interface_work;
 
       ElementArrays                                                      elements;
-      /** The averaged pressure of a non-local tensile test (elements.nonlocal_pressure). */
-      NonlocalPressure                                                   nonlocal_pressure;
+      /** The averaged measures of a non-local failure criterion (elements.nonlocal_pressure, _strain). */
+      NonlocalAverage                                                    nonlocal_average;
       /** The boundary, then the interior elements of each part on this rank. */
       std::vector<ElementRange>                                          ranges;
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>  element_cells;

@@ -12,8 +12,10 @@ namespace IceImpact
   namespace Solver
   {
     /**
-     * The element pressure averaged over a length ℓ, for a non-local
-     * tensile test (doc/ice_model.md, "Non-local tension").
+     * The failure measures of the elements averaged over a length ℓ, for a
+     * non-local failure criterion (doc/ice_model.md, "Non-local failure"):
+     * elements.nonlocal_pressure and, where asked, elements.nonlocal_strain
+     * are averaged in place.
      *
      * One pass takes the element values to the nodes, volume-weighted over
      * the elements that share each node, and back as the mean of the
@@ -25,16 +27,20 @@ namespace IceImpact
      * of the nodal vector, whatever ℓ is. Only active elements contribute;
      * an eroded element is no longer there to carry load.
      */
-    class NonlocalPressure
+    class NonlocalAverage
     {
     public:
       using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
 
-      /** Elements [begin, end) of body @p body averaged over @p length ℓ. */
+      /**
+       * Elements [begin, end) of body @p body averaged over @p length ℓ;
+       * their strain measure too if @p strain.
+       */
       struct Range
       {
         unsigned int begin, end, body;
         double       length;
+        bool         strain;
       };
 
       /**
@@ -54,13 +60,20 @@ namespace IceImpact
         return max_passes == 0;
       }
 
+      /** The ranges averaged, for filling in their local values. */
+      const std::vector<Range> &
+      averaged_ranges() const
+      {
+        return ranges;
+      }
+
       /**
-       * elements.nonlocal_pressure of the ranges from the elements' current
-       * stresses, with a fading element's released tension taken off
-       * (its pressure (1 − d) p + d max(p, 0)). Collective.
+       * Replace elements.nonlocal_pressure (and nonlocal_strain of the
+       * ranges that ask for it), holding each element's own value, with
+       * its average. Collective.
        */
       void
-      compute(ElementArrays &elements);
+      average(ElementArrays &elements);
 
       /** The passes averaging the elements of body @p body (0: not averaged). */
       unsigned int
@@ -73,8 +86,10 @@ namespace IceImpact
       std::vector<Range>        ranges;
       std::vector<unsigned int> body_passes;
       unsigned int              max_passes = 0;
-      /** Per node: Σ V p at component 0, Σ V at component 1. */
+      /** Per node: Σ V p at component 0, 1 / Σ V at component 1, Σ V ε at component 2. */
       VectorType sums;
+      /** Scratch: the active elements of each range during average(). */
+      std::vector<std::vector<unsigned int>> active;
     };
   } // namespace Solver
 } // namespace IceImpact

@@ -1,5 +1,5 @@
-// The element pressure averaged over a length (doc/ice_model.md,
-// "Non-local tension"), on all ranks of MPI_COMM_WORLD: a 7 x 7 x 7 grid of
+// The failure measures averaged over a length (doc/ice_model.md,
+// "Non-local failure"), on all ranks of MPI_COMM_WORLD: a 7 x 7 x 7 grid of
 // 0.1 m cubes, distributed by p4est, its nodes numbered as the solver's
 // (3 components per node, the element's nodes at component 0).
 // References, independent of the implementation:
@@ -12,7 +12,8 @@
 //   neighbour 1/64; two passes are [1/16 4/16 6/16 4/16 1/16] per direction;
 // - the number of passes is round(2 l^2 / h^2): 1 for l = h / sqrt(2),
 //   2 for l = h, 8 for l = 2 h;
-// - a fading element (damage d) acts with (1 - d) p in tension.
+// - the strain measure is averaged with the same kernel where the range
+//   asks for it, and left as it is where it does not.
 // On 2 ranks the grid is split between them and the same values must come
 // out: the passes cross the ranks through the nodal sums.
 
@@ -24,7 +25,7 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/grid_generator.h>
 
-#include <ice_impact/solver/nonlocal_pressure.h>
+#include <ice_impact/solver/nonlocal_average.h>
 
 #include <cmath>
 
@@ -76,29 +77,31 @@ namespace
       return ijk;
     }
 
+    /** Each element's own values, as the solver fills them in before the average. */
     void
-    set_pressure(const unsigned int e, const double p)
+    set(const unsigned int e, const double p, const double strain = 0.)
     {
-      elements.states[e].stress = -p * unit_symmetric_tensor<3>();
+      elements.nonlocal_pressure[e] = p;
+      elements.nonlocal_strain[e]   = strain;
     }
 
     parallel::distributed::Triangulation<3>          tria;
     DoFHandler<3>                                    dofs;
     FESystem<3>                                      fe;
-    NonlocalPressure::VectorType                     layout;
+    NonlocalAverage::VectorType                     layout;
     std::vector<DoFHandler<3>::active_cell_iterator> cells;
     ElementArrays                                    elements;
   };
 
-  /** The largest |p̄ - reference(i, j, k)| over all ranks' elements. */
+  /** The largest |value - reference(i, j, k)| over all ranks' active elements. */
   template <typename Reference>
   double
-  largest_error(const Grid &grid, const Reference &reference)
+  largest_error(const Grid &grid, const std::vector<double> &values, const Reference &reference)
   {
     double error = 0;
     for (unsigned int e = 0; e < grid.cells.size(); ++e)
       if (!grid.elements.states[e].failed)
-        error = std::max(error, std::abs(grid.elements.nonlocal_pressure[e] - reference(grid.position(e))));
+        error = std::max(error, std::abs(values[e] - reference(grid.position(e))));
     return Utilities::MPI::max(error, MPI_COMM_WORLD);
   }
 
@@ -123,16 +126,16 @@ main(int argc, char **argv)
   check(Utilities::MPI::sum(static_cast<unsigned int>(grid.cells.size()), MPI_COMM_WORLD) == 343,
         "343 elements in all");
 
-  NonlocalPressure nonlocal;
-  const auto       reinit = [&](const double length) {
-    nonlocal.reinit({{0, static_cast<unsigned int>(grid.cells.size()), 0, length}}, grid.elements,
+  NonlocalAverage nonlocal;
+  const auto       reinit = [&](const double length, const bool strain = false) {
+    nonlocal.reinit({{0, static_cast<unsigned int>(grid.cells.size()), 0, length, strain}}, grid.elements,
                     grid.layout, MPI_COMM_WORLD);
     return nonlocal.passes_of(0);
   };
   check(reinit(h / std::sqrt(2.)) == 1 && reinit(h) == 2 && reinit(2 * h) == 8,
         "passes round(2 l^2/h^2): 1, 2, 8 for l = h/sqrt(2), h, 2h");
-  NonlocalPressure off;
-  off.reinit({{0, static_cast<unsigned int>(grid.cells.size()), 0, 0.}}, grid.elements, grid.layout,
+  NonlocalAverage off;
+  off.reinit({{0, static_cast<unsigned int>(grid.cells.size()), 0, 0., true}}, grid.elements, grid.layout,
              MPI_COMM_WORLD);
   check(off.empty(), "l = 0 averages nothing");
 
@@ -140,43 +143,53 @@ main(int argc, char **argv)
   // its neighbours' averages are also normalised at the boundary) eroded.
   for (unsigned int e = 0; e < grid.cells.size(); ++e)
     {
-      grid.set_pressure(e, -3e6);
+      grid.set(e, -3e6, 0.02);
       grid.elements.states[e].failed = grid.position(e) == std::array<int, 3>{{0, 0, 1}};
     }
-  reinit(2 * h);
-  nonlocal.compute(grid.elements);
-  const double uniform_error = largest_error(grid, [](const std::array<int, 3> &) { return -3e6; });
-  check(uniform_error < 1e-6, "uniform -3 MPa, one element eroded: every average -3 MPa (error " +
-                                fmt(uniform_error) + " Pa)");
+  reinit(2 * h, true);
+  nonlocal.average(grid.elements);
+  const double uniform_error =
+    largest_error(grid, grid.elements.nonlocal_pressure, [](const std::array<int, 3> &) { return -3e6; });
+  const double uniform_strain_error =
+    largest_error(grid, grid.elements.nonlocal_strain, [](const std::array<int, 3> &) { return 0.02; });
+  check(uniform_error < 1e-6 && uniform_strain_error < 1e-15,
+        "uniform -3 MPa and strain 0.02, one element eroded: every average the same (errors " +
+          fmt(uniform_error) + " Pa, " + fmt(uniform_strain_error) + ")");
 
-  // One element at -8 MPa at the centre (3, 3, 3).
-  for (unsigned int e = 0; e < grid.cells.size(); ++e)
-    {
-      grid.elements.states[e].failed = false;
-      grid.set_pressure(e, grid.position(e) == std::array<int, 3>{{3, 3, 3}} ? -8e6 : 0.);
-    }
+  // One element at -8 MPa and strain 0.04 at the centre (3, 3, 3).
+  const auto centre_only = [&] {
+    for (unsigned int e = 0; e < grid.cells.size(); ++e)
+      {
+        grid.elements.states[e].failed = false;
+        const bool centre              = grid.position(e) == std::array<int, 3>{{3, 3, 3}};
+        grid.set(e, centre ? -8e6 : 0., centre ? 0.04 : 0.);
+      }
+  };
   for (const unsigned int passes : {1u, 2u})
     {
-      reinit(passes == 1 ? h / std::sqrt(2.) : h);
-      nonlocal.compute(grid.elements);
-      const auto reference = [&](const std::array<int, 3> &ijk) {
-        return -8e6 * weight(ijk[0] - 3, passes) * weight(ijk[1] - 3, passes) * weight(ijk[2] - 3, passes);
+      centre_only();
+      reinit(passes == 1 ? h / std::sqrt(2.) : h, true);
+      nonlocal.average(grid.elements);
+      const auto kernel = [&](const std::array<int, 3> &ijk) {
+        return weight(ijk[0] - 3, passes) * weight(ijk[1] - 3, passes) * weight(ijk[2] - 3, passes);
       };
-      const double error = largest_error(grid, reference);
-      check(error < 1e-6, std::to_string(passes) + " pass(es): every element's average the tensor-product kernel's (centre " +
-                            fmt(reference({{3, 3, 3}})) + " Pa, largest error " + fmt(error) + " Pa)");
+      const double error = largest_error(grid, grid.elements.nonlocal_pressure,
+                                         [&](const std::array<int, 3> &ijk) { return -8e6 * kernel(ijk); });
+      const double strain_error = largest_error(grid, grid.elements.nonlocal_strain,
+                                                [&](const std::array<int, 3> &ijk) { return 0.04 * kernel(ijk); });
+      check(error < 1e-6 && strain_error < 1e-15,
+            std::to_string(passes) + " pass(es): every element's pressure and strain the tensor-product kernel's (centre " +
+              fmt(-8e6 * kernel({{3, 3, 3}})) + " Pa, largest errors " + fmt(error) + " Pa, " + fmt(strain_error) + ")");
     }
 
-  // The centre element half faded: it acts with (1 - d) p = -4 MPa.
-  for (unsigned int e = 0; e < grid.cells.size(); ++e)
-    if (grid.position(e) == std::array<int, 3>{{3, 3, 3}})
-      grid.elements.fade[e] = 0.5;
-  reinit(h / std::sqrt(2.));
-  nonlocal.compute(grid.elements);
-  const double faded_error = largest_error(grid, [&](const std::array<int, 3> &ijk) {
-    return -4e6 * weight(ijk[0] - 3, 1) * weight(ijk[1] - 3, 1) * weight(ijk[2] - 3, 1);
+  // A range that does not ask for the strain keeps each element's own.
+  centre_only();
+  reinit(h, false);
+  nonlocal.average(grid.elements);
+  const double kept_error = largest_error(grid, grid.elements.nonlocal_strain, [](const std::array<int, 3> &ijk) {
+    return ijk == std::array<int, 3>{{3, 3, 3}} ? 0.04 : 0.;
   });
-  check(faded_error < 1e-6, "a fading element (d = 0.5) acts with half its tension (error " + fmt(faded_error) + " Pa)");
+  check(kept_error == 0., "without the strain criterion the strain measures are left as they are");
 
   return testing::finish();
 }
