@@ -31,6 +31,8 @@ import subprocess
 import sys
 import time
 
+from matplotlib_python import ensure_matplotlib
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PRM = os.path.join(ROOT, "prm", "fpso", "study")
 SHAPES = ("prism", "cube", "sphere", "cone")
@@ -323,17 +325,6 @@ def main():
     sys.exit(0 if ok else 1)
 
 
-def ensure_matplotlib():
-    """Re-run with a Python that has matplotlib (e.g. Debian's) if this one has none."""
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        for python in ("/usr/bin/python3", "/usr/local/bin/python3"):
-            if os.path.exists(python) and os.path.realpath(python) != os.path.realpath(sys.executable):
-                os.execv(python, [python] + sys.argv)
-        sys.exit("fpso_study.py needs matplotlib (Debian: apt-get install python3-matplotlib)")
-
-
 if __name__ == "__main__":
-    ensure_matplotlib()
+    ensure_matplotlib("fpso_study.py")
     main()

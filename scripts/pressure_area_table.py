@@ -7,7 +7,7 @@ with its ratio to the design curve p = C A^e (default ISO 19906, 7.40
 A^-0.70 MPa), the peak contact force, the eroded elements and the final
 energy-balance error. Only the standard library is needed, except for
 --plot FILE, which also draws these means (over log-spaced areas from 0.02
-to 1.6 m^2) of every run on log-log axes with the design curve, labelled
+to 1.6 m^2, down to 0.5 MPa) of every run on log-log axes with the design curve, labelled
 by folder name or by --labels a,b,c (matplotlib; re-run with Debian's
 Python if this one has none).
 
@@ -17,6 +17,8 @@ Python if this one has none).
 import csv
 import os
 import sys
+
+from matplotlib_python import ensure_matplotlib
 
 AREAS = (0.1, 0.25, 0.5, 1.0)
 
@@ -49,17 +51,6 @@ def row(directory, coefficient, exponent):
         last["eroded_elements"], 100 * float(last["energy_error"]))
 
 
-def ensure_matplotlib():
-    """Re-run with a Python that has matplotlib (e.g. Debian's) if this one has none."""
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        for python in ("/usr/bin/python3", "/usr/local/bin/python3"):
-            if os.path.exists(python) and os.path.realpath(python) != os.path.realpath(sys.executable):
-                os.execv(python, [python] + sys.argv)
-        sys.exit("--plot needs matplotlib (Debian: apt-get install python3-matplotlib)")
-
-
 def plot(target, directories, labels, coefficient, exponent):
     import matplotlib
     matplotlib.use("Agg")
@@ -73,6 +64,8 @@ def plot(target, directories, labels, coefficient, exponent):
         ax.loglog([a for a, _ in points], [p for _, p in points], label=label)
     ax.loglog(areas, [coefficient * a ** exponent for a in areas], "k--",
               label="ISO 19906 (%.2f A^%.2f)" % (coefficient, exponent))
+    # Below 0.5 MPa the load path is lost; the curves leave the axes there.
+    ax.set_ylim(bottom=0.5)
     ax.set_xlabel("nominal contact area [m$^2$]")
     ax.set_ylabel("nominal pressure, mean over A $\\pm$ 10 % [MPa]")
     ax.grid(True, which="both", alpha=0.3)
@@ -95,7 +88,7 @@ def main(arguments, coefficient=7.40, exponent=-0.70):
     if not arguments or (labels is not None and len(labels) != len(arguments)):
         sys.exit(__doc__)
     if target:
-        ensure_matplotlib()
+        ensure_matplotlib("--plot")
     print("| run | " + " | ".join("%g m^2" % a for a in AREAS) +
           " | peak force [MN] | eroded | energy error |")
     print("|---|" + "---:|" * (len(AREAS) + 3))
