@@ -85,8 +85,10 @@ def main(arguments, coefficient=7.40, exponent=-0.70):
         else:
             labels = arguments[1].split(",")
         arguments = arguments[2:]
-    if not arguments or (labels is not None and len(labels) != len(arguments)):
+    if not arguments:
         sys.exit(__doc__)
+    if labels is not None and len(labels) != len(arguments):
+        sys.exit("--labels: %d comma-separated labels for %d run folders" % (len(labels), len(arguments)))
     if target:
         ensure_matplotlib("--plot")
     print("| run | " + " | ".join("%g m^2" % a for a in AREAS) +
