@@ -15,7 +15,9 @@ Each run is the parameter file with entries appended (the last 'set' of an
 entry wins in a deal.II parameter file): 'Time/Safety factor' 0.9 / 0.6 /
 0.45; 'Element/Bulk viscosity' true / false; the plate speed 2 / 1 / 0.5 m/s
 with the end time scaled to the same travel; and, with --mesh, the element
-sizes given; --set adds entries (path=value) to every run. With --ensemble
+sizes given; --set adds entries (path=value) to every run, and sets the
+base value of the safety factor or the bulk viscosity where a group does
+not vary them. With --ensemble
 N each run is repeated N times with its safety factor changed by k 1e-6
 (k = 0 .. N-1), a perturbation far below any discretisation error: where
 the runs of one ensemble differ as much as the group's runs, the spread is
@@ -178,6 +180,11 @@ def main():
     # Every run sets the varied entries, the base values unless varied, so
     # that the base run is run once for all groups.
     base = {"Time/Safety factor": "%g" % args.safety_factor, "Element/Bulk viscosity": "true"}
+    # A --set of a base entry sets the base value (the groups vary it still).
+    for entry in args.set:
+        path, value = entry.split("=", 1)
+        if path.strip() in base:
+            base[path.strip()] = value.strip()
 
     def varied(entries):
         result = dict(base)

@@ -318,8 +318,15 @@ namespace IceImpact
       out << "Collision: " << n_elements << " elements on " << Utilities::MPI::n_mpi_processes(communicator)
           << " rank(s), time step " << solver->get_time_step() << " s, end time "
           << scenario.time.end_time << " s\n";
-      for (const BodyDescription &b : scenario.bodies)
-        out << "  body '" << b.name() << "': " << b.summary() << '\n';
+      for (unsigned int k = 0; k < scenario.bodies.size(); ++k)
+        {
+          out << "  body '" << scenario.bodies[k].name() << "': " << scenario.bodies[k].summary() << '\n';
+          const Solver::NonlocalAverage &nonlocal = solver->get_nonlocal_average();
+          if (nonlocal.passes_of(k) > 0)
+            out << "    non-local failure: " << nonlocal.passes_of(k)
+                << " averaging passes over elements of mean size " << nonlocal.mean_size_of(k)
+                << " m (doc/ice_model.md, 'Non-local failure')\n";
+        }
       if (shell_mass > 0)
         out << "  solid shells: mass " << shell_mass << " kg, selective mass scaling adds " << added_mass
             << " kg (" << 100 * added_mass / shell_mass

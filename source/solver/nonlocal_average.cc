@@ -40,10 +40,12 @@ namespace IceImpact
       Utilities::MPI::max(length, communicator, length);
 
       body_passes.assign(n_bodies, 0);
+      body_mean_size.assign(n_bodies, 0.);
       for (unsigned int b = 0; b < n_bodies; ++b)
         if (length[b] > 0 && count[b] > 0)
           {
-            const double h = size_sum[b] / count[b];
+            const double h    = size_sum[b] / count[b];
+            body_mean_size[b] = h;
             body_passes[b] = std::max(1u, static_cast<unsigned int>(std::lround(2. * length[b] * length[b] / (h * h))));
           }
       max_passes = body_passes.empty() ? 0 : *std::max_element(body_passes.begin(), body_passes.end());

@@ -220,6 +220,13 @@ namespace IceImpact
         return parts;
       }
 
+      /** The non-local average of the failure measures: its passes per body (doc/ice_model.md, "Non-local failure"). */
+      const NonlocalAverage &
+      get_nonlocal_average() const
+      {
+        return nonlocal_average;
+      }
+
       /** Reaction force of the driven layer on the body [N] (collective). */
       dealii::Tensor<1, 3>
       driven_reaction() const;

@@ -75,6 +75,13 @@ namespace IceImpact
       void
       average(ElementArrays &elements);
 
+      /** The mean element size h̄ = mean V^(1/3) of body @p body that set its passes (0: not averaged). */
+      double
+      mean_size_of(const unsigned int body) const
+      {
+        return body < body_mean_size.size() ? body_mean_size[body] : 0.;
+      }
+
       /** The passes averaging the elements of body @p body (0: not averaged). */
       unsigned int
       passes_of(const unsigned int body) const
@@ -85,6 +92,7 @@ namespace IceImpact
     private:
       std::vector<Range>        ranges;
       std::vector<unsigned int> body_passes;
+      std::vector<double>       body_mean_size;
       unsigned int              max_passes = 0;
       /** Per node: Σ V p at component 0, 1 / Σ V at component 1, Σ V ε at component 2. */
       VectorType sums;
