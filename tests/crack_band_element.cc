@@ -61,6 +61,8 @@ namespace
           subsection Material models
             subsection tsai-wu ice
               subsection Failure
+                # The element's own values (the non-local average lags a step).
+                set Nonlocal length = 0
                 set Tensile failure = erode (crack band)
                 set Fracture energy = )" + G_f.str() + R"(
               end

@@ -54,6 +54,8 @@ namespace
           subsection Material models
             subsection tsai-wu ice
               subsection Failure
+                # The element's own values (the non-local average lags a step).
+                set Nonlocal length = 0
                 set Tensile failure = )" + tensile_failure + R"(
               end
             end

@@ -3,7 +3,8 @@
 // The eroding sphere shared by the erosion tests (restart_reproduces,
 // erosion_compaction, vectorized_kernel): the 1 m hemisphere of 0.2 m elements, -1 -> -16 °C,
 // struck by the rigid plate at 4 m/s with eroding single-surface contact,
-// a low failure strain so that elements erode within a few hundred steps;
+// a low failure strain and the paper's local failure criterion so that
+// elements erode within a few hundred steps;
 // and one time-history row of a solver.
 
 #include <deal.II/base/parameter_handler.h>
@@ -40,6 +41,9 @@ namespace testing
           subsection Material models
             subsection tsai-wu ice
               subsection Failure
+                # The paper's local criterion: elements erode within a few
+                # hundred steps (the non-local default erodes none in this run).
+                set Nonlocal length = 0
                 set Initial failure strain = 0.005
               end
             end

@@ -49,6 +49,14 @@ namespace
             set Model = constant
             set Surface temperature = -1
           end
+          subsection Material models
+            subsection tsai-wu ice
+              subsection Failure
+                # The paper's local criterion, whose failure steps this test checks.
+                set Nonlocal length = 0
+              end
+            end
+          end
         end
       end
 

@@ -104,6 +104,10 @@ namespace
     prm.enter_subsection("Material models");
     prm.enter_subsection("tsai-wu ice");
     prm.set("Flow rule", flow_rule);
+    // The paper's local criterion: its first tensile failure is what is checked.
+    prm.enter_subsection("Failure");
+    prm.set("Nonlocal length", "0");
+    prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();

@@ -55,6 +55,8 @@ namespace
           subsection Material models
             subsection tsai-wu ice
               subsection Failure
+                # The element's own values: the size-regularised local criterion.
+                set Nonlocal length = 0
                 set Regularisation size = )" + std::to_string(regularisation_size) + R"(
               end
             end

@@ -7,8 +7,10 @@
 # an eroding iceberg in self-contact (single surface), a heavy elastic
 # plate one element thick that strikes it through two-surface contact, and
 # a ramped pressure on the plate (its last forces enter the next step's
-# work), and a second VTU series (its schedule and snapshot list). The signal comes once 200 elements have eroded, while erosion
-# goes on. On 2 ranks a node may belong to a rank only through cells whose
+# work), a second VTU series (its schedule and snapshot list), and the
+# default non-local failure criterion updated every third step (the
+# averaged values of the last update are part of the state). The signal
+# comes once 100 elements have eroded, while erosion goes on. On 2 ranks a node may belong to a rank only through cells whose
 # elements have eroded; a resume that dropped their nodal values gave the
 # other rank's element a stale node and turned it inside out.
 # Usage: restart_after_sigterm.sh ICE-IMPACT [MPIEXEC ARGS...]
@@ -77,6 +79,9 @@ end
 subsection Time
   set End time = 0.07
 end
+subsection Erosion
+  set Nonlocal interval = 3
+end
 subsection Checkpoint
   set Interval = 0
 end
@@ -98,9 +103,9 @@ column=$(head -1 uninterrupted/time_history.csv | tr , '\n' | grep -n '^eroded_e
 [ -n "$column" ] || fail "time_history.csv has no eroded_elements column"
 "$@" "$exe" stopped.prm > stopped.log 2>&1 &
 pid=$!
-while ! awk -F, -v c="$column" 'NR > 1 && $c >= 200 { found = 1 } END { exit !found }' \
+while ! awk -F, -v c="$column" 'NR > 1 && $c >= 100 { found = 1 } END { exit !found }' \
   stopped/time_history.csv 2> /dev/null; do
-  kill -0 $pid 2> /dev/null || fail "the run ended before 200 elements eroded"
+  kill -0 $pid 2> /dev/null || fail "the run ended before 100 elements eroded"
   sleep 0.02
 done
 kill -TERM $pid

@@ -1,6 +1,9 @@
 // Paper §3.1 (Fig. 5) as a check: the scenario prm/sphere_rigid_plate_constant.prm
 // (1 m hemisphere, 50 mm elements, -1 °C, rigid plate at 2 m/s) run to
-// δ = 50 mm on all ranks. Reference: the ISO 19906 ALIE design curve
+// δ = 50 mm on all ranks, with the paper's local failure criterion
+// ('Nonlocal length = 0': the agreement the paper reports is that of its own
+// model; the default non-local criterion lies above the curve,
+// doc/validation_sphere_rigid_plate.md). Reference: the ISO 19906 ALIE design curve
 // p = 7.40 A^-0.70 MPa (A in m², Masterson et al. 2007), which the paper's
 // simulation follows. Checked: the nominal pressure lies within 20 % of it
 // at nominal areas 0.10-0.25 m² (doc/validation_sphere_rigid_plate.md
@@ -34,6 +37,14 @@ main(int argc, char **argv)
   prm.enter_subsection("Time");
   prm.set("End time", "0.025"); // δ = 50 mm at 2 m/s
   prm.leave_subsection();
+  prm.enter_subsection("Bodies");
+  prm.enter_subsection("iceberg");
+  prm.enter_subsection("Material models");
+  prm.enter_subsection("tsai-wu ice");
+  prm.enter_subsection("Failure");
+  prm.set("Nonlocal length", "0");
+  for (int i = 0; i < 5; ++i)
+    prm.leave_subsection();
   Collision::Run run;
   run.parse_parameters(prm);
   auto solver = run.make_solver(MPI_COMM_WORLD);

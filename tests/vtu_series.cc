@@ -101,6 +101,8 @@ main(int argc, char **argv)
         subsection Material models
           subsection tsai-wu ice
             subsection Failure
+              # The paper's local criterion: elements erode within the run.
+              set Nonlocal length = 0
               set Initial failure strain = 0.005
             end
           end

@@ -78,25 +78,30 @@ namespace IceImpact
                         "(paper §3.1, after Gao et al. 2015). 0 (default): eps_f as Eq. (2) "
                         "states it, for every element size. doc/ice_model.md, 'Size-"
                         "regularised strain criterion'.");
-      prm.declare_entry("Nonlocal length", "0", dealii::Patterns::Double(0),
+      prm.declare_entry("Nonlocal length", "0.1", dealii::Patterns::Double(0),
                         "l [m]: the tensile test of the erosion choices of 'Tensile failure' "
                         "compares the cut-off with the pressure averaged over a length l "
                         "around the element (Pijaudier-Cabot & Bazant 1987), so that a crack "
                         "needs a tensile zone of size l, not one element's stress, to start "
-                        "and to grow; the strain criterion keeps the element's own pressure. "
-                        "The solver averages by repeated node-element passes, "
+                        "and to grow. The solver averages by repeated node-element passes, "
                         "round(2 l^2 / h^2) of them for the body's mean element size h "
                         "(at least one), each widening the kernel's variance by h^2 / 2 per "
-                        "direction; the average lags one step. 0 (default): each element's "
-                        "own pressure, as the paper. doc/ice_model.md, 'Non-local failure'.");
-      prm.declare_entry("Nonlocal strain", "false", dealii::Patterns::Bool(),
+                        "direction; the average lags one step. A numerical length, not a "
+                        "property of ice: at least the largest element size of the meshes "
+                        "compared. Default 0.1 (with 'Nonlocal strain = true'): the criterion "
+                        "whose pressure-area curve holds at another time step, bulk "
+                        "viscosity, plate speed and mesh (doc/validation_sphere_rigid_plate.md, "
+                        "'Non-local failure'). 0: each element's own values, the paper's "
+                        "local criterion. doc/ice_model.md, 'Non-local failure'.");
+      prm.declare_entry("Nonlocal strain", "true", dealii::Patterns::Bool(),
                         "With 'Nonlocal length' > 0: whether the strain criterion, too, "
                         "reads averaged values -- the equivalent plastic strain measure and "
                         "the pressure of eps_f(p), each averaged over the same length -- so "
                         "that a crushed layer thinner than l erodes when its crushing "
-                        "displacement, not its strain, reaches eps_f l. false (default): "
-                        "only the tensile test is non-local. doc/ice_model.md, 'Non-local "
-                        "failure'.");
+                        "displacement, not its strain, reaches eps_f l. true (default): both "
+                        "tests are non-local; false: only the tensile test, the strain "
+                        "criterion keeps each element's own values. doc/ice_model.md, "
+                        "'Non-local failure'.");
       prm.declare_entry("Equivalent plastic strain", "accumulated",
                         dealii::Patterns::Selection("accumulated|total"),
                         "Strain compared with eps_f. 'accumulated': sum over steps of "

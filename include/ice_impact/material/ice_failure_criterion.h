@@ -88,11 +88,11 @@ namespace IceImpact
        * ℓ [m] of a non-local tensile test: the cut-off is compared with the
        * element pressure averaged over a length ℓ (the solver's part, see
        * Interface::nonlocal_failure_length()); 0: the element's own
-       * pressure (the paper's).
+       * pressure (the paper's). The default is the parameter file's.
        */
-      double nonlocal_length = 0.;
+      double nonlocal_length = 0.1;
       /** Whether the strain criterion, too, reads the averaged strain and pressure. */
-      bool nonlocal_strain = false;
+      bool nonlocal_strain = true;
 
       /** ℓ if the tensile test is non-local and erodes, else 0. */
       double
