@@ -27,7 +27,10 @@ namespace IceImpact
       std::vector<std::string> names   = {"sigma_xx", "sigma_yy", "sigma_zz",    "sigma_yz",
                                         "sigma_xz", "sigma_xy", "von_mises",   "pressure",
                                         "J2",       "eps_eq",   "temperature", "depth",
-                                        "part",     "mpi_rank",    "damage"};
+                                        "part",     "mpi_rank",    "damage",
+                                        "nonlocal_pressure", "internal_energy", "hourglass_energy"};
+      // The fields above are every model's; the models' history fields follow.
+      const unsigned int n_common = names.size();
       std::vector<std::vector<unsigned int>> history_columns(bodies.size());
       for (unsigned int b = 0; b < bodies.size(); ++b)
         for (const std::string &name : bodies[b].material->history_names())
@@ -62,6 +65,13 @@ namespace IceImpact
           cell_data[13][c] = rank;
           // Tensile damage of 'erode (crack speed)' (0: intact).
           cell_data[14][c] = elements.fade[e];
+          // The pressure the non-local criterion reads (0 where the body's
+          // criterion is local), and the stress and hourglass work per unit
+          // volume: where the hourglass modes take energy the one-point
+          // element's stresses are not the whole story.
+          cell_data[15][c] = elements.nonlocal_pressure[e];
+          cell_data[16][c] = elements.internal_energy[e] / elements.reference_volume[e];
+          cell_data[17][c] = elements.hourglass_energy[e] / elements.reference_volume[e];
           const double *history = elements.history_row(e);
           const auto &  columns = history_columns[parts[element_cells[e]->material_id()].body];
           for (unsigned int k = 0; k < columns.size(); ++k)
@@ -103,10 +113,10 @@ namespace IceImpact
             data_out.add_data_vector(v, std::vector<std::string>(3, "velocity"),
                                      DataOut<3>::type_dof_data, vector_field);
         }
-      // The first 15 are the fields every model has; the six stresses are
-      // the group 'stress', the rest the models' history fields.
+      // The six stresses are the group 'stress', the models' fields the
+      // group 'history'.
       for (unsigned int k = 0; k < n_fields; ++k)
-        if (selection.shows(names[k], k < 6 ? "stress" : k >= 15 ? "history" : ""))
+        if (selection.shows(names[k], k < 6 ? "stress" : k >= n_common ? "history" : ""))
           data_out.add_data_vector(cell_data[k], names[k], DataOut<3>::type_cell_data);
       data_out.build_patches();
       return data_out.write_vtu_with_pvtu_record(directory + "/", basename, counter, communicator, 5);

@@ -31,7 +31,8 @@ namespace IceImpact
                                                         "von_mises",    "pressure", "J2",
                                                         "eps_eq",       "temperature", "depth",
                                                         "part",         "mpi_rank", "damage",
-                                                        "history"};
+                                                        "nonlocal_pressure", "internal_energy",
+                                                        "hourglass_energy", "history"};
         return names;
       }
 
