@@ -7,12 +7,14 @@
 //
 //   block   the peer case "ice block crush": 32 x 32 x 32 hexahedra of 0.05 m
 //           (a 1.6 m cube) of Table 1 ice at -1 C, bottom fixed, top driven
-//           down at 2 m/s for 0.024 s (about 2 200 steps)
+//           down at 2 m/s for 0.024 s (about 2 200 steps), with the paper's
+//           local failure criterion (the element loop alone)
 //   block:N the same block with N x N x N elements of 0.05 m (memory per
 //           element of a large mesh, where the libraries' fixed memory no
 //           longer counts)
 //   sphere  the paper's 50 mm spherical iceberg struck by the rigid plate at
-//           2 m/s, for a fixed number of steps (default 500)
+//           2 m/s, for a fixed number of steps (default 500), with the
+//           default, non-local failure criterion
 //   sphere-self  the same with the eroding self-contact of the ice (the
 //           paper's contact set-up, Contact/Interfaces = rigid plate, single
 //           surface)
@@ -20,12 +22,13 @@
 // 'scalar' after the steps runs the one-point hexahedra one at a time
 // (Element/Vectorized kernel = false), the reference of the vectorised kernel;
 // 'assumed-strain' runs them with Element/Hourglass control = assumed strain;
-// 'nonlocal' runs the ice with the non-local failure criterion
-// (Failure/Nonlocal length = 0.1, Nonlocal strain = true; doc/ice_model.md).
+// 'local' runs the ice with the paper's local failure criterion
+// (Failure/Nonlocal length = 0) instead of the default non-local one
+// (0.1 m, both tests averaged; doc/ice_model.md), the A/B of its cost.
 //
 //   cmake --build build --target collision-benchmark
 //   mpirun -n N build/bench/collision-benchmark block|block:N|sphere|sphere-self [steps]
-//       [scalar|assumed-strain|nonlocal]
+//       [scalar|assumed-strain|local]
 
 #include <deal.II/base/mpi.h>
 
@@ -59,6 +62,17 @@ namespace
         subsection Temperature profile
           set Model = constant
           set Surface temperature = -1
+        end
+
+        # The element loop's cost without the non-local average (which would
+        # take 8 passes a step on these 0.05 m elements): the figures of
+        # doc/benchmarks.md compare element technologies and partitions.
+        subsection Material models
+          subsection tsai-wu ice
+            subsection Failure
+              set Nonlocal length = 0
+            end
+          end
         end
 
         subsection Boundary conditions
@@ -156,15 +170,15 @@ main(int argc, char **argv)
   const std::string variant = argc > 3 ? argv[3] : "";
   const bool        scalar  = variant == "scalar";
   const bool        assumed_strain = variant == "assumed-strain";
-  const bool        nonlocal       = variant == "nonlocal";
+  const bool        local          = variant == "local";
   const bool        block  = name == "block" || name.rfind("block:", 0) == 0;
   const int         block_cells = name.rfind("block:", 0) == 0 ? std::atoi(name.c_str() + 6) : 32;
   if ((!block && name != "sphere" && name != "sphere-self") || block_cells < 1 ||
-      (argc > 3 && !scalar && !assumed_strain && !nonlocal) || argc > 4)
+      (argc > 3 && !scalar && !assumed_strain && !local) || argc > 4)
     {
       if (root)
         std::cerr << "usage: collision-benchmark block|block:N|sphere|sphere-self [steps] "
-                     "[scalar|assumed-strain|nonlocal]\n";
+                     "[scalar|assumed-strain|local]\n";
       return 2;
     }
   const unsigned int max_steps =
@@ -206,15 +220,14 @@ main(int argc, char **argv)
         prm.set("Hourglass control", "assumed strain");
       prm.leave_subsection();
     }
-  if (nonlocal)
+  if (local)
     prm.parse_input_from_string(R"(
       subsection Bodies
         subsection iceberg
           subsection Material models
             subsection tsai-wu ice
               subsection Failure
-                set Nonlocal length = 0.1
-                set Nonlocal strain = true
+                set Nonlocal length = 0
               end
             end
           end
@@ -278,7 +291,7 @@ main(int argc, char **argv)
                 << " rank(s), " << solver->n_eroded() << " eroded, "
                 << (scalar ? "scalar kernel" : "vectorised kernel")
                 << (assumed_strain ? ", assumed-strain hourglass control" : "")
-                << (nonlocal ? ", non-local failure (l = 0.1 m)" : "") << '\n'
+                << (local ? ", local failure criterion" : "") << '\n'
                 << std::fixed << std::setprecision(1)
                 << "  ns per element-cycle per core (wall x ranks / element-cycles):\n"
                 << "    total                " << std::setw(8) << total << '\n'
