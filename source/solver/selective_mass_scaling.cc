@@ -54,8 +54,6 @@ namespace IceImpact
                                  const std::vector<std::pair<unsigned int, double>> &prescribed,
                                  const VectorType &                                  mass)
     {
-      const MPI_Comm communicator = mass.get_mpi_communicator();
-      const auto &   partitioner  = *mass.get_partitioner();
       local_groups.clear();
       joined_groups.clear();
       shared_owned_nodes.clear();
@@ -69,17 +67,47 @@ namespace IceImpact
           prescribed_flag.local_element(i)  = 1;
           prescribed_value.local_element(i) = value;
         }
-
-      const auto local = [&](const global_dof_index i) {
-        return static_cast<unsigned int>(partitioner.global_to_local(i));
-      };
+      const auto &partitioner = *mass.get_partitioner();
       for (const Pair &p : owned_pairs)
         if (p.beta > 0)
-          counted_pairs.push_back({local(p.i), local(p.j), p.beta});
+          counted_pairs.push_back({static_cast<unsigned int>(partitioner.global_to_local(p.i)),
+                                   static_cast<unsigned int>(partitioner.global_to_local(p.j)), p.beta});
 
-      // Groups of the own cells' fibres. One whose nodes are all owned and
-      // reached by no ghost cell's fibre is this rank's alone; the others
-      // may continue on other ranks and are sent to all.
+      const std::vector<Pair> outgoing = split_off_local_groups(owned_pairs, ghost_pairs, partitioner);
+      active_anywhere = dealii::Utilities::MPI::max((local_groups.empty() && outgoing.empty()) ? 0u : 1u,
+                                                    mass.get_mpi_communicator()) > 0;
+      join_shared_groups(outgoing, mass);
+    }
+
+
+    SelectiveMassScaling::Group
+    SelectiveMassScaling::make_group(const std::vector<Pair> &                           pairs,
+                                     const std::function<unsigned int(global_dof_index)> &index_of)
+    {
+      Group g;
+      for (const Pair &p : pairs)
+        for (const global_dof_index node : {p.i, p.j})
+          if (std::find(g.nodes.begin(), g.nodes.end(), index_of(node)) == g.nodes.end())
+            g.nodes.push_back(index_of(node));
+      const auto position = [&](const global_dof_index node) {
+        return static_cast<unsigned int>(std::find(g.nodes.begin(), g.nodes.end(), index_of(node)) -
+                                         g.nodes.begin());
+      };
+      // A fibre shared by several cells: one pair with the sum of their β.
+      std::map<std::pair<unsigned int, unsigned int>, double> fibre_beta;
+      for (const Pair &p : pairs)
+        fibre_beta[std::minmax(position(p.i), position(p.j))] += p.beta;
+      for (const auto &[ij, beta] : fibre_beta)
+        g.pairs.push_back({ij.first, ij.second, beta});
+      return g;
+    }
+
+
+    std::vector<Pair>
+    SelectiveMassScaling::split_off_local_groups(const std::vector<Pair> &owned_pairs,
+                                                 const std::vector<Pair> &ghost_pairs,
+                                                 const dealii::Utilities::MPI::Partitioner &partitioner)
+    {
       std::vector<Pair> fibres;
       for (const Pair &p : owned_pairs)
         if (p.beta > 0)
@@ -88,25 +116,10 @@ namespace IceImpact
       for (const Pair &p : ghost_pairs)
         if (p.beta > 0)
           reached_from_ghosts.insert({p.i, p.j});
-      std::vector<Pair> outgoing;
-      const auto        build = [](const std::vector<Pair> &pairs, const auto &index_of) {
-        Group g;
-        for (const Pair &p : pairs)
-          for (const global_dof_index node : {p.i, p.j})
-            if (std::find(g.nodes.begin(), g.nodes.end(), index_of(node)) == g.nodes.end())
-              g.nodes.push_back(index_of(node));
-        const auto position = [&](const global_dof_index node) {
-          return static_cast<unsigned int>(std::find(g.nodes.begin(), g.nodes.end(), index_of(node)) -
-                                           g.nodes.begin());
-        };
-        // A fibre shared by several cells: one pair with the sum of their β.
-        std::map<std::pair<unsigned int, unsigned int>, double> fibre_beta;
-        for (const Pair &p : pairs)
-          fibre_beta[std::minmax(position(p.i), position(p.j))] += p.beta;
-        for (const auto &[ij, beta] : fibre_beta)
-          g.pairs.push_back({ij.first, ij.second, beta});
-        return g;
+      const auto local = [&](const global_dof_index i) {
+        return static_cast<unsigned int>(partitioner.global_to_local(i));
       };
+      std::vector<Pair> outgoing;
       for (const std::vector<Pair> &group : connected_groups(fibres))
         {
           const bool alone = std::all_of(group.begin(), group.end(), [&](const Pair &p) {
@@ -114,15 +127,19 @@ namespace IceImpact
                    reached_from_ghosts.count(p.i) == 0 && reached_from_ghosts.count(p.j) == 0;
           });
           if (alone)
-            local_groups.push_back(build(group, local));
+            local_groups.push_back(make_group(group, local));
           else
             outgoing.insert(outgoing.end(), group.begin(), group.end());
         }
-      active_anywhere =
-        dealii::Utilities::MPI::max((local_groups.empty() && outgoing.empty()) ? 0u : 1u, communicator) > 0;
+      return outgoing;
+    }
 
-      // Join the sent groups; the owner of a joined group's lowest node
-      // solves it.
+
+    void
+    SelectiveMassScaling::join_shared_groups(const std::vector<Pair> &outgoing, const VectorType &mass)
+    {
+      const MPI_Comm communicator = mass.get_mpi_communicator();
+      const auto &   partitioner  = *mass.get_partitioner();
       // (Serial drivers use this class without initializing MPI.)
       const bool         with_mpi = dealii::Utilities::MPI::job_supports_mpi();
       const unsigned int n_ranks  = with_mpi ? dealii::Utilities::MPI::n_mpi_processes(communicator) : 1;
@@ -161,7 +178,7 @@ namespace IceImpact
           for (const Pair &p : group)
             for (const global_dof_index node : {p.i, p.j})
               if (partitioner.in_local_range(node))
-                shared.insert(local(node));
+                shared.insert(static_cast<unsigned int>(partitioner.global_to_local(node)));
           if (owner(lowest) != rank)
             continue;
           for (const Pair &p : group)
@@ -187,7 +204,7 @@ namespace IceImpact
       for (VectorType *v : {&joined_lumped, &joined_flag, &joined_value})
         v->update_ghost_values();
       for (const std::vector<Pair> &group : solved_here)
-        joined_groups.push_back(build(group, [&](const global_dof_index i) {
+        joined_groups.push_back(make_group(group, [&](const global_dof_index i) {
           return static_cast<unsigned int>(joined->global_to_local(i));
         }));
     }

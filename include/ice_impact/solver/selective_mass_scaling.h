@@ -4,6 +4,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/la_parallel_vector.h>
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -122,6 +123,33 @@ namespace IceImpact
       solve(const Group &g, const unsigned int c, const VectorType &lumped_mass,
             const VectorType &flag, const VectorType &value, const VectorType &velocity,
             const VectorType &force, const double dt_mean);
+
+      /**
+       * The group of @p pairs: its nodes as @p index_of numbers them, and
+       * one pair per fibre with the sum of the β of the cells that share it.
+       */
+      static Group
+      make_group(const std::vector<Pair> &                                       pairs,
+                 const std::function<unsigned int(dealii::types::global_dof_index)> &index_of);
+
+      /**
+       * Of the groups of the own cells' fibres @p owned_pairs, keep in
+       * local_groups those whose nodes are all owned and reached by no
+       * fibre of @p ghost_pairs; return the fibres of the others, which may
+       * continue on other ranks.
+       */
+      std::vector<Pair>
+      split_off_local_groups(const std::vector<Pair> &owned_pairs, const std::vector<Pair> &ghost_pairs,
+                             const dealii::Utilities::MPI::Partitioner &partitioner);
+
+      /**
+       * Join the fibres every rank sent (@p outgoing, this rank's) into
+       * groups; the owner of a group's lowest node solves it, with the
+       * vectors of a partitioner that has the group's nodes as ghosts.
+       * Collective.
+       */
+      void
+      join_shared_groups(const std::vector<Pair> &outgoing, const VectorType &mass);
 
       /** Groups of this rank's own, owned nodes only: solved with the solver's vectors. */
       std::vector<Group> local_groups;
