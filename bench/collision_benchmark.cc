@@ -64,17 +64,6 @@ namespace
           set Surface temperature = -1
         end
 
-        # The element loop's cost without the non-local average (which would
-        # take 8 passes a step on these 0.05 m elements): the figures of
-        # doc/benchmarks.md compare element technologies and partitions.
-        subsection Material models
-          subsection tsai-wu ice
-            subsection Failure
-              set Nonlocal length = 0
-            end
-          end
-        end
-
         subsection Boundary conditions
           set Fixed nodes = plane z 0
           set Driven nodes = plane z 1.6
@@ -88,6 +77,21 @@ namespace
     end
     subsection Time
       set End time = 0.024
+    end
+  )";
+
+  // The paper's local failure criterion, for the A/B of the non-local one.
+  const char *local_failure = R"(
+    subsection Bodies
+      subsection iceberg
+        subsection Material models
+          subsection tsai-wu ice
+            subsection Failure
+              set Nonlocal length = 0
+            end
+          end
+        end
+      end
     end
   )";
 
@@ -220,19 +224,11 @@ main(int argc, char **argv)
         prm.set("Hourglass control", "assumed strain");
       prm.leave_subsection();
     }
-  if (local)
-    prm.parse_input_from_string(R"(
-      subsection Bodies
-        subsection iceberg
-          subsection Material models
-            subsection tsai-wu ice
-              subsection Failure
-                set Nonlocal length = 0
-              end
-            end
-          end
-        end
-      end)");
+  // The block measures the element loop without the non-local average
+  // (which would take 8 passes a step on its 0.05 m elements): the figures
+  // of doc/benchmarks.md compare element technologies and partitions.
+  if (block || local)
+    prm.parse_input_from_string(local_failure);
   Collision::Run run;
   run.parse_parameters(prm);
 
