@@ -13,6 +13,50 @@ namespace IceImpact
   {
     using namespace dealii;
 
+    namespace
+    {
+      /**
+       * Append the fields of @p model_fields that @p names lacks; return the
+       * column of each of them in @p names.
+       */
+      std::vector<unsigned int>
+      add_fields(std::vector<std::string> &names, const std::vector<std::string> &model_fields)
+      {
+        std::vector<unsigned int> columns;
+        for (const std::string &name : model_fields)
+          {
+            const auto found = std::find(names.begin(), names.end(), name);
+            columns.push_back(found - names.begin());
+            if (found == names.end())
+              names.push_back(name);
+          }
+        return columns;
+      }
+
+
+      /** Let @p data_out write the own active cells that @p shown marks (by active cell index). */
+      void
+      show_only(DataOut<3> &data_out, const std::vector<bool> &shown)
+      {
+        const auto next_shown = [&shown](const Triangulation<3> &tria, auto cell) {
+          for (++cell; cell != tria.end(); ++cell)
+            if (cell->is_active() && cell->is_locally_owned() && shown[cell->active_cell_index()])
+              return cell;
+          return typename Triangulation<3>::cell_iterator(tria.end());
+        };
+        data_out.set_cell_selection(
+          [next_shown, &shown](const Triangulation<3> &tria) {
+            const auto cell = tria.begin();
+            if (cell != tria.end() && cell->is_active() && cell->is_locally_owned() &&
+                shown[cell->active_cell_index()])
+              return cell;
+            return next_shown(tria, cell);
+          },
+          next_shown);
+      }
+    } // namespace
+
+
     std::string
     ExplicitSolver::write_vtu(const std::string & directory,
                               const std::string & basename,
@@ -31,15 +75,9 @@ namespace IceImpact
                                         "nonlocal_pressure", "internal_energy", "hourglass_energy"};
       // The fields above are every model's; the models' history fields follow.
       const unsigned int n_common = names.size();
-      std::vector<std::vector<unsigned int>> history_columns(bodies.size());
-      for (unsigned int b = 0; b < bodies.size(); ++b)
-        for (const std::string &name : bodies[b].material->history_names())
-          {
-            const auto found = std::find(names.begin(), names.end(), name);
-            history_columns[b].push_back(found - names.begin());
-            if (found == names.end())
-              names.push_back(name);
-          }
+      std::vector<std::vector<unsigned int>> history_columns;
+      for (const auto &body : bodies)
+        history_columns.push_back(add_fields(names, body.material->history_names()));
       const unsigned int n_fields = names.size();
       std::vector<Vector<float>> cell_data(n_fields, Vector<float>(n_cells));
       std::vector<bool>          shown(n_cells, false);
@@ -80,21 +118,7 @@ namespace IceImpact
 
       DataOut<3> data_out;
       data_out.attach_dof_handler(dof_handler);
-      const auto next_shown = [&shown](const Triangulation<3> &tria, auto cell) {
-        for (++cell; cell != tria.end(); ++cell)
-          if (cell->is_active() && cell->is_locally_owned() && shown[cell->active_cell_index()])
-            return cell;
-        return typename Triangulation<3>::cell_iterator(tria.end());
-      };
-      data_out.set_cell_selection(
-        [next_shown, &shown](const Triangulation<3> &tria) {
-          const auto cell = tria.begin();
-          if (cell != tria.end() && cell->is_active() && cell->is_locally_owned() &&
-              shown[cell->active_cell_index()])
-            return cell;
-          return next_shown(tria, cell);
-        },
-        next_shown);
+      show_only(data_out, shown);
 
       const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
         3, DataComponentInterpretation::component_is_part_of_vector);
