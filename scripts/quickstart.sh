@@ -21,9 +21,10 @@ jobs=${ICE_IMPACT_JOBS:-$(nproc)}
 
 # Debian packages: deal.II (brings Trilinos, p4est, PETSc, Open MPI), the
 # build tools, numdiff for the test comparisons, matplotlib for the plots,
-# Eigen, and deal.II's HTML reference and tutorial sources.
+# Eigen, deal.II's HTML reference and tutorial sources, and procps (pkill,
+# with which the restart test signals the processes under mpirun).
 packages=(libdeal.ii-dev libdeal.ii-doc cmake g++ make perl numdiff ccache
-          python3 python3-matplotlib python3-numpy libeigen3-dev)
+          python3 python3-matplotlib python3-numpy libeigen3-dev procps)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -108,7 +108,10 @@ while ! awk -F, -v c="$column" 'NR > 1 && $c >= 100 { found = 1 } END { exit !fo
   kill -0 $pid 2> /dev/null || fail "the run ended before 100 elements eroded"
   sleep 0.02
 done
-kill -TERM $pid
+# Under a launcher the signal goes to the program's processes, as a batch
+# scheduler sends it to every task: mpirun forwards a SIGTERM only after about a second,
+# and this run may have ended by then.
+if [ $# -gt 0 ]; then pkill -TERM -P $pid; else kill -TERM $pid; fi
 wait $pid
 status=$?
 [ "$status" -ne 0 ] || fail "the stopped run exits with 0: it finished before the signal, make it longer"
