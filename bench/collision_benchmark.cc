@@ -22,13 +22,14 @@
 // 'scalar' after the steps runs the one-point hexahedra one at a time
 // (Element/Vectorized kernel = false), the reference of the vectorised kernel;
 // 'assumed-strain' runs them with Element/Hourglass control = assumed strain;
+// 'tangent-hourglass' with Element/Hourglass modulus = tangent;
 // 'local' runs the ice with the paper's local failure criterion
 // (Failure/Nonlocal length = 0) instead of the default non-local one
 // (0.1 m, both tests averaged; doc/ice_model.md), the A/B of its cost.
 //
 //   cmake --build build --target collision-benchmark
 //   mpirun -n N build/bench/collision-benchmark block|block:N|sphere|sphere-self [steps]
-//       [scalar|assumed-strain|local]
+//       [scalar|assumed-strain|tangent-hourglass|local]
 
 #include <deal.II/base/mpi.h>
 
@@ -175,14 +176,15 @@ main(int argc, char **argv)
   const bool        scalar  = variant == "scalar";
   const bool        assumed_strain = variant == "assumed-strain";
   const bool        local          = variant == "local";
+  const bool        tangent        = variant == "tangent-hourglass";
   const bool        block  = name == "block" || name.rfind("block:", 0) == 0;
   const int         block_cells = name.rfind("block:", 0) == 0 ? std::atoi(name.c_str() + 6) : 32;
   if ((!block && name != "sphere" && name != "sphere-self") || block_cells < 1 ||
-      (argc > 3 && !scalar && !assumed_strain && !local) || argc > 4)
+      (argc > 3 && !scalar && !assumed_strain && !tangent && !local) || argc > 4)
     {
       if (root)
         std::cerr << "usage: collision-benchmark block|block:N|sphere|sphere-self [steps] "
-                     "[scalar|assumed-strain|local]\n";
+                     "[scalar|assumed-strain|tangent-hourglass|local]\n";
       return 2;
     }
   const unsigned int max_steps =
@@ -215,13 +217,15 @@ main(int argc, char **argv)
       prm.set("Interfaces", "rigid plate, single surface");
       prm.leave_subsection();
     }
-  if (scalar || assumed_strain)
+  if (scalar || assumed_strain || tangent)
     {
       prm.enter_subsection("Element");
       if (scalar)
         prm.set("Vectorized kernel", false);
-      else
+      else if (assumed_strain)
         prm.set("Hourglass control", "assumed strain");
+      else
+        prm.set("Hourglass modulus", "tangent");
       prm.leave_subsection();
     }
   // The block measures the element loop without the non-local average
@@ -287,6 +291,7 @@ main(int argc, char **argv)
                 << " rank(s), " << solver->n_eroded() << " eroded, "
                 << (scalar ? "scalar kernel" : "vectorised kernel")
                 << (assumed_strain ? ", assumed-strain hourglass control" : "")
+                << (tangent ? ", tangent hourglass modulus" : "")
                 << (local ? ", local failure criterion" : "") << '\n'
                 << std::fixed << std::setprecision(1)
                 << "  ns per element-cycle per core (wall x ranks / element-cycles):\n"

@@ -48,6 +48,34 @@ namespace IceImpact
         return sum;
       }
 
+
+      /**
+       * The scale of a step's hourglass increments with 'Hourglass modulus =
+       * tangent': the elastic share |dev(Δε − Δε_p)| / |dev Δε| of the
+       * step's deviatoric strain increment, the ratio of the stress increment
+       * the point takes to the one an elastic point would take (for an
+       * isotropic elastic law, |dev Δσ| = 2G |dev Δε_e|), bounded below by
+       * @p floor and above by 1. A step without plastic strain gives exactly 1.
+       */
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline Number
+      tangent_scale(const Number (&strain_increment)[6], const Number (&plastic_increment)[6], const double floor)
+      {
+        Number total[6], elastic[6];
+        const Number mean_total   = (strain_increment[0] + strain_increment[1] + strain_increment[2]) / 3.;
+        const Number mean_plastic = (plastic_increment[0] + plastic_increment[1] + plastic_increment[2]) / 3.;
+        for (unsigned int k = 0; k < 6; ++k)
+          {
+            total[k]   = strain_increment[k] - (k < 3 ? mean_total : Number(0.));
+            elastic[k] = total[k] - (plastic_increment[k] - (k < 3 ? mean_plastic : Number(0.)));
+          }
+        const Number total_norm   = contract(total, total);
+        const Number elastic_norm = contract(elastic, elastic);
+        const Number ratio =
+          lane_sqrt(elastic_norm / lane_max(lane_max(elastic_norm, total_norm), Number(1e-300)));
+        return lane_select(total_norm > 1e-300, lane_max(Number(floor), ratio), Number(1.));
+      }
+
       /**
        * Per-lane quantities carried from the kinematic stage to the force
        * stage, for Lanes<Number>::size elements at once.
@@ -440,6 +468,10 @@ namespace IceImpact
                 // which exerts no end-of-step force (so only the old values work,
                 // consistent with the nodal forces actually applied).
                 const Number stress_work = contract(end_stress_sum, s.strain_increment);
+                const Number hourglass_scale =
+                  settings.tangent_hourglass ?
+                    tangent_scale(s.strain_increment, plastic_strain_change, settings.hourglass_tangent_floor) :
+                    Number(1.);
                 // Q_α ← R Q_α + k Δq_α (rotated with the material, Hughes-Winget).
                 Number Q[4][3];
                 Number hourglass_work = 0.;
@@ -450,7 +482,7 @@ namespace IceImpact
                       for (unsigned int j = 0; j < 3; ++j)
                         rotated +=
                           s.rotation[i][j] * Lane::gather(hourglass_base + 3 * m + j, s.hourglass_offset);
-                      Q[m][i] = keep * (rotated + s.hourglass_force_increment[m][i]);
+                      Q[m][i] = keep * (rotated + hourglass_scale * s.hourglass_force_increment[m][i]);
                       hourglass_work += 0.5 * (rotated + Q[m][i]) * s.hourglass_increment[m][i];
                     }
                 const Number q_new = keep * s.bulk_viscosity;

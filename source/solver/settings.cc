@@ -33,6 +33,20 @@ namespace IceImpact
                         "reproduces the mode stiffness of a fully integrated cube; 0.05 (our "
                         "default, LS-DYNA recommends 0.03-0.05 for stiffness forms) keeps "
                         "bending soft.");
+      prm.declare_entry("Hourglass modulus", "elastic", dealii::Patterns::Selection("elastic|tangent"),
+                        "The modulus the hourglass forces of the one-point hexahedron grow "
+                        "with, for either 'Hourglass control'. 'elastic': the elastic one, "
+                        "whatever the material does. 'tangent': in a step in which the "
+                        "element's point flows plastically, the increments are scaled by the "
+                        "elastic part of its deviatoric strain increment, |dev(de - de_p)| / "
+                        "|dev de|, so that the modes stiffen as the material does and no "
+                        "longer store elastic energy in crushed ice; elastic steps, and "
+                        "materials that do not yield, are unchanged (doc/formulation.md, "
+                        "'Hourglass forces that follow plastic flow').");
+      prm.declare_entry("Hourglass tangent floor", "0.05", dealii::Patterns::Double(0, 1),
+                        "Smallest scale of the hourglass increments of a plastic step with "
+                        "'Hourglass modulus = tangent': perfectly plastic flow would leave the "
+                        "modes without any resistance while it lasts.");
       prm.declare_entry("Vectorized kernel", "true", dealii::Patterns::Bool(),
                         "true: the one-point hexahedra are computed as many at a time as "
                         "the CPU has SIMD lanes for doubles (8 with AVX-512, 4 with AVX2), "
@@ -117,6 +131,8 @@ namespace IceImpact
                                    HourglassControl::assumed_strain :
                                    HourglassControl::stiffness;
       hourglass_coefficient    = get_number(prm, "Hourglass coefficient");
+      tangent_hourglass        = prm.get("Hourglass modulus") == "tangent";
+      hourglass_tangent_floor  = get_number(prm, "Hourglass tangent floor");
       vectorized               = prm.get_bool("Vectorized kernel");
       bulk_viscosity           = prm.get_bool("Bulk viscosity");
       bulk_viscosity_quadratic = get_number(prm, "Bulk viscosity quadratic");

@@ -38,6 +38,16 @@ namespace IceImpact
        */
       double hourglass_coefficient = 0.05;
       /**
+       * The modulus the hourglass forces grow with: the elastic one, or the
+       * element's tangent along this step's strain increment, the ratio
+       * |dev(Δε − Δε_p)| / |dev Δε| of its elastic part, bounded below by
+       * hourglass_tangent_floor (doc/formulation.md, "Hourglass forces that
+       * follow plastic flow").
+       */
+      bool tangent_hourglass = false;
+      /** Smallest scale of the hourglass increments of a plastic step. */
+      double hourglass_tangent_floor = 0.05;
+      /**
        * One-point hexahedra computed several at a time, one per SIMD lane
        * (utilities/simd_lanes.h); false: one at a time, the same arithmetic (the
        * reference the vectorised kernel is tested against).
