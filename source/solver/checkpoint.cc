@@ -202,10 +202,70 @@ namespace IceImpact
     }
 
 
+    std::vector<double *>
+    ExplicitSolver::summed_accumulators()
+    {
+      return {&accumulated.kinetic,        &accumulated.elastic,        &accumulated.plastic,
+              &accumulated.contact,        &accumulated.hourglass,      &accumulated.bulk_viscosity,
+              &accumulated.external_work,  &accumulated.eroded_kinetic, &accumulated.eroded_internal,
+              &accumulated.initial_kinetic, &accumulated.damping,       &kinetic_product,
+              &mass_eroded};
+    }
+
+
+    std::size_t
+    ExplicitSolver::cell_record_size(const unsigned int history_stride, const unsigned int max_points)
+    {
+      return 1 + ElementArrays::Record::packed_size(history_stride, max_points) +
+             8 * 3 * nodal_fields().size() * sizeof(double);
+    }
+
+
     void
     ExplicitSolver::save_checkpoint(const std::string &directory, const std::string &caller_state)
     {
-      const unsigned int rank = Utilities::MPI::this_mpi_process(communicator);
+      const unsigned int owned_cells = write_cell_records(directory);
+      std::vector<std::vector<double>> interface_global;
+      std::vector<double>              interface_local_sizes;
+      const auto all_local = Utilities::MPI::gather(communicator, rank_shares(interface_global, interface_local_sizes), 0);
+      const auto all_cells = Utilities::MPI::gather(communicator, owned_cells, 0);
+      if (Utilities::MPI::this_mpi_process(communicator) != 0)
+        return;
+
+      std::ofstream out(directory + "/solver.txt");
+      out << "# IceImpact checkpoint: key, number of values, values; then the run's state\n";
+      write_row(out, "format", {double(format_version)});
+      write_row(out, "ranks", {double(all_local.size())});
+      std::vector<double> cells(all_cells.begin(), all_cells.end());
+      write_row(out, "cells_per_rank", cells);
+      write_row(out, "record_size", {double(cell_record_size(elements.history_stride, elements.max_points))});
+      write_row(out, "history_stride", {double(elements.history_stride)});
+      write_row(out, "max_points", {double(elements.max_points)});
+      write_row(out, "nodal_fields", {double(nodal_fields().size())});
+      write_row(out, "parts", {double(parts.size())});
+      write_row(out, "interfaces", {double(interfaces.size())});
+      write_row(out, "time", {current_time});
+      write_row(out, "time_step", {dt});
+      write_row(out, "safety_factor", {time.safety_factor});
+      write_row(out, "step", {double(step_number)});
+      write_row(out, "steps_since_dt_update", {double(steps_since_dt_update)});
+      write_row(out, "steps_since_removal", {double(steps_since_removal)});
+      write_row(out, "total_eroded", {double(total_eroded)});
+      write_row(out, "body_eroded", {double(body_eroded)});
+      for (unsigned int k = 0; k < interfaces.size(); ++k)
+        write_row(out, "interface_" + std::to_string(k), interface_global[k]);
+      write_row(out, "interface_local_sizes", interface_local_sizes);
+      for (unsigned int r = 0; r < all_local.size(); ++r)
+        write_row(out, "local_" + std::to_string(r), all_local[r]);
+      out << "caller\n" << caller_state;
+      out.close();
+      AssertThrow(out, ExcMessage("cannot write '" + directory + "/solver.txt'"));
+    }
+
+
+    unsigned int
+    ExplicitSolver::write_cell_records(const std::string &directory)
+    {
       // Nodal values with current ghosts, without touching the solver's own
       // vectors (whose ghost entries the run does not use).
       std::vector<VectorType> fields;
@@ -214,17 +274,14 @@ namespace IceImpact
       for (VectorType &field : fields)
         field.update_ghost_values();
       const unsigned int n_values    = 3 * fields.size();
-      const std::size_t  record_size =
-        ElementArrays::Record::packed_size(elements.history_stride, elements.max_points);
-      const std::size_t  size        = 1 + record_size + 8 * n_values * sizeof(double);
+      const std::size_t  record_size = ElementArrays::Record::packed_size(elements.history_stride, elements.max_points);
+      const std::size_t  size        = cell_record_size(elements.history_stride, elements.max_points);
       std::vector<int>   element_of(triangulation.n_active_cells(), -1);
       for (unsigned int e = 0; e < elements.size(); ++e)
         element_of[element_cells[e]->active_cell_index()] = e;
 
       // This rank's cells are positions [first, first + n) of the partition.
-      const auto position = [&](const auto &cell) {
-        return cell_position[cell->id().get_coarse_cell_id()];
-      };
+      const auto position = [&](const auto &cell) { return cell_position[cell->id().get_coarse_cell_id()]; };
       unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -263,23 +320,26 @@ namespace IceImpact
                 for (unsigned int c = 0; c < 3; ++c)
                   values[v * n_values + 3 * k + c] = fields[k](dofs[3 * v + c]);
           }
-      transfer_records(communicator, directory + "/cells.data", MPI_MODE_CREATE | MPI_MODE_WRONLY,
-                       first, owned_cells, size, bytes.data());
+      transfer_records(communicator, directory + "/cells.data", MPI_MODE_CREATE | MPI_MODE_WRONLY, first,
+                       owned_cells, size, bytes.data());
+      return owned_cells;
+    }
 
-      // This rank's shares of the summed accumulators.
-      std::vector<double> local = {accumulated.kinetic,        accumulated.elastic,
-                                   accumulated.plastic,        accumulated.contact,
-                                   accumulated.hourglass,      accumulated.bulk_viscosity,
-                                   accumulated.external_work,  accumulated.eroded_kinetic,
-                                   accumulated.eroded_internal, accumulated.initial_kinetic,
-                                   accumulated.damping,
-                                   kinetic_product,            mass_eroded,
-                                   static_cast<double>(failed_not_removed),
-                                   static_cast<double>(failed_in_tension)};
+
+    std::vector<double>
+    ExplicitSolver::rank_shares(std::vector<std::vector<double>> &interface_global,
+                                std::vector<double> &             interface_local_sizes)
+    {
+      // summed_accumulators() and restore_rank_shares() give the order.
+      std::vector<double> local;
+      for (const double *x : summed_accumulators())
+        local.push_back(*x);
+      local.push_back(failed_not_removed);
+      local.push_back(failed_in_tension);
       local.insert(local.end(), part_eroded_internal.begin(), part_eroded_internal.end());
       local.insert(local.end(), interface_work.begin(), interface_work.end());
-      std::vector<std::vector<double>> interface_global(interfaces.size());
-      std::vector<double>              interface_local_sizes;
+      interface_global.assign(interfaces.size(), {});
+      interface_local_sizes.clear();
       for (unsigned int k = 0; k < interfaces.size(); ++k)
         {
           std::vector<double> interface_local;
@@ -287,39 +347,32 @@ namespace IceImpact
           interface_local_sizes.push_back(interface_local.size());
           local.insert(local.end(), interface_local.begin(), interface_local.end());
         }
-      const auto all_local = Utilities::MPI::gather(communicator, local, 0);
-      const auto all_cells = Utilities::MPI::gather(communicator, owned_cells, 0);
-      if (rank != 0)
-        return;
+      return local;
+    }
 
-      std::ofstream out(directory + "/solver.txt");
-      out << "# IceImpact checkpoint: key, number of values, values; then the run's state\n";
-      write_row(out, "format", {double(format_version)});
-      write_row(out, "ranks", {double(all_local.size())});
-      std::vector<double> cells(all_cells.begin(), all_cells.end());
-      write_row(out, "cells_per_rank", cells);
-      write_row(out, "record_size", {double(size)});
-      write_row(out, "history_stride", {double(elements.history_stride)});
-      write_row(out, "max_points", {double(elements.max_points)});
-      write_row(out, "nodal_fields", {double(fields.size())});
-      write_row(out, "parts", {double(parts.size())});
-      write_row(out, "interfaces", {double(interfaces.size())});
-      write_row(out, "time", {current_time});
-      write_row(out, "time_step", {dt});
-      write_row(out, "safety_factor", {time.safety_factor});
-      write_row(out, "step", {double(step_number)});
-      write_row(out, "steps_since_dt_update", {double(steps_since_dt_update)});
-      write_row(out, "steps_since_removal", {double(steps_since_removal)});
-      write_row(out, "total_eroded", {double(total_eroded)});
-      write_row(out, "body_eroded", {double(body_eroded)});
+
+    void
+    ExplicitSolver::restore_rank_shares(const std::vector<double> &             local,
+                                        const std::vector<std::vector<double>> &interface_global,
+                                        const std::vector<double> &             interface_local_sizes)
+    {
+      unsigned int i = 0;
+      for (double *x : summed_accumulators())
+        *x = local.at(i++);
+      failed_not_removed = local.at(i++);
+      failed_in_tension  = local.at(i++);
+      for (double &x : part_eroded_internal)
+        x = local.at(i++);
+      for (double &x : interface_work)
+        x = local.at(i++);
       for (unsigned int k = 0; k < interfaces.size(); ++k)
-        write_row(out, "interface_" + std::to_string(k), interface_global[k]);
-      write_row(out, "interface_local_sizes", interface_local_sizes);
-      for (unsigned int r = 0; r < all_local.size(); ++r)
-        write_row(out, "local_" + std::to_string(r), all_local[r]);
-      out << "caller\n" << caller_state;
-      out.close();
-      AssertThrow(out, ExcMessage("cannot write '" + directory + "/solver.txt'"));
+        {
+          const unsigned int        n = interface_local_sizes.at(k);
+          const std::vector<double> interface_local(local.begin() + i, local.begin() + i + n);
+          i += n;
+          interfaces[k]->setup(contact_view(), false);
+          interfaces[k]->load_state(interface_global[k], interface_local);
+        }
     }
 
 
@@ -338,23 +391,18 @@ namespace IceImpact
                           "that wrote it (its parameters.prm)");
       };
       AssertThrow(file.value("parts") == parts.size(), mismatch("the number of body components"));
-      AssertThrow(file.value("interfaces") == interfaces.size(),
-                  mismatch("the list of contact interfaces"));
-
-      interface_histories.resize(interfaces.size()); // the vectors are set up below
-      const std::vector<VectorType *> fields   = nodal_fields();
-      const unsigned int              n_values = 3 * fields.size();
-      const unsigned int              stride   = file.value("history_stride");
-      const unsigned int              points   = file.value("max_points");
-      AssertThrow(file.value("nodal_fields") == fields.size(), mismatch("the nodal fields"));
-      const std::size_t record_size = ElementArrays::Record::packed_size(stride, points);
-      const std::size_t size        = 1 + record_size + 8 * n_values * sizeof(double);
-      AssertThrow(file.value("record_size") == size, mismatch("the size of the element history"));
+      AssertThrow(file.value("interfaces") == interfaces.size(), mismatch("the list of contact interfaces"));
+      interface_histories.resize(interfaces.size()); // the vectors are set up with the mesh
+      AssertThrow(file.value("nodal_fields") == nodal_fields().size(), mismatch("the nodal fields"));
+      const unsigned int stride = file.value("history_stride");
+      const unsigned int points = file.value("max_points");
+      AssertThrow(file.value("record_size") == cell_record_size(stride, points),
+                  mismatch("the size of the element history"));
 
       // On the same number of ranks each rank gets back the cells it had
       // (the partition follows the erosion); otherwise the cut by weights.
-      const unsigned int saved_ranks = file.value("ranks");
-      const auto &       counts      = file["cells_per_rank"];
+      const unsigned int        saved_ranks = file.value("ranks");
+      const auto &              counts      = file["cells_per_rank"];
       std::vector<unsigned int> cells_per_rank;
       if (saved_ranks == n_ranks)
         cells_per_rank.assign(counts.begin(), counts.end());
@@ -362,22 +410,71 @@ namespace IceImpact
       create_coarse_mesh(cells_per_rank);
       AssertThrow(cell_position.size() == n_cells, mismatch("the mesh"));
       release_body_meshes();
-      const auto position = [&](const auto &cell) {
-        return cell_position[cell->id().get_coarse_cell_id()];
-      };
-      const auto owned_count = [&]() {
-        unsigned int n = 0;
-        for (const auto &cell : triangulation.active_cell_iterators())
-          n += cell->is_locally_owned();
-        return n;
-      };
-      unsigned int first = std::numeric_limits<unsigned int>::max();
+      read_cell_records(directory, stride, points);
+
+      // On the same number of ranks each rank takes back its own shares;
+      // otherwise rank 0 takes the sums (the totals are what matter).
+      std::vector<double> local;
+      if (saved_ranks == n_ranks)
+        local = file["local_" + std::to_string(rank)];
+      else
+        {
+          local = file["local_0"];
+          for (unsigned int r = 1; r < saved_ranks; ++r)
+            {
+              const auto &row = file["local_" + std::to_string(r)];
+              AssertThrow(row.size() == local.size(), mismatch("the saved rank data"));
+              for (unsigned int i = 0; i < local.size(); ++i)
+                local[i] += row[i];
+            }
+          if (rank != 0)
+            std::fill(local.begin(), local.end(), 0.);
+        }
+      std::vector<std::vector<double>> interface_global;
+      for (unsigned int k = 0; k < interfaces.size(); ++k)
+        interface_global.push_back(file["interface_" + std::to_string(k)]);
+      restore_rank_shares(local, interface_global, file["interface_local_sizes"]);
+
+      current_time          = file.value("time");
+      dt                    = file.value("time_step");
+      step_number           = file.value("step");
+      steps_since_dt_update = file.value("steps_since_dt_update");
+      steps_since_removal   = file.value("steps_since_removal");
+      total_eroded          = file.value("total_eroded");
+      body_eroded           = file.value("body_eroded") != 0;
+      // The pressure faces' forces of the last step, for the trapezoidal
+      // work of the next: they were computed from the state just restored,
+      // so computing them again gives the same bits.
+      for (PressureFace &face : pressure_faces)
+        face.force = pressure_face_force(face, current_time);
+      // A resume after a failure may ask for a smaller step.
+      if (time.fixed_time_step > 0)
+        dt = time.fixed_time_step;
+      else if (time.safety_factor < file.value("safety_factor"))
+        dt *= time.safety_factor / file.value("safety_factor");
+      return file.caller;
+    }
+
+
+    void
+    ExplicitSolver::read_cell_records(const std::string &directory, const unsigned int stride,
+                                      const unsigned int points)
+    {
+      const std::vector<VectorType *> fields      = nodal_fields();
+      const unsigned int              n_values    = 3 * fields.size();
+      const std::size_t               record_size = ElementArrays::Record::packed_size(stride, points);
+      const std::size_t               size        = cell_record_size(stride, points);
+      const auto position = [&](const auto &cell) { return cell_position[cell->id().get_coarse_cell_id()]; };
+      unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
-          first = std::min<unsigned int>(first, position(cell));
-      std::vector<char> bytes(owned_count() * size);
-      transfer_records(communicator, directory + "/cells.data", MPI_MODE_RDONLY, first, owned_count(),
-                       size, bytes.data());
+          {
+            first = std::min<unsigned int>(first, position(cell));
+            ++owned_cells;
+          }
+      std::vector<char> bytes(owned_cells * size);
+      transfer_records(communicator, directory + "/cells.data", MPI_MODE_RDONLY, first, owned_cells, size,
+                       bytes.data());
       const auto record_of = [&](const auto &cell) { return &bytes[(position(cell) - first) * size]; };
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
@@ -385,7 +482,7 @@ namespace IceImpact
       interface_work.assign(interfaces.size(), 0.);
       distribute_and_build();
 
-      ElementArrays     previous;
+      ElementArrays previous;
       previous.history_stride = stride;
       previous.max_points     = points;
       std::vector<int>                     previous_index(triangulation.n_active_cells(), -1);
@@ -424,66 +521,6 @@ namespace IceImpact
         field->update_ghost_values();
       build_elements(&previous, previous_index);
       build_nodal_data();
-
-      // On the same number of ranks each rank takes back its own shares;
-      // otherwise rank 0 takes the sums (the totals are what matter).
-      std::vector<double> local;
-      if (saved_ranks == n_ranks)
-        local = file["local_" + std::to_string(rank)];
-      else
-        {
-          local = file["local_0"];
-          for (unsigned int r = 1; r < saved_ranks; ++r)
-            {
-              const auto &row = file["local_" + std::to_string(r)];
-              AssertThrow(row.size() == local.size(), mismatch("the saved rank data"));
-              for (unsigned int i = 0; i < local.size(); ++i)
-                local[i] += row[i];
-            }
-          if (rank != 0)
-            std::fill(local.begin(), local.end(), 0.);
-        }
-      unsigned int i = 0;
-      for (double *x : {&accumulated.kinetic, &accumulated.elastic, &accumulated.plastic,
-                        &accumulated.contact, &accumulated.hourglass, &accumulated.bulk_viscosity,
-                        &accumulated.external_work, &accumulated.eroded_kinetic,
-                        &accumulated.eroded_internal, &accumulated.initial_kinetic,
-                        &accumulated.damping, &kinetic_product,
-                        &mass_eroded})
-        *x = local.at(i++);
-      failed_not_removed = local.at(i++);
-      failed_in_tension  = local.at(i++);
-      for (double &x : part_eroded_internal)
-        x = local.at(i++);
-      for (double &x : interface_work)
-        x = local.at(i++);
-      for (unsigned int k = 0; k < interfaces.size(); ++k)
-        {
-          const unsigned int        n = file["interface_local_sizes"].at(k);
-          const std::vector<double> interface_local(local.begin() + i, local.begin() + i + n);
-          i += n;
-          interfaces[k]->setup(contact_view(), false);
-          interfaces[k]->load_state(file["interface_" + std::to_string(k)], interface_local);
-        }
-
-      current_time          = file.value("time");
-      dt                    = file.value("time_step");
-      step_number           = file.value("step");
-      steps_since_dt_update = file.value("steps_since_dt_update");
-      steps_since_removal   = file.value("steps_since_removal");
-      total_eroded          = file.value("total_eroded");
-      body_eroded           = file.value("body_eroded") != 0;
-      // The pressure faces' forces of the last step, for the trapezoidal
-      // work of the next: they were computed from the state just restored,
-      // so computing them again gives the same bits.
-      for (PressureFace &face : pressure_faces)
-        face.force = pressure_face_force(face, current_time);
-      // A resume after a failure may ask for a smaller step.
-      if (time.fixed_time_step > 0)
-        dt = time.fixed_time_step;
-      else if (time.safety_factor < file.value("safety_factor"))
-        dt *= time.safety_factor / file.value("safety_factor");
-      return file.caller;
     }
 
 

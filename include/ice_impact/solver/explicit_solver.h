@@ -378,6 +378,31 @@ namespace IceImpact
       /** The finite elements of the collection: active cells, and departed (eroded) ones. */
       static constexpr unsigned int active_fe = 0, eroded_fe = 1;
 
+      // The parts of a checkpoint (checkpoint.cc).
+      /**
+       * The accumulators each rank holds a share of, in the one order in
+       * which a checkpoint writes and reads them.
+       */
+      std::vector<double *>
+      summed_accumulators();
+      /** Bytes of a cell's record in cells.data: a flag, the element record, the nodal values. */
+      std::size_t
+      cell_record_size(const unsigned int history_stride, const unsigned int max_points);
+      /** This rank's cell records into DIR/cells.data (collective); returns how many. */
+      unsigned int
+      write_cell_records(const std::string &directory);
+      /** The mesh, elements and nodal values from DIR/cells.data, on the coarse mesh just created. */
+      void
+      read_cell_records(const std::string &directory, const unsigned int stride, const unsigned int points);
+      /** This rank's shares of the summed accumulators, then each interface's local state. */
+      std::vector<double>
+      rank_shares(std::vector<std::vector<double>> &interface_global, std::vector<double> &interface_local_sizes);
+      /** The inverse of rank_shares(). */
+      void
+      restore_rank_shares(const std::vector<double> &             local,
+                          const std::vector<std::vector<double>> &interface_global,
+                          const std::vector<double> &             interface_local_sizes);
+
       // The stages of advance(), in their order.
       /** u^{n+1} = u^n + Δt v^{n+½}. */
       void
