@@ -467,6 +467,24 @@ namespace IceImpact
        */
       void
       build_elements(const ElementArrays *previous, const std::vector<int> &previous_index);
+      /** The owned cells with elements, sorted into the kernel's ranges (which it sets). */
+      std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>
+      cells_in_ranges();
+      bool
+      is_solid_shell(const typename dealii::DoFHandler<3>::active_cell_iterator &cell) const;
+      /** The local vector offsets of the cell's nodes, in the element's vertex @p order. */
+      std::array<unsigned int, 8>
+      element_nodes(const typename dealii::DoFHandler<3>::active_cell_iterator &cell,
+                    const std::array<unsigned int, 8> &                         order) const;
+      /** A new element's reference volume, density, thickness points and pair mass. */
+      void
+      initialize_element(ElementArrays &next, const unsigned int e,
+                         const typename dealii::DoFHandler<3>::active_cell_iterator &cell, const double (&X)[8][3],
+                         const std::array<unsigned int, 8> &order) const;
+      /** The step factor of its held directions and the size-dependent failure scales of element @p e. */
+      void
+      set_element_scales(ElementArrays &next, const unsigned int e,
+                         const typename dealii::DoFHandler<3>::active_cell_iterator &cell) const;
       /**
        * Warns of the elements of crack-band materials too large to soften
        * without snap-back (h_e ≥ 2 G_f K / σ_t², doc/ice_model.md, "Crack
