@@ -1,0 +1,209 @@
+// Building the element arrays from the owned cells (ExplicitSolver::build_elements):
+// the kernel's ranges, the nodes in each element's vertex order, a new
+// element's reference data and the size-dependent scales of every element.
+
+#include <deal.II/base/mpi.h>
+
+#include <ice_impact/solver/explicit_solver.h>
+#include <ice_impact/solver/hexahedron.h>
+#include <ice_impact/solver/solid_shell_kernel.h>
+#include <ice_impact/solver/stable_step_factor.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace IceImpact
+{
+  namespace Solver
+  {
+    using namespace dealii;
+
+    namespace
+    {
+      std::string
+      format(const double x)
+      {
+        std::ostringstream s;
+        s << x;
+        return s.str();
+      }
+    } // namespace
+
+
+    void
+    ExplicitSolver::build_elements(const ElementArrays *     previous,
+                                   const std::vector<int> &previous_index)
+    {
+      std::vector<typename DoFHandler<3>::active_cell_iterator> cells = cells_in_ranges();
+      ElementArrays next;
+      // One stride for all: the longest history of the run's materials.
+      next.history_stride = 0;
+      for (const Body &b : bodies)
+        next.history_stride = std::max<unsigned int>(next.history_stride, b.material->history_names().size());
+      next.resize(cells.size());
+      next.max_points = 0;
+      for (const Body &b : bodies)
+        if (b.technology == ElementTechnology::solid_shell)
+          next.max_points = element_settings.solid_shell.thickness_points;
+      for (unsigned int e = 0; e < cells.size(); ++e)
+        {
+          const bool shell = is_solid_shell(cells[e]);
+          double     X[8][3];
+          for (unsigned int I = 0; I < 8; ++I)
+            for (unsigned int c = 0; c < 3; ++c)
+              X[I][c] = cells[e]->vertex(I)[c];
+          // Solid shells: the local vertex order with ζ across the thickness.
+          std::array<unsigned int, 8> order = {{0, 1, 2, 3, 4, 5, 6, 7}};
+          if (shell)
+            order = SolidShell::thickness_order(X);
+          next.nodes[e] = element_nodes(cells[e], order);
+          const int old = previous ? previous_index[cells[e]->active_cell_index()] : -1;
+          if (old >= 0)
+            next.assign(e, previous->record(old));
+          else
+            initialize_element(next, e, cells[e], X, order);
+          next.cell_index[e] = cells[e]->active_cell_index();
+          set_element_scales(next, e, cells[e]);
+        }
+      elements      = std::move(next);
+      element_cells = std::move(cells);
+
+      std::vector<NonlocalAverage::Range> averaged;
+      for (const ElementRange &range : ranges)
+        if (!range.solid_shell)
+          averaged.push_back({range.begin, range.end, parts[range.part].body,
+                              material_of(range).nonlocal_failure_length(),
+                              material_of(range).nonlocal_failure_strain()});
+      nonlocal_average.reinit(averaged, elements, displacement, communicator);
+    }
+
+
+    bool
+    ExplicitSolver::is_solid_shell(const typename DoFHandler<3>::active_cell_iterator &cell) const
+    {
+      return bodies[parts[cell->material_id()].body].technology == ElementTechnology::solid_shell;
+    }
+
+
+    std::vector<typename DoFHandler<3>::active_cell_iterator>
+    ExplicitSolver::cells_in_ranges()
+    {
+      std::vector<typename DoFHandler<3>::active_cell_iterator> cells;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && has_element[cell->active_cell_index()])
+          cells.push_back(cell);
+      // Each part (so each material) one contiguous range for the kernel,
+      // its boundary elements first: they add forces to ghost entries,
+      // which go to their owners while the interior elements are computed
+      // (advance()).
+      const auto key = [&](const auto &cell) {
+        return std::make_pair(!boundary_cell[cell->active_cell_index()], cell->material_id());
+      };
+      std::stable_sort(cells.begin(), cells.end(), [&](const auto &a, const auto &b) { return key(a) < key(b); });
+      ranges.clear();
+      for (unsigned int e = 0; e < cells.size(); ++e)
+        if (e == 0 || key(cells[e - 1]) != key(cells[e]))
+          ranges.push_back({e, e + 1, cells[e]->material_id(), is_solid_shell(cells[e]),
+                            static_cast<bool>(boundary_cell[cells[e]->active_cell_index()])});
+        else
+          ranges.back().end = e + 1;
+      return cells;
+    }
+
+
+    std::array<unsigned int, 8>
+    ExplicitSolver::element_nodes(const typename DoFHandler<3>::active_cell_iterator &cell,
+                                  const std::array<unsigned int, 8> &                 order) const
+    {
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      cell->get_dof_indices(dofs);
+      const auto &                partitioner = *displacement.get_partitioner();
+      std::array<unsigned int, 8> nodes;
+      for (unsigned int I = 0; I < 8; ++I)
+        {
+          const unsigned int first = partitioner.global_to_local(dofs[3 * order[I]]);
+          // The kernel relies on a node's 3 components being adjacent.
+          AssertThrow(partitioner.global_to_local(dofs[3 * order[I] + 1]) == first + 1 &&
+                        partitioner.global_to_local(dofs[3 * order[I] + 2]) == first + 2,
+                      ExcMessage("node components are not stored contiguously"));
+          nodes[I] = first;
+        }
+      return nodes;
+    }
+
+
+    void
+    ExplicitSolver::initialize_element(ElementArrays &next, const unsigned int e,
+                                       const typename DoFHandler<3>::active_cell_iterator &cell,
+                                       const double (&X)[8][3], const std::array<unsigned int, 8> &order) const
+    {
+      double a[8][3], g[8][3];
+      Hexahedron::to_modes(X, a);
+      next.reference_volume[e] = Hexahedron::volume_gradient(a, g);
+      next.density[e]          = bodies[parts[cell->material_id()].body].material->density();
+      next.hourglass[e].fill(0.);
+      next.pair_mass[e] = {{0, 0, 0}};
+      if (is_solid_shell(cell))
+        {
+          const SolidShellSettings &shell = element_settings.solid_shell;
+          next.add_points(e, shell.thickness_points);
+          double Xl[8][3];
+          for (unsigned int I = 0; I < 8; ++I)
+            for (unsigned int c = 0; c < 3; ++c)
+              Xl[I][c] = X[order[I]][c];
+          if (shell.mass_scaling)
+            next.pair_mass[e] =
+              SolidShell::pair_mass(Xl, next.density[e], shell.mass_scaling_ratio, shell.mass_scaling_length);
+        }
+      next.internal_energy[e] = next.hourglass_energy[e] = next.bulk_viscosity[e] = 0;
+      AssertThrow(next.reference_volume[e] > 0,
+                  ExcMessage("the mesh has an inverted or degenerate cell at " + format(cell->center()[0]) + ", " +
+                             format(cell->center()[1]) + ", " + format(cell->center()[2])));
+    }
+
+
+    void
+    ExplicitSolver::set_element_scales(ElementArrays &next, const unsigned int e,
+                                       const typename DoFHandler<3>::active_cell_iterator &cell) const
+    {
+      // Held directions from the current neighbours (they change with
+      // erosion, so for old elements too; doc/formulation.md, "Stable
+      // time step of poorly connected elements").
+      next.step_factor[e]          = 1.;
+      next.fade_rate[e]            = 0.;
+      next.softening_strain[e]     = 0.;
+      next.failure_strain_scale[e] = 1.;
+      if (is_solid_shell(cell))
+        return;
+      const Material::Interface &material = *bodies[parts[cell->material_id()].body].material;
+      const double               size     = std::cbrt(next.reference_volume[e]);
+      // A crack crosses the element, of size h_e = V^(1/3), in
+      // h_e / v_c (doc/ice_model.md, "Tensile failure at crack speed").
+      if (material.crack_speed() > 0)
+        next.fade_rate[e] = material.crack_speed() / size;
+      // The crack band's softening strain 2 G_f / (σ_t h_e)
+      // (doc/ice_model.md, "Crack band").
+      if (material.fracture_energy() > 0)
+        next.softening_strain[e] = 2. * material.fracture_energy() / (material.tensile_strength() * size);
+      // ε_eq h_e / h_ref > ε_f: the failure displacement of an
+      // element of size h_ref (doc/ice_model.md, "Size-regularised
+      // strain criterion").
+      if (material.failure_regularisation_size() > 0)
+        next.failure_strain_scale[e] = size / material.failure_regularisation_size();
+      std::array<Support, 3> support;
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          unsigned int held = 0;
+          for (const unsigned int f : {2 * d, 2 * d + 1})
+            {
+              const int neighbor = face_neighbors[cell->active_cell_index()][f];
+              held += neighbor >= 0 && has_element[neighbor];
+            }
+          support[d] = held == 0 ? Support::free : held == 1 ? Support::one_side : Support::both_sides;
+        }
+      if (material.p_wave_modulus() > 0)
+        next.step_factor[e] = stable_step_factor(support, material.lame_lambda() / material.p_wave_modulus());
+    }
+  } // namespace Solver
+} // namespace IceImpact
