@@ -12,6 +12,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <ice_impact/solver/checkpoint.h>
+#include <ice_impact/solver/cell_record.h>
 #include <ice_impact/utilities/input_error.h>
 #include <ice_impact/utilities/warnings.h>
 
@@ -216,8 +217,7 @@ namespace IceImpact
     std::size_t
     ExplicitSolver::cell_record_size(const unsigned int history_stride, const unsigned int max_points)
     {
-      return 1 + ElementArrays::Record::packed_size(history_stride, max_points) +
-             8 * 3 * nodal_fields().size() * sizeof(double);
+      return CellRecord(history_stride, max_points, 3 * nodal_fields().size()).size();
     }
 
 
@@ -273,9 +273,9 @@ namespace IceImpact
         fields.emplace_back(*field); // copies the owned entries only
       for (VectorType &field : fields)
         field.update_ghost_values();
-      const unsigned int n_values    = 3 * fields.size();
-      const std::size_t  record_size = ElementArrays::Record::packed_size(elements.history_stride, elements.max_points);
-      const std::size_t  size        = cell_record_size(elements.history_stride, elements.max_points);
+      const unsigned int n_values = 3 * fields.size();
+      const CellRecord   layout(elements.history_stride, elements.max_points, n_values);
+      const std::size_t  size = layout.size();
       std::vector<int>   element_of(triangulation.n_active_cells(), -1);
       for (unsigned int e = 0; e < elements.size(); ++e)
         element_of[element_cells[e]->active_cell_index()] = e;
@@ -297,24 +297,24 @@ namespace IceImpact
             const int e = element_of[cell->active_cell_index()];
             AssertThrow(position(cell) - first < owned_cells, ExcInternalError());
             char *record = &bytes[(position(cell) - first) * size];
-            // 2: a departed cell, which keeps its DoFs until compaction.
-            // Its nodal values are written too: a node may be owned by
-            // this rank through departed cells only, while another rank's
-            // element uses it as a ghost, and on resume the owner's value
-            // is the one every rank gets.
+            // A departed cell keeps its DoFs until compaction. Its nodal
+            // values are written too: a node may be owned by this rank
+            // through departed cells only, while another rank's element
+            // uses it as a ghost, and on resume the owner's value is the
+            // one every rank gets.
             if (e < 0)
               {
-                record[0] = cell->active_fe_index() == active_fe ? 2 : 0;
-                if (record[0] == 0)
+                layout.write(record, cell->active_fe_index() == active_fe ? CellRecord::departed : CellRecord::empty);
+                if (CellRecord::kind(record) == CellRecord::empty)
                   continue;
               }
             else
               {
-                record[0] = 1;
-                elements.record(e).pack(record + 1);
+                const ElementArrays::Record element = elements.record(e);
+                layout.write(record, CellRecord::element, &element);
               }
             cell->get_dof_indices(dofs);
-            double *values = reinterpret_cast<double *>(record + 1 + record_size);
+            double *values = layout.nodal_values(record);
             for (unsigned int v = 0; v < 8; ++v)
               for (unsigned int k = 0; k < fields.size(); ++k)
                 for (unsigned int c = 0; c < 3; ++c)
@@ -460,10 +460,10 @@ namespace IceImpact
     ExplicitSolver::read_cell_records(const std::string &directory, const unsigned int stride,
                                       const unsigned int points)
     {
-      const std::vector<VectorType *> fields      = nodal_fields();
-      const unsigned int              n_values    = 3 * fields.size();
-      const std::size_t               record_size = ElementArrays::Record::packed_size(stride, points);
-      const std::size_t               size        = cell_record_size(stride, points);
+      const std::vector<VectorType *> fields   = nodal_fields();
+      const unsigned int              n_values = 3 * fields.size();
+      const CellRecord                layout(stride, points, n_values);
+      const std::size_t               size = layout.size();
       const auto position = [&](const auto &cell) { return cell_position[cell->id().get_coarse_cell_id()]; };
       unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
       for (const auto &cell : triangulation.active_cell_iterators())
@@ -478,7 +478,7 @@ namespace IceImpact
       const auto record_of = [&](const auto &cell) { return &bytes[(position(cell) - first) * size]; };
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
-          cell->set_active_fe_index(record_of(cell)[0] ? active_fe : eroded_fe);
+          cell->set_active_fe_index(CellRecord::kind(record_of(cell)) != CellRecord::empty ? active_fe : eroded_fe);
       interface_work.assign(interfaces.size(), 0.);
       distribute_and_build();
 
@@ -493,26 +493,26 @@ namespace IceImpact
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            has_element[cell->active_cell_index()] = record_of(cell)[0] == 1;
-            departed += record_of(cell)[0] == 2;
+            has_element[cell->active_cell_index()] = CellRecord::kind(record_of(cell)) == CellRecord::element;
+            departed += CellRecord::kind(record_of(cell)) == CellRecord::departed;
           }
       exchange_element_flags();
       departed_cells = Utilities::MPI::sum(departed, communicator);
       for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && record_of(cell)[0] != 0)
+        if (cell->is_locally_owned() && CellRecord::kind(record_of(cell)) != CellRecord::empty)
           {
             const char *  record = record_of(cell);
-            const double *values = reinterpret_cast<const double *>(record + 1 + record_size);
+            const double *values = layout.nodal_values(record);
             cell->get_dof_indices(dofs);
             for (unsigned int v = 0; v < 8; ++v)
               for (unsigned int k = 0; k < fields.size(); ++k)
                 for (unsigned int c = 0; c < 3; ++c)
                   (*fields[k])(dofs[3 * v + c]) = values[v * n_values + 3 * k + c];
-            if (record[0] != 1)
+            if (CellRecord::kind(record) != CellRecord::element)
               continue;
             const unsigned int e = previous.size();
             previous.resize(e + 1);
-            previous.assign(e, ElementArrays::Record::unpack(record + 1, stride));
+            previous.assign(e, layout.element_record(record));
             previous_index[cell->active_cell_index()] = e;
           }
       // Entries of ghost nodes were written from this rank's cells; the

@@ -3,6 +3,7 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <ice_impact/solver/cell_record.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_nothing.h>
@@ -204,11 +205,7 @@ namespace IceImpact
           // Each cell carries one record: a flag, its element's entries and
           // its nodes' values.
           const auto is_element = [&](const unsigned int c) { return has_element[c] != 0; };
-          using Record                  = ElementArrays::Record;
-          const std::size_t record_size =
-            Record::packed_size(previous.history_stride, previous.max_points);
-          const std::size_t nodal_size  = 8 * n_values * sizeof(double);
-          const std::size_t size        = 1 + record_size + nodal_size;
+          const CellRecord layout(previous.history_stride, previous.max_points, n_values);
           std::vector<std::tuple<unsigned int, unsigned int, double>> owned; // position, active cell index, weight
           for (const auto &cell : triangulation.active_cell_iterators())
             if (cell->is_locally_owned())
@@ -231,14 +228,14 @@ namespace IceImpact
           CellPartition::migrate(
             triangulation, new_owner,
             [&](const Triangulation<3>::active_cell_iterator &cell) {
-              std::vector<char>  bytes(size, 0);
+              std::vector<char>  bytes(layout.size(), 0);
               const unsigned int c = cell->active_cell_index();
               if (is_element(c))
                 {
-                  bytes[0] = 1;
-                  previous.record(previous_index[c]).pack(&bytes[1]);
+                  const ElementArrays::Record element = previous.record(previous_index[c]);
+                  layout.write(bytes.data(), CellRecord::element, &element);
                   for (unsigned int v = 0; v < 8; ++v)
-                    std::memcpy(&bytes[1 + record_size + v * n_values * sizeof(double)],
+                    std::memcpy(layout.nodal_values(bytes.data()) + v * n_values,
                                 &saved[cell->vertex_index(v) * n_values], n_values * sizeof(double));
                 }
               return bytes;
@@ -250,7 +247,10 @@ namespace IceImpact
             });
           for (const auto &cell : dof_handler.active_cell_iterators())
             if (cell->is_locally_owned())
-              cell->set_active_fe_index(records[cell->active_cell_index()][0] ? active_fe : eroded_fe);
+              cell->set_active_fe_index(CellRecord::kind(records[cell->active_cell_index()].data()) ==
+                                            CellRecord::element ?
+                                          active_fe :
+                                          eroded_fe);
           distribute_and_build();
           previous.resize(0);
           previous_index.assign(triangulation.n_active_cells(), -1);
@@ -258,14 +258,14 @@ namespace IceImpact
             if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
               {
                 const std::vector<char> &bytes = records[cell->active_cell_index()];
-                const double *nodal = reinterpret_cast<const double *>(&bytes[1 + record_size]);
-                std::vector<double> values(nodal, nodal + 8 * n_values);
+                const double *           nodal = layout.nodal_values(bytes.data());
+                std::vector<double>      values(nodal, nodal + 8 * n_values);
                 for_each_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
                   value = values[v * n_values + j];
                 });
                 const unsigned int e = previous.size();
                 previous.resize(e + 1);
-                previous.assign(e, Record::unpack(&bytes[1], previous.history_stride));
+                previous.assign(e, layout.element_record(bytes.data()));
                 previous_index[cell->active_cell_index()] = e;
               }
           // Ghost nodes of ghost cells come from their owners.
