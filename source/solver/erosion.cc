@@ -14,6 +14,7 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <numeric>
 
@@ -178,20 +179,11 @@ namespace IceImpact
                                            std::vector<int> previous_index)
     {
       // Nodal values by vertex, for every node this rank stores.
-      const std::vector<VectorType *> fields = nodal_fields();
-      const unsigned int              n_values = 3 * fields.size();
-      std::vector<double>             saved(triangulation.n_vertices() * n_values);
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      const auto for_each_value = [&](const auto &cell, const auto &action) {
-        cell->get_dof_indices(dofs);
-        for (const unsigned int v : cell->vertex_indices())
-          for (unsigned int k = 0; k < fields.size(); ++k)
-            for (unsigned int c = 0; c < 3; ++c)
-              action(v, 3 * k + c, (*fields[k])(dofs[3 * v + c]));
-      };
+      const unsigned int  n_values = 3 * nodal_fields().size();
+      std::vector<double> saved(triangulation.n_vertices() * n_values);
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
-          for_each_value(cell, [&](const unsigned int v, const unsigned int j, const double value) {
+          for_each_nodal_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
             saved[cell->vertex_index(v) * n_values + j] = value;
           });
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -199,89 +191,105 @@ namespace IceImpact
             !has_element[cell->active_cell_index()])
           cell->set_active_fe_index(eroded_fe);
       if (rebalance)
-        {
-          // Rebalance: cells with elements weigh 1000 times their part's
-          // weight, eroded ones 1, cut along the order of the partition.
-          // Each cell carries one record: a flag, its element's entries and
-          // its nodes' values.
-          const auto is_element = [&](const unsigned int c) { return has_element[c] != 0; };
-          const CellRecord layout(previous.history_stride, previous.max_points, n_values);
-          std::vector<std::tuple<unsigned int, unsigned int, double>> owned; // position, active cell index, weight
-          for (const auto &cell : triangulation.active_cell_iterators())
-            if (cell->is_locally_owned())
-              owned.emplace_back(cell_position[cell->id().get_coarse_cell_id()],
-                                 cell->active_cell_index(),
-                                 is_element(cell->active_cell_index()) ?
-                                   1000 * part_weight(cell->material_id()) :
-                                   1.);
-          std::sort(owned.begin(), owned.end());
-          std::vector<double> weights;
-          for (const auto &[position, c, weight] : owned)
-            weights.push_back(weight);
-          const std::vector<unsigned int> owner_in_order =
-            CellPartition::weighted_owners(weights, communicator);
-          std::vector<unsigned int> new_owner(triangulation.n_active_cells());
-          for (unsigned int k = 0; k < owned.size(); ++k)
-            new_owner[std::get<1>(owned[k])] = owner_in_order[k];
-
-          std::vector<std::vector<char>> records;
-          CellPartition::migrate(
-            triangulation, new_owner,
-            [&](const Triangulation<3>::active_cell_iterator &cell) {
-              std::vector<char>  bytes(layout.size(), 0);
-              const unsigned int c = cell->active_cell_index();
-              if (is_element(c))
-                {
-                  const ElementArrays::Record element = previous.record(previous_index[c]);
-                  layout.write(bytes.data(), CellRecord::element, &element);
-                  for (unsigned int v = 0; v < 8; ++v)
-                    std::memcpy(layout.nodal_values(bytes.data()) + v * n_values,
-                                &saved[cell->vertex_index(v) * n_values], n_values * sizeof(double));
-                }
-              return bytes;
-            },
-            [&](const Triangulation<3>::active_cell_iterator &cell, std::vector<char> &&bytes) {
-              if (records.empty())
-                records.resize(triangulation.n_active_cells());
-              records[cell->active_cell_index()] = std::move(bytes);
-            });
-          for (const auto &cell : dof_handler.active_cell_iterators())
-            if (cell->is_locally_owned())
-              cell->set_active_fe_index(CellRecord::kind(records[cell->active_cell_index()].data()) ==
-                                            CellRecord::element ?
-                                          active_fe :
-                                          eroded_fe);
-          distribute_and_build();
-          previous.resize(0);
-          previous_index.assign(triangulation.n_active_cells(), -1);
-          for (const auto &cell : dof_handler.active_cell_iterators())
-            if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
-              {
-                const std::vector<char> &bytes = records[cell->active_cell_index()];
-                const double *           nodal = layout.nodal_values(bytes.data());
-                std::vector<double>      values(nodal, nodal + 8 * n_values);
-                for_each_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
-                  value = values[v * n_values + j];
-                });
-                const unsigned int e = previous.size();
-                previous.resize(e + 1);
-                previous.assign(e, layout.element_record(bytes.data()));
-                previous_index[cell->active_cell_index()] = e;
-              }
-          // Ghost nodes of ghost cells come from their owners.
-          for (VectorType *field : nodal_fields())
-            field->update_ghost_values();
-        }
+        migrate_cells(previous, previous_index, saved);
       else
         {
           distribute_and_build();
           for (const auto &cell : dof_handler.active_cell_iterators())
             if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
-              for_each_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
+              for_each_nodal_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
                 value = saved[cell->vertex_index(v) * n_values + j];
               });
         }
       build_elements(&previous, previous_index);
+    }
+
+
+    void
+    ExplicitSolver::for_each_nodal_value(
+      const typename DoFHandler<3>::active_cell_iterator &                          cell,
+      const std::function<void(const unsigned int, const unsigned int, double &)> &action)
+    {
+      const std::vector<VectorType *>      fields = nodal_fields();
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      cell->get_dof_indices(dofs);
+      for (const unsigned int v : cell->vertex_indices())
+        for (unsigned int k = 0; k < fields.size(); ++k)
+          for (unsigned int c = 0; c < 3; ++c)
+            action(v, 3 * k + c, (*fields[k])(dofs[3 * v + c]));
+    }
+
+
+    void
+    ExplicitSolver::migrate_cells(ElementArrays &previous, std::vector<int> &previous_index,
+                                  const std::vector<double> &saved)
+    {
+      // Rebalance: cells with elements weigh 1000 times their part's
+      // weight, eroded ones 1, cut along the order of the partition.
+      // Each cell carries one record: a flag, its element's entries and
+      // its nodes' values.
+      const unsigned int n_values   = 3 * nodal_fields().size();
+      const auto         is_element = [&](const unsigned int c) { return has_element[c] != 0; };
+      const CellRecord   layout(previous.history_stride, previous.max_points, n_values);
+      std::vector<std::tuple<unsigned int, unsigned int, double>> owned; // position, active cell index, weight
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          owned.emplace_back(cell_position[cell->id().get_coarse_cell_id()], cell->active_cell_index(),
+                             is_element(cell->active_cell_index()) ? 1000 * part_weight(cell->material_id()) : 1.);
+      std::sort(owned.begin(), owned.end());
+      std::vector<double> weights;
+      for (const auto &[position, c, weight] : owned)
+        weights.push_back(weight);
+      const std::vector<unsigned int> owner_in_order = CellPartition::weighted_owners(weights, communicator);
+      std::vector<unsigned int>       new_owner(triangulation.n_active_cells());
+      for (unsigned int k = 0; k < owned.size(); ++k)
+        new_owner[std::get<1>(owned[k])] = owner_in_order[k];
+
+      std::vector<std::vector<char>> records;
+      CellPartition::migrate(
+        triangulation, new_owner,
+        [&](const Triangulation<3>::active_cell_iterator &cell) {
+          std::vector<char>  bytes(layout.size(), 0);
+          const unsigned int c = cell->active_cell_index();
+          if (is_element(c))
+            {
+              const ElementArrays::Record element = previous.record(previous_index[c]);
+              layout.write(bytes.data(), CellRecord::element, &element);
+              for (unsigned int v = 0; v < 8; ++v)
+                std::memcpy(layout.nodal_values(bytes.data()) + v * n_values, &saved[cell->vertex_index(v) * n_values],
+                            n_values * sizeof(double));
+            }
+          return bytes;
+        },
+        [&](const Triangulation<3>::active_cell_iterator &cell, std::vector<char> &&bytes) {
+          if (records.empty())
+            records.resize(triangulation.n_active_cells());
+          records[cell->active_cell_index()] = std::move(bytes);
+        });
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          cell->set_active_fe_index(CellRecord::kind(records[cell->active_cell_index()].data()) == CellRecord::element ?
+                                      active_fe :
+                                      eroded_fe);
+      distribute_and_build();
+      previous.resize(0);
+      previous_index.assign(triangulation.n_active_cells(), -1);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
+          {
+            const std::vector<char> &bytes = records[cell->active_cell_index()];
+            const double *           nodal = layout.nodal_values(bytes.data());
+            for_each_nodal_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
+              value = nodal[v * n_values + j];
+            });
+            const unsigned int e = previous.size();
+            previous.resize(e + 1);
+            previous.assign(e, layout.element_record(bytes.data()));
+            previous_index[cell->active_cell_index()] = e;
+          }
+      // Ghost nodes of ghost cells come from their owners.
+      for (VectorType *field : nodal_fields())
+        field->update_ghost_values();
     }
   } // namespace Solver
 } // namespace IceImpact

@@ -23,6 +23,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <functional>
 #include <vector>
 
 namespace IceImpact
@@ -546,6 +547,18 @@ namespace IceImpact
       void
       compact_departed_cells(const bool rebalance, ElementArrays previous,
                              std::vector<int> previous_index);
+      /**
+       * Rebalance while compacting: the cells move to their new owners with
+       * their CellRecord (element and the nodal values @p saved by vertex);
+       * @p previous and @p previous_index become those of the cells this
+       * rank then owns.
+       */
+      void
+      migrate_cells(ElementArrays &previous, std::vector<int> &previous_index, const std::vector<double> &saved);
+      /** @p action(vertex, value index, value) on every nodal value of @p cell (nodal_fields() order). */
+      void
+      for_each_nodal_value(const typename dealii::DoFHandler<3>::active_cell_iterator &                 cell,
+                           const std::function<void(const unsigned int, const unsigned int, double &)> &action);
       /**
        * has_element from the FE indices; face_neighbors, vertex_boundary_ids
        * (after distribute_dofs).
