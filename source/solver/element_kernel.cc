@@ -471,27 +471,8 @@ namespace IceImpact
               totals.hourglass_work += hourglass_work_lanes[l];
               totals.bulk_viscosity_work += bulk_work_lanes[l];
               if (end.fails[l])
-                fail(e, end.failure[l]);
+                fail_element(elements, e, end.failure[l], totals);
             }
-        }
-
-        /**
-         * A failed element carries no stress from now on; its internal and
-         * hourglass energy leave the active balance for the eroded term.
-         */
-        void
-        fail(const unsigned int e, const Material::FailureMode failure)
-        {
-          totals.failed_in_tension += failure == Material::FailureMode::tension;
-          Material::PointState &state = elements.states[e];
-          state.failed                = true;
-          state.stress                = SymmetricTensor<2, 3>();
-          totals.eroded_internal += elements.internal_energy[e] + elements.hourglass_energy[e];
-          totals.hourglass_work -= elements.hourglass_energy[e];
-          elements.internal_energy[e]  = 0;
-          elements.hourglass_energy[e] = 0;
-          elements.plastic_energy[e]   = 0;
-          ++totals.newly_failed;
         }
 
         /** Nodal forces of the lanes that still carry stress, on the end-of-step configuration. */
@@ -585,6 +566,23 @@ namespace IceImpact
         SymmetricTensor<2, 3> increments[batch_size];
       };
     } // namespace
+
+
+    void
+    fail_element(ElementArrays &elements, const unsigned int e, const Material::FailureMode failure,
+                 KernelTotals &totals)
+    {
+      totals.failed_in_tension += failure == Material::FailureMode::tension;
+      Material::PointState &state = elements.states[e];
+      state.failed                = true;
+      state.stress                = dealii::SymmetricTensor<2, 3>();
+      totals.eroded_internal += elements.internal_energy[e] + elements.hourglass_energy[e];
+      totals.hourglass_work -= elements.hourglass_energy[e];
+      elements.internal_energy[e]  = 0;
+      elements.hourglass_energy[e] = 0;
+      elements.plastic_energy[e]   = 0;
+      ++totals.newly_failed;
+    }
 
 
     KernelTotals

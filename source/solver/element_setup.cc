@@ -19,18 +19,6 @@ namespace IceImpact
   {
     using namespace dealii;
 
-    namespace
-    {
-      std::string
-      format(const double x)
-      {
-        std::ostringstream s;
-        s << x;
-        return s.str();
-      }
-    } // namespace
-
-
     void
     ExplicitSolver::build_elements(const ElementArrays *     previous,
                                    const std::vector<int> &previous_index)
@@ -157,9 +145,10 @@ namespace IceImpact
               SolidShell::pair_mass(Xl, next.density[e], shell.mass_scaling_ratio, shell.mass_scaling_length);
         }
       next.internal_energy[e] = next.hourglass_energy[e] = next.bulk_viscosity[e] = 0;
+      std::ostringstream where;
+      where << cell->center();
       AssertThrow(next.reference_volume[e] > 0,
-                  ExcMessage("the mesh has an inverted or degenerate cell at " + format(cell->center()[0]) + ", " +
-                             format(cell->center()[1]) + ", " + format(cell->center()[2])));
+                  ExcMessage("the mesh has an inverted or degenerate cell at (" + where.str() + ")"));
     }
 
 

@@ -393,21 +393,12 @@ namespace IceImpact
         void
         fail(const unsigned int e, const Material::FailureMode failure, Material::PointState *points)
         {
-          Material::PointState &state = elements.states[e];
-          totals.failed_in_tension += failure == Material::FailureMode::tension;
-          state.failed = true;
-          state.stress = SymmetricTensor<2, 3>();
           for (unsigned int k = 0; k < shell.thickness_points; ++k)
             {
               points[k].failed = true;
               points[k].stress = SymmetricTensor<2, 3>();
             }
-          totals.eroded_internal += elements.internal_energy[e] + elements.hourglass_energy[e];
-          totals.hourglass_work -= elements.hourglass_energy[e];
-          elements.internal_energy[e]  = 0;
-          elements.hourglass_energy[e] = 0;
-          elements.plastic_energy[e]   = 0;
-          ++totals.newly_failed;
+          fail_element(elements, e, failure, totals);
         }
 
         /**
