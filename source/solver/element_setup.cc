@@ -34,6 +34,7 @@ namespace IceImpact
       for (const Body &b : bodies)
         if (b.technology == ElementTechnology::solid_shell)
           next.max_points = element_settings.solid_shell.thickness_points;
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       for (unsigned int e = 0; e < cells.size(); ++e)
         {
           const bool shell = is_solid_shell(cells[e]);
@@ -45,7 +46,7 @@ namespace IceImpact
           std::array<unsigned int, 8> order = {{0, 1, 2, 3, 4, 5, 6, 7}};
           if (shell)
             order = SolidShell::thickness_order(X);
-          next.nodes[e] = element_nodes(cells[e], order);
+          next.nodes[e] = element_nodes(cells[e], order, dofs);
           const int old = previous ? previous_index[cells[e]->active_cell_index()] : -1;
           if (old >= 0)
             next.assign(e, previous->record(old));
@@ -102,9 +103,9 @@ namespace IceImpact
 
     std::array<unsigned int, 8>
     ExplicitSolver::element_nodes(const typename DoFHandler<3>::active_cell_iterator &cell,
-                                  const std::array<unsigned int, 8> &                 order) const
+                                  const std::array<unsigned int, 8> &                 order,
+                                  std::vector<types::global_dof_index> &              dofs) const
     {
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       cell->get_dof_indices(dofs);
       const auto &                partitioner = *displacement.get_partitioner();
       std::array<unsigned int, 8> nodes;

@@ -14,7 +14,6 @@
 #include <malloc.h>
 
 #include <algorithm>
-#include <functional>
 #include <map>
 #include <numeric>
 
@@ -173,17 +172,34 @@ namespace IceImpact
     }
 
 
+    template <typename Action>
+    void
+    ExplicitSolver::for_each_nodal_value(const typename DoFHandler<3>::active_cell_iterator &cell,
+                                         const std::vector<VectorType *> &                   fields,
+                                         std::vector<types::global_dof_index> &              dofs,
+                                         const Action &                                      action)
+    {
+      cell->get_dof_indices(dofs);
+      for (const unsigned int v : cell->vertex_indices())
+        for (unsigned int k = 0; k < fields.size(); ++k)
+          for (unsigned int c = 0; c < 3; ++c)
+            action(v, 3 * k + c, (*fields[k])(dofs[3 * v + c]));
+    }
+
+
     void
     ExplicitSolver::compact_departed_cells(const bool       rebalance,
                                            ElementArrays    previous,
                                            std::vector<int> previous_index)
     {
       // Nodal values by vertex, for every node this rank stores.
-      const unsigned int  n_values = 3 * nodal_fields().size();
-      std::vector<double> saved(triangulation.n_vertices() * n_values);
+      const std::vector<VectorType *>      fields   = nodal_fields();
+      const unsigned int                   n_values = 3 * fields.size();
+      std::vector<double>                  saved(triangulation.n_vertices() * n_values);
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
-          for_each_nodal_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
+          for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, double &value) {
             saved[cell->vertex_index(v) * n_values + j] = value;
           });
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -197,26 +213,11 @@ namespace IceImpact
           distribute_and_build();
           for (const auto &cell : dof_handler.active_cell_iterators())
             if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
-              for_each_nodal_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
+              for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, double &value) {
                 value = saved[cell->vertex_index(v) * n_values + j];
               });
         }
       build_elements(&previous, previous_index);
-    }
-
-
-    void
-    ExplicitSolver::for_each_nodal_value(
-      const typename DoFHandler<3>::active_cell_iterator &                          cell,
-      const std::function<void(const unsigned int, const unsigned int, double &)> &action)
-    {
-      const std::vector<VectorType *>      fields = nodal_fields();
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      cell->get_dof_indices(dofs);
-      for (const unsigned int v : cell->vertex_indices())
-        for (unsigned int k = 0; k < fields.size(); ++k)
-          for (unsigned int c = 0; c < 3; ++c)
-            action(v, 3 * k + c, (*fields[k])(dofs[3 * v + c]));
     }
 
 
@@ -228,8 +229,10 @@ namespace IceImpact
       // weight, eroded ones 1, cut along the order of the partition.
       // Each cell carries one record: a flag, its element's entries and
       // its nodes' values.
-      const unsigned int n_values   = 3 * nodal_fields().size();
-      const auto         is_element = [&](const unsigned int c) { return has_element[c] != 0; };
+      const std::vector<VectorType *>      fields     = nodal_fields();
+      const unsigned int                   n_values   = 3 * fields.size();
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      const auto                           is_element = [&](const unsigned int c) { return has_element[c] != 0; };
       const CellRecord   layout(previous.history_stride, previous.max_points, n_values);
       std::vector<std::tuple<unsigned int, unsigned int, double>> owned; // position, active cell index, weight
       for (const auto &cell : triangulation.active_cell_iterators())
@@ -279,7 +282,7 @@ namespace IceImpact
           {
             const std::vector<char> &bytes = records[cell->active_cell_index()];
             const double *           nodal = layout.nodal_values(bytes.data());
-            for_each_nodal_value(cell, [&](const unsigned int v, const unsigned int j, double &value) {
+            for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, double &value) {
               value = nodal[v * n_values + j];
             });
             const unsigned int e = previous.size();

@@ -23,7 +23,6 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <functional>
 #include <vector>
 
 namespace IceImpact
@@ -476,7 +475,8 @@ namespace IceImpact
       /** The local vector offsets of the cell's nodes, in the element's vertex @p order. */
       std::array<unsigned int, 8>
       element_nodes(const typename dealii::DoFHandler<3>::active_cell_iterator &cell,
-                    const std::array<unsigned int, 8> &                         order) const;
+                    const std::array<unsigned int, 8> &                         order,
+                    std::vector<dealii::types::global_dof_index> &              dofs) const;
       /** A new element's reference volume, density, thickness points and pair mass. */
       void
       initialize_element(ElementArrays &next, const unsigned int e,
@@ -555,10 +555,16 @@ namespace IceImpact
        */
       void
       migrate_cells(ElementArrays &previous, std::vector<int> &previous_index, const std::vector<double> &saved);
-      /** @p action(vertex, value index, value) on every nodal value of @p cell (nodal_fields() order). */
+      /**
+       * @p action(vertex, value index, value) on every value of @p fields
+       * (nodal_fields()) at the vertices of @p cell; @p dofs is scratch.
+       */
+      template <typename Action>
       void
-      for_each_nodal_value(const typename dealii::DoFHandler<3>::active_cell_iterator &                 cell,
-                           const std::function<void(const unsigned int, const unsigned int, double &)> &action);
+      for_each_nodal_value(const typename dealii::DoFHandler<3>::active_cell_iterator &cell,
+                           const std::vector<VectorType *> &                          fields,
+                           std::vector<dealii::types::global_dof_index> &             dofs,
+                           const Action &                                             action);
       /**
        * has_element from the FE indices; face_neighbors, vertex_boundary_ids
        * (after distribute_dofs).
