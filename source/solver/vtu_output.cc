@@ -57,30 +57,26 @@ namespace IceImpact
     } // namespace
 
 
-    std::string
-    ExplicitSolver::write_vtu(const std::string & directory,
-                              const std::string & basename,
-                              const unsigned int  counter,
-                              const VtuSelection &selection) const
+    std::vector<Vector<float>>
+    ExplicitSolver::vtu_cell_data(const VtuSelection &selection, std::vector<std::string> &names,
+                                  unsigned int &n_common, std::vector<bool> &shown) const
     {
       // Cell data, indexed by active cell index; eroded cells are not written.
       // The fields every model has, then the history fields that the
       // models name (Material::Interface::history_names()): the union over
       // the bodies' materials; a cell whose model lacks a field shows 0.
-      const unsigned int       n_cells = triangulation.n_active_cells();
-      std::vector<std::string> names   = {"sigma_xx", "sigma_yy", "sigma_zz",    "sigma_yz",
-                                        "sigma_xz", "sigma_xy", "von_mises",   "pressure",
-                                        "J2",       "eps_eq",   "temperature", "depth",
-                                        "part",     "mpi_rank",    "damage",
-                                        "nonlocal_pressure", "internal_energy", "hourglass_energy"};
+      const unsigned int n_cells = triangulation.n_active_cells();
+      names = {"sigma_xx", "sigma_yy", "sigma_zz",    "sigma_yz", "sigma_xz", "sigma_xy",
+               "von_mises", "pressure", "J2",         "eps_eq",   "temperature", "depth",
+               "part",     "mpi_rank", "damage",     "nonlocal_pressure", "internal_energy", "hourglass_energy"};
       // The fields above are every model's; the models' history fields follow.
-      const unsigned int n_common = names.size();
+      n_common = names.size();
       std::vector<std::vector<unsigned int>> history_columns;
       for (const auto &body : bodies)
         history_columns.push_back(add_fields(names, body.material->history_names()));
       const unsigned int n_fields = names.size();
       std::vector<Vector<float>> cell_data(n_fields, Vector<float>(n_cells));
-      std::vector<bool>          shown(n_cells, false);
+      shown.assign(n_cells, false);
       const unsigned int         rank = Utilities::MPI::this_mpi_process(communicator);
       for (unsigned int e = 0; e < elements.size(); ++e)
         {
@@ -115,6 +111,21 @@ namespace IceImpact
           for (unsigned int k = 0; k < columns.size(); ++k)
             cell_data[columns[k]][c] = history[k];
         }
+      return cell_data;
+    }
+
+
+    std::string
+    ExplicitSolver::write_vtu(const std::string & directory,
+                              const std::string & basename,
+                              const unsigned int  counter,
+                              const VtuSelection &selection) const
+    {
+      std::vector<std::string>         names;
+      unsigned int                     n_common = 0;
+      std::vector<bool>                shown;
+      const std::vector<Vector<float>> cell_data = vtu_cell_data(selection, names, n_common, shown);
+      const unsigned int               n_fields  = names.size();
 
       DataOut<3> data_out;
       data_out.attach_dof_handler(dof_handler);

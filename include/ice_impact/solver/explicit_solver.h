@@ -402,6 +402,14 @@ namespace IceImpact
       restore_rank_shares(const std::vector<double> &             local,
                           const std::vector<std::vector<double>> &interface_global,
                           const std::vector<double> &             interface_local_sizes);
+      /**
+       * The cell fields of write_vtu() by active cell index: @p names (every
+       * model's first, @p n_common of them, then the models' history
+       * fields) and which cells @p selection shows.
+       */
+      std::vector<dealii::Vector<float>>
+      vtu_cell_data(const VtuSelection &selection, std::vector<std::string> &names, unsigned int &n_common,
+                    std::vector<bool> &shown) const;
 
       // The stages of advance(), in their order.
       /** u^{n+1} = u^n + Δt v^{n+½}. */
