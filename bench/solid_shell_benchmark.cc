@@ -57,8 +57,9 @@ namespace
   ns_per_element_cycle(const bool shell, const double speed, const dealii::Triangulation<3> &mesh,
                        const Material::Interface &model, const unsigned int steps)
   {
-    Solver::ElementSettings settings;
-    Solver::ElementArrays   el = elements_of(mesh, model, shell, settings.solid_shell.thickness_points);
+    Solver::ElementSettings    settings;
+    Solver::SolidShellSettings shell_settings;
+    Solver::ElementArrays      el = elements_of(mesh, model, shell, shell_settings.thickness_points);
     const unsigned int      n  = 3 * mesh.n_vertices();
     std::vector<double>     X(n), u(n, 0.), v(n), f(n);
     for (unsigned int k = 0; k < mesh.n_vertices(); ++k)
@@ -74,7 +75,7 @@ namespace
     for (unsigned int s = 0; s < steps; ++s)
       {
         if (shell)
-          Solver::compute_solid_shell_forces(model, settings, dt, view, el, 0, el.size());
+          Solver::compute_solid_shell_forces(model, settings, shell_settings, dt, view, el, 0, el.size());
         else
           Solver::compute_internal_forces(model, settings, dt, view, el, 0, el.size());
         for (unsigned int i = 0; i < n; ++i)

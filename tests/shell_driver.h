@@ -32,13 +32,15 @@ namespace testing
   public:
     /**
      * Every cell of @p mesh a solid-shell element of @p material.
-     * @p settings.solid_shell decides thickness points and mass scaling.
+     * @p shell decides thickness points and mass scaling.
      */
     ShellDriver(const dealii::Triangulation<3> &           mesh,
                 std::shared_ptr<const Material::Interface> material,
-                const Solver::ElementSettings &            settings)
+                const Solver::ElementSettings &            settings,
+                const Solver::SolidShellSettings &         shell = {})
       : material(std::move(material))
       , settings(settings)
+      , shell(shell)
       , n_nodes(mesh.n_vertices())
     {
       for (VectorType *v : {&X, &u, &v, &f, &m, &reaction})
@@ -49,7 +51,7 @@ namespace testing
 
       Solver::ElementArrays &el = elements;
       el.history_stride         = this->material->history_names().size();
-      el.max_points             = settings.solid_shell.thickness_points;
+      el.max_points             = shell.thickness_points;
       el.resize(mesh.n_active_cells());
       std::vector<Solver::SelectiveMassScaling::Pair> pairs;
       unsigned int                                    e = 0;
@@ -69,11 +71,10 @@ namespace testing
           const Solver::SolidShell::Lengths l = Solver::SolidShell::lengths(Xl);
           el.reference_volume[e]              = l.volume;
           el.density[e]                       = this->material->density();
-          el.add_points(e, settings.solid_shell.thickness_points);
+          el.add_points(e, shell.thickness_points);
           el.pair_mass[e] = {{0, 0, 0}};
-          if (settings.solid_shell.mass_scaling)
-            el.pair_mass[e] = Solver::SolidShell::pair_mass(Xl, el.density[e],
-                                                            settings.solid_shell.mass_scaling_ratio);
+          if (shell.mass_scaling)
+            el.pair_mass[e] = Solver::SolidShell::pair_mass(Xl, el.density[e], shell.mass_scaling_ratio);
           for (unsigned int d = 0; d < 3; ++d)
             for (unsigned int I = 0; I < 8; ++I)
               if (el.pair_mass[e][d] > 0 && !(I & (1u << d)))
@@ -119,7 +120,7 @@ namespace testing
     {
       const Solver::NodalView view{X.begin(), u.begin(), v.begin(), nullptr};
       double dt = Solver::solid_shell_stable_time_step(*material, view, elements, 0, elements.size(),
-                                                       true, settings.solid_shell.mass_scaling);
+                                                       true, shell.mass_scaling);
       const double q = settings.bulk_viscosity ? settings.bulk_viscosity_linear : 0.;
       return 0.9 * dt / (q + std::sqrt(1 + q * q));
     }
@@ -150,7 +151,7 @@ namespace testing
           f = 0;
           const Solver::NodalView view{X.begin(), u.begin(), v.begin(), f.begin()};
           const Solver::KernelTotals totals = Solver::compute_solid_shell_forces(
-            *material, settings, dt, view, elements, 0, elements.size());
+            *material, settings, shell, dt, view, elements, 0, elements.size());
           hourglass_work += totals.hourglass_work;
           AssertThrow(totals.inverted_element < 0, dealii::ExcMessage("inverted element"));
           load(time, f);
@@ -220,6 +221,7 @@ namespace testing
 
     std::shared_ptr<const Material::Interface> material;
     Solver::ElementSettings                    settings;
+    Solver::SolidShellSettings                 shell;
     unsigned int                               n_nodes;
     VectorType                                 X, u, v, f, m, reaction;
     Solver::ElementArrays                      elements;

@@ -28,9 +28,10 @@ namespace
     dealii::Triangulation<3> mesh;
     dealii::GridGenerator::subdivided_hyper_rectangle(mesh, {8, 8, 1}, dealii::Point<3>(0, 0, 0),
                                                       dealii::Point<3>(a / 2, a / 2, t));
-    IceImpact::Solver::ElementSettings settings;
-    settings.solid_shell.thickness_points = thickness_points;
-    testing::ShellDriver model(mesh, testing::hull_steel(false), settings);
+    IceImpact::Solver::ElementSettings     settings;
+    IceImpact::Solver::SolidShellSettings shell;
+    shell.thickness_points = thickness_points;
+    testing::ShellDriver model(mesh, testing::hull_steel(false), settings, shell);
     const double         tol = 1e-9;
     for (unsigned int k = 0; k < model.n_nodes; ++k)
       {

@@ -28,6 +28,7 @@
 
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/explicit_solver.h>
+#include <ice_impact/solver/solid_shell_technology.h>
 
 #include "tests.h"
 
@@ -64,13 +65,14 @@ namespace
                                                       dealii::Point<3>(size, size, t));
     plate.mesh       = mesh;
     plate.material   = material("j2 steel", "");
-    plate.technology = Solver::ElementTechnology::solid_shell;
+    Solver::SolidShellSettings shell;
+    shell.mass_scaling = mass_scaling;
+    plate.technology   = std::make_shared<Solver::SolidShellTechnology>(shell);
     plate.boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({0., 0., 1.});
     plate.boundary_conditions.initial_velocity_region =
       Solver::NodeSelector("box -1 -1 0.01 2 2 1", "Initial velocity region");
     plate.boundary_conditions.gravity = dealii::Tensor<1, 3>({0., 0., -10.});
     Solver::ElementSettings settings;
-    settings.solid_shell.mass_scaling = mass_scaling;
     Solver::TimeSettings time;
     time.end_time = 1;
     Solver::ExplicitSolver solver(communicator, {plate}, {}, settings, time);

@@ -27,13 +27,10 @@ namespace IceImpact
                         "parameters). 'rigid': the body moves with its 'Boundary "
                         "conditions/Driven velocity' as a whole.");
       prm.declare_entry("Element technology", "hexahedron",
-                        Patterns::Selection("hexahedron|solid shell"),
-                        "'hexahedron': one-point hexahedra with hourglass control. 'solid "
-                        "shell': for plates meshed with one hexahedron through the "
-                        "thickness (the thinnest direction of each cell), with thickness "
-                        "points, a uniform thickness stress, physical hourglass control and "
-                        "selective mass scaling of the thickness modes (settings in "
-                        "'Element/Solid shell'; doc/formulation.md, 'Solid-shell element').");
+                        Patterns::Selection(Solver::ElementTechnologyRegistry::selection_pattern()),
+                        "How the body's hexahedral cells become elements; the technologies' "
+                        "entries are in the 'Element' section. Choices:" +
+                          Solver::ElementTechnologyRegistry::documentation());
       prm.declare_entry("Held boundary ids", "shape default", Patterns::Anything(),
                         "Boundary ids of faces held by a support or driving layer, which "
                         "do not count as exposed surface for the depth and temperature "
@@ -73,9 +70,7 @@ namespace IceImpact
       shape_name    = prm.get("Shape");
       material_name = prm.get("Material model");
       held_ids_text = prm.get("Held boundary ids");
-      technology    = prm.get("Element technology") == "solid shell" ?
-                        Solver::ElementTechnology::solid_shell :
-                        Solver::ElementTechnology::hexahedron;
+      technology_name = prm.get("Element technology");
       if (held_ids_text != "shape default" && held_ids_text != "none")
         for (const double id : parse_number_list(held_ids_text, "Held boundary ids"))
           require(id >= 0 && id < 255 && id == std::floor(id), "Held boundary ids",
@@ -114,7 +109,7 @@ namespace IceImpact
 
 
     Solver::Body
-    BodyDescription::make_body() const
+    BodyDescription::make_body(const Solver::ElementSettings &element) const
     {
       auto mesh = std::make_shared<Triangulation<3>>();
       shape->create_mesh(*mesh);
@@ -138,7 +133,8 @@ namespace IceImpact
       body.material            = material;
       body.temperature_profile = profile;
       body.boundary_conditions = boundary_conditions;
-      body.technology          = technology;
+      body.technology          = element.technology(technology_name);
+      body.technology->check_material(*material, prefix + "Element technology");
       if (held_ids_text == "shape default")
         body.held_boundary_ids = shape->default_held_boundary_ids();
       else if (held_ids_text != "none")

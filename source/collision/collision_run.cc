@@ -202,7 +202,7 @@ namespace IceImpact
       std::vector<Solver::Body> solver_bodies;
       for (unsigned int b = 0; b < bodies.size(); ++b)
         {
-          solver_bodies.push_back(bodies[b].make_body());
+          solver_bodies.push_back(bodies[b].make_body(element));
           solver_bodies.back().probes = probes.probes[b];
         }
 

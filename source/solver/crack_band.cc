@@ -25,7 +25,7 @@ namespace IceImpact
           const Material::CrackBand band(material);
           double          counts[2] = {0, 0}; // snapping back, all
           for (const ElementRange &range : ranges)
-            if (parts[range.part].body == b && !range.solid_shell)
+            if (parts[range.part].body == b && range.technology->regularises_failure())
               for (unsigned int e = range.begin; e < range.end; ++e)
                 {
                   counts[1] += 1;

@@ -6,7 +6,6 @@
 
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/solver/hexahedron.h>
-#include <ice_impact/solver/solid_shell_kernel.h>
 #include <ice_impact/solver/stable_step_factor.h>
 
 #include <algorithm>
@@ -32,20 +31,16 @@ namespace IceImpact
       next.resize(cells.size());
       next.max_points = 0;
       for (const Body &b : bodies)
-        if (b.technology == ElementTechnology::solid_shell)
-          next.max_points = element_settings.solid_shell.thickness_points;
+        next.max_points = std::max(next.max_points, b.technology->points_per_element());
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       for (unsigned int e = 0; e < cells.size(); ++e)
         {
-          const bool shell = is_solid_shell(cells[e]);
-          double     X[8][3];
+          double X[8][3];
           for (unsigned int I = 0; I < 8; ++I)
             for (unsigned int c = 0; c < 3; ++c)
               X[I][c] = cells[e]->vertex(I)[c];
-          // Solid shells: the local vertex order with ζ across the thickness.
-          std::array<unsigned int, 8> order = {{0, 1, 2, 3, 4, 5, 6, 7}};
-          if (shell)
-            order = SolidShell::thickness_order(X);
+          // E.g. solid shells: ζ across the thickness.
+          const std::array<unsigned int, 8> order = technology_of(cells[e]).vertex_order(X);
           next.nodes[e] = element_nodes(cells[e], order, dofs);
           const int old = previous ? previous_index[cells[e]->active_cell_index()] : -1;
           if (old >= 0)
@@ -60,7 +55,7 @@ namespace IceImpact
 
       std::vector<NonlocalAverage::Range> averaged;
       for (const ElementRange &range : ranges)
-        if (!range.solid_shell)
+        if (range.technology->regularises_failure())
           averaged.push_back({range.begin, range.end, parts[range.part].body,
                               material_of(range).nonlocal_failure_length(),
                               material_of(range).nonlocal_failure_strain()});
@@ -68,10 +63,10 @@ namespace IceImpact
     }
 
 
-    bool
-    ExplicitSolver::is_solid_shell(const typename DoFHandler<3>::active_cell_iterator &cell) const
+    const ElementTechnology &
+    ExplicitSolver::technology_of(const typename DoFHandler<3>::active_cell_iterator &cell) const
     {
-      return bodies[parts[cell->material_id()].body].technology == ElementTechnology::solid_shell;
+      return *bodies[parts[cell->material_id()].body].technology;
     }
 
 
@@ -93,7 +88,7 @@ namespace IceImpact
       ranges.clear();
       for (unsigned int e = 0; e < cells.size(); ++e)
         if (e == 0 || key(cells[e - 1]) != key(cells[e]))
-          ranges.push_back({e, e + 1, cells[e]->material_id(), is_solid_shell(cells[e]),
+          ranges.push_back({e, e + 1, cells[e]->material_id(), &technology_of(cells[e]),
                             static_cast<bool>(boundary_cell[cells[e]->active_cell_index()])});
         else
           ranges.back().end = e + 1;
@@ -132,19 +127,14 @@ namespace IceImpact
       next.reference_volume[e] = Hexahedron::volume_gradient(a, g);
       next.density[e]          = bodies[parts[cell->material_id()].body].material->density();
       next.hourglass[e].fill(0.);
-      next.pair_mass[e] = {{0, 0, 0}};
-      if (is_solid_shell(cell))
-        {
-          const SolidShellSettings &shell = element_settings.solid_shell;
-          next.add_points(e, shell.thickness_points);
-          double Xl[8][3];
-          for (unsigned int I = 0; I < 8; ++I)
-            for (unsigned int c = 0; c < 3; ++c)
-              Xl[I][c] = X[order[I]][c];
-          if (shell.mass_scaling)
-            next.pair_mass[e] =
-              SolidShell::pair_mass(Xl, next.density[e], shell.mass_scaling_ratio, shell.mass_scaling_length);
-        }
+      const ElementTechnology &technology = technology_of(cell);
+      if (technology.points_per_element() > 0)
+        next.add_points(e, technology.points_per_element());
+      double Xl[8][3];
+      for (unsigned int I = 0; I < 8; ++I)
+        for (unsigned int c = 0; c < 3; ++c)
+          Xl[I][c] = X[order[I]][c];
+      next.pair_mass[e] = technology.pair_mass(Xl, next.density[e]);
       next.internal_energy[e] = next.hourglass_energy[e] = next.bulk_viscosity[e] = 0;
       std::ostringstream where;
       where << cell->center();
@@ -164,7 +154,7 @@ namespace IceImpact
       next.fade_rate[e]            = 0.;
       next.softening_strain[e]     = 0.;
       next.failure_strain_scale[e] = 1.;
-      if (is_solid_shell(cell))
+      if (!technology_of(cell).regularises_failure())
         return;
       const Material::Interface &material = *bodies[parts[cell->material_id()].body].material;
       const double               size     = std::cbrt(next.reference_volume[e]);

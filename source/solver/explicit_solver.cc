@@ -225,9 +225,7 @@ namespace IceImpact
     double
     ExplicitSolver::part_weight(const unsigned int part) const
     {
-      return bodies[parts[part].body].technology == ElementTechnology::solid_shell ?
-               element_settings.solid_shell.partition_weight :
-               1.;
+      return bodies[parts[part].body].technology->partition_weight();
     }
 
 

@@ -183,35 +183,31 @@ namespace IceImpact
       // Fibres of the owned solid-shell cells, and of the ghost ones, which
       // tell where other ranks' fibres reach (selective_mass_scaling.h).
       std::vector<SelectiveMassScaling::Pair> owned_pairs, ghost_pairs;
-      const SolidShellSettings &           shell = element_settings.solid_shell;
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      if (shell.mass_scaling)
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          if (!cell->is_artificial() && has_element[cell->active_cell_index()] &&
-              bodies[parts[cell->material_id()].body].technology == ElementTechnology::solid_shell &&
-              !bodies[parts[cell->material_id()].body].is_rigid())
-            {
-              double X[8][3], Xl[8][3];
-              for (unsigned int I = 0; I < 8; ++I)
-                for (unsigned int c = 0; c < 3; ++c)
-                  X[I][c] = cell->vertex(I)[c];
-              const auto order = SolidShell::thickness_order(X);
-              for (unsigned int I = 0; I < 8; ++I)
-                for (unsigned int c = 0; c < 3; ++c)
-                  Xl[I][c] = X[order[I]][c];
-              const std::array<double, 3> beta = SolidShell::pair_mass(
-                Xl, bodies[parts[cell->material_id()].body].material->density(),
-                shell.mass_scaling_ratio, shell.mass_scaling_length);
-              cell->get_dof_indices(dofs);
-              const auto node = [&](const unsigned int I) { return dofs[3 * order[I]]; };
-              auto &     pairs = cell->is_locally_owned() ? owned_pairs : ghost_pairs;
-              // The four pairs across local direction d: I and I + 2^d.
-              for (unsigned int d = 0; d < 3; ++d)
-                if (beta[d] > 0)
-                  for (unsigned int I = 0; I < 8; ++I)
-                    if (!(I & (1u << d)))
-                      pairs.push_back({node(I), node(I | (1u << d)), beta[d]});
-            }
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && has_element[cell->active_cell_index()] &&
+            technology_of(cell).has_thickness_modes() && !bodies[parts[cell->material_id()].body].is_rigid())
+          {
+            double X[8][3], Xl[8][3];
+            for (unsigned int I = 0; I < 8; ++I)
+              for (unsigned int c = 0; c < 3; ++c)
+                X[I][c] = cell->vertex(I)[c];
+            const auto order = technology_of(cell).vertex_order(X);
+            for (unsigned int I = 0; I < 8; ++I)
+              for (unsigned int c = 0; c < 3; ++c)
+                Xl[I][c] = X[order[I]][c];
+            const std::array<double, 3> beta =
+              technology_of(cell).pair_mass(Xl, bodies[parts[cell->material_id()].body].material->density());
+            cell->get_dof_indices(dofs);
+            const auto node = [&](const unsigned int I) { return dofs[3 * order[I]]; };
+            auto &     pairs = cell->is_locally_owned() ? owned_pairs : ghost_pairs;
+            // The four pairs across local direction d: I and I + 2^d.
+            for (unsigned int d = 0; d < 3; ++d)
+              if (beta[d] > 0)
+                for (unsigned int I = 0; I < 8; ++I)
+                  if (!(I & (1u << d)))
+                    pairs.push_back({node(I), node(I | (1u << d)), beta[d]});
+          }
       mass_scaling.reinit(owned_pairs, ghost_pairs, prescribed, mass);
     }
   } // namespace Solver

@@ -1,4 +1,5 @@
 #include <ice_impact/solver/element_kernel.h>
+#include <ice_impact/solver/element_technology.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/utilities/input_error.h>
 
@@ -60,65 +61,7 @@ namespace IceImpact
                         "Quadratic coefficient (LS-DYNA default Q1 = 1.5).");
       prm.declare_entry("Bulk viscosity linear", "0.06", dealii::Patterns::Double(0),
                         "Linear coefficient (LS-DYNA default Q2 = 0.06).");
-      SolidShellSettings::declare_parameters(prm);
-    }
-
-
-    void
-    SolidShellSettings::declare_parameters(dealii::ParameterHandler &prm)
-    {
-      const ScopedSubsection scope(prm, "Solid shell");
-      prm.declare_entry("Thickness points", "5", dealii::Patterns::Integer(1, max_thickness_points),
-                        "Gauss points through the thickness at the in-plane centre of a "
-                        "solid-shell element (bodies with 'Element technology = solid "
-                        "shell'). Elastic bending is exact from 2; 5 Gauss points give the "
-                        "fully plastic moment within 5.5 % (5 Lobatto points: 8.7 %), "
-                        "LS-DYNA's recommendation for plastic shells.");
-      prm.declare_entry("Hourglass scale", "1", dealii::Patterns::Double(0),
-                        "Scale of the physical hourglass stiffnesses of the solid shell: 1 "
-                        "gives each of its six hourglass modes the energy its strains have "
-                        "in a rectangular element, without the terms that lock "
-                        "(doc/formulation.md, 'Solid-shell element').");
-      prm.declare_entry("Mass scaling", "true", dealii::Patterns::Bool(),
-                        "Selective mass scaling of the through-thickness modes (Olovsson "
-                        "et al. 2005): mass on the relative motion of each element's "
-                        "top/bottom node pairs only, so that the stable step follows from "
-                        "the in-plane size; rigid-body translation keeps its mass. The "
-                        "added mass is reported. false: the thickness sets the step.");
-      prm.declare_entry("Mass scaling ratio", "1", dealii::Patterns::Double(0.1, 10),
-                        "The stable step of the mass-scaled thickness modes as a multiple "
-                        "of the element's in-plane step l/c; 1: they no longer limit it.");
-      prm.declare_entry("Mass scaling length", "0", dealii::Patterns::Double(0),
-                        "Smallest in-plane length [m] that mass scaling aims at. Where "
-                        "three plates cross, a cell is short in all three directions "
-                        "(e.g. 14 x 14 x 20 mm) and would set the step; with this length "
-                        "(e.g. the plates' 0.225 m mesh size) it gets pair mass across every "
-                        "direction shorter than it, and steps like the plates. 0: each "
-                        "cell's own in-plane length.");
-      prm.declare_entry("Thickness iterations", "4", dealii::Patterns::Integer(0, 20),
-                        "Secant iterations (elastic modulus) that make the thickness "
-                        "stress uniform through the thickness of an element with plastic "
-                        "points; elastic steps are exact without.");
-      prm.declare_entry("Partition weight", "4", dealii::Patterns::Double(0.01),
-                        "Work of one solid-shell element per step relative to a one-point "
-                        "hexahedron, the weight by which the MPI ranks' shares of the cells "
-                        "are balanced (doc/formulation.md, 'Mesh and partition'). Measured on "
-                        "the paper-resolution FPSO run on 2 ranks, 5 thickness points "
-                        "(doc/benchmarks.md, 'MPI').");
-    }
-
-
-    void
-    SolidShellSettings::parse_parameters(dealii::ParameterHandler &prm)
-    {
-      const ScopedSubsection scope(prm, "Solid shell");
-      thickness_points     = prm.get_integer("Thickness points");
-      hourglass_scale      = get_number(prm, "Hourglass scale");
-      mass_scaling         = prm.get_bool("Mass scaling");
-      mass_scaling_ratio   = get_number(prm, "Mass scaling ratio");
-      thickness_iterations = prm.get_integer("Thickness iterations");
-      mass_scaling_length  = get_number(prm, "Mass scaling length");
-      partition_weight     = get_number(prm, "Partition weight");
+      ElementTechnologyRegistry::declare_plugin_parameters_in_place(prm);
     }
 
 
@@ -137,7 +80,21 @@ namespace IceImpact
       bulk_viscosity           = prm.get_bool("Bulk viscosity");
       bulk_viscosity_quadratic = get_number(prm, "Bulk viscosity quadratic");
       bulk_viscosity_linear    = get_number(prm, "Bulk viscosity linear");
-      solid_shell.parse_parameters(prm);
+      technologies.clear();
+      for (const std::string &name : ElementTechnologyRegistry::names())
+        {
+          std::shared_ptr<ElementTechnology> technology = ElementTechnologyRegistry::instantiate(name);
+          technology->parse_parameters(prm);
+          technologies[name] = technology;
+        }
+    }
+
+
+    std::shared_ptr<const ElementTechnology>
+    ElementSettings::technology(const std::string &name) const
+    {
+      const auto parsed = technologies.find(name);
+      return parsed != technologies.end() ? parsed->second : default_element_technology(name);
     }
 
 

@@ -1,4 +1,4 @@
-#include <ice_impact/material/elastic_material.h>
+#include <ice_impact/material/elastic_constants.h>
 #include <ice_impact/solver/hexahedron.h>
 #include <ice_impact/solver/solid_shell_kernel.h>
 
@@ -133,8 +133,8 @@ namespace IceImpact
       // doc/formulation.md, "Selective mass scaling").
       double modulus = model.p_wave_modulus();
       if (mass_scaled)
-        if (const auto *elastic = dynamic_cast<const Material::ElasticMaterial *>(&model))
-          modulus += 2 * elastic->elastic_constants().lame_lambda;
+        if (const Material::ElasticConstants *elastic = model.isotropic_elasticity())
+          modulus += 2 * elastic->lame_lambda;
       for (unsigned int e = begin; e < end; ++e)
         {
           if (elements.states[e].failed)

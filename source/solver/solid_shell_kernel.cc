@@ -1,4 +1,4 @@
-#include <ice_impact/material/elastic_material.h>
+#include <ice_impact/material/elastic_constants.h>
 #include <ice_impact/solver/hexahedron.h>
 #include <ice_impact/solver/solid_shell_kernel.h>
 
@@ -59,12 +59,13 @@ namespace IceImpact
       public:
         ShellKernel(const Material::Interface &model,
                     const ElementSettings &    settings,
+                    const SolidShellSettings & shell,
                     const double               dt,
                     const NodalView &          nodal,
                     ElementArrays &            elements)
           : model(model)
           , settings(settings)
-          , shell(settings.solid_shell)
+          , shell(shell)
           , dt(dt)
           , nodal(nodal)
           , elements(elements)
@@ -101,11 +102,10 @@ namespace IceImpact
         static const Material::ElasticConstants &
         elastic_constants(const Material::Interface &model)
         {
-          const auto *elastic_model = dynamic_cast<const Material::ElasticMaterial *>(&model);
-          AssertThrow(elastic_model != nullptr,
-                      dealii::ExcMessage("the solid-shell element needs a material model with "
-                                         "isotropic elasticity"));
-          return elastic_model->elastic_constants();
+          const Material::ElasticConstants *elastic = model.isotropic_elasticity();
+          AssertThrow(elastic != nullptr, dealii::ExcMessage("the solid-shell element needs a material model with "
+                                                             "isotropic elasticity"));
+          return *elastic;
         }
 
         /** The batch's points as they were at the step's start, for the secant iterations. */
@@ -538,13 +538,14 @@ namespace IceImpact
     KernelTotals
     compute_solid_shell_forces(const Material::Interface &model,
                                const ElementSettings &    settings,
+                               const SolidShellSettings & shell,
                                const double               dt,
                                const NodalView &          nodal,
                                ElementArrays &            elements,
                                const unsigned int         begin,
                                const unsigned int         end)
     {
-      return ShellKernel(model, settings, dt, nodal, elements).run(begin, end);
+      return ShellKernel(model, settings, shell, dt, nodal, elements).run(begin, end);
     }
 
 

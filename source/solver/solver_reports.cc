@@ -232,7 +232,7 @@ namespace IceImpact
     {
       double m = 0;
       for (const ElementRange &range : ranges)
-        if (range.solid_shell)
+        if (range.technology->has_thickness_modes())
           for (unsigned int e = range.begin; e < range.end; ++e)
             if (!elements.states[e].failed)
               m += elements.density[e] * elements.reference_volume[e];

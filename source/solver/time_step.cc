@@ -117,15 +117,8 @@ namespace IceImpact
       double local = std::numeric_limits<double>::infinity();
       for (const ElementRange &range : ranges)
         if (!material_of(range).is_rigid())
-          local = std::min(local,
-                           range.solid_shell ?
-                             solid_shell_stable_time_step(material_of(range), view, elements,
-                                                          range.begin, range.end,
-                                                          element_settings.finite_deformation,
-                                                          element_settings.solid_shell.mass_scaling,
-                                                          element_settings.solid_shell.mass_scaling_length) :
-                             stable_time_step(material_of(range), view, elements, range.begin,
-                                              range.end, element_settings.finite_deformation));
+          local = std::min(local, range.technology->stable_time_step(material_of(range), view, elements, range.begin,
+                                                                     range.end, element_settings.finite_deformation));
       double stable = Utilities::MPI::min(local, communicator) * time.safety_factor;
       // Every element eroded: nothing limits the step any more.
       if (std::isinf(stable) && dt > 0 && n_active_elements() == 0)
@@ -230,11 +223,8 @@ namespace IceImpact
         for (const ElementRange &range : ranges)
           if (range.boundary == boundary && !material_of(range).is_rigid())
             {
-              const KernelTotals part =
-                range.solid_shell ? compute_solid_shell_forces(material_of(range), element_settings, dt, view,
-                                                               elements, range.begin, range.end) :
-                                    compute_internal_forces(material_of(range), element_settings, dt, view,
-                                                            elements, range.begin, range.end);
+              const KernelTotals part = range.technology->internal_forces(material_of(range), element_settings, dt,
+                                                                          view, elements, range.begin, range.end);
               totals.add(part);
               part_eroded_internal[range.part] += part.eroded_internal;
             }

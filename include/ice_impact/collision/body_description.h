@@ -30,9 +30,12 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm, const std::string &name);
 
-      /** Mesh the shape, place it and name its components. */
+      /**
+       * Mesh the shape, place it and name its components; its element
+       * technology as parsed in @p element.
+       */
       Solver::Body
-      make_body() const;
+      make_body(const Solver::ElementSettings &element) const;
 
       const std::string &
       name() const
@@ -76,7 +79,8 @@ namespace IceImpact
       dealii::Tensor<1, 3>                           translation, rotation_axis;
       double                                         rotation_angle = 0; ///< radians
       Solver::BoundaryConditions                     boundary_conditions;
-      Solver::ElementTechnology technology = Solver::ElementTechnology::hexahedron;
+      /** 'Element technology': a name of the ElementTechnologyRegistry. */
+      std::string technology_name = "hexahedron";
     };
 
     /** Names in 'Bodies/Names' of a parameter file or text (read leniently). */

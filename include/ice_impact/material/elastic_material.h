@@ -40,6 +40,11 @@ namespace IceImpact
       {
         return elastic;
       }
+      const ElasticConstants *
+      isotropic_elasticity() const override
+      {
+        return &elastic;
+      }
 
     protected:
       ElasticConstants elastic;

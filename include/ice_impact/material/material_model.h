@@ -16,6 +16,8 @@ namespace IceImpact
 {
   namespace Material
   {
+    struct ElasticConstants;
+
     /**
      * A constitutive model at the material-point level: no mesh, no
      * solver. Models are plugins (see PluginRegistry) chosen by name; each
@@ -62,6 +64,17 @@ namespace IceImpact
       lame_lambda() const
       {
         return p_wave_modulus();
+      }
+
+      /**
+       * The model's isotropic elastic constants, if its elasticity is
+       * isotropic and linear (an element technology whose stiffnesses are
+       * written in them asks for these); null otherwise.
+       */
+      virtual const ElasticConstants *
+      isotropic_elasticity() const
+      {
+        return nullptr;
       }
 
       /**

@@ -4,6 +4,7 @@
 
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/boundary_conditions.h>
+#include <ice_impact/solver/element_technology.h>
 #include <ice_impact/solver/node_selector.h>
 #include <ice_impact/temperature/temperature_profile.h>
 
@@ -23,17 +24,6 @@ namespace IceImpact
      * triangulation; bodies share no nodes, so they interact only through
      * contact interfaces.
      */
-    /**
-     * How a body's hexahedral cells are treated (doc/formulation.md):
-     * one-point hexahedra, or solid-shell elements for plates meshed with
-     * one element through the thickness (solid_shell_kernel.h).
-     */
-    enum class ElementTechnology
-    {
-      hexahedron,
-      solid_shell
-    };
-
     /**
      * Nodes of a body whose motion the time history reports ('Output/Probes',
      * as LS-DYNA's NODOUT): the nodes a selector chooses, or the node
@@ -73,8 +63,11 @@ namespace IceImpact
       BoundaryConditions boundary_conditions;
       /** Its probes ('Output/Probes'). */
       std::vector<Probe> probes;
-      /** 'Bodies/<name>/Element technology'. */
-      ElementTechnology technology = ElementTechnology::hexahedron;
+      /**
+       * How its hexahedral cells become elements ('Bodies/<name>/Element
+       * technology', element_technology.h): one-point hexahedra unless set.
+       */
+      std::shared_ptr<const ElementTechnology> technology = default_element_technology();
 
       bool
       is_rigid() const

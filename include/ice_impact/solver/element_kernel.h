@@ -6,12 +6,16 @@
 #include <ice_impact/solver/element_arrays.h>
 
 #include <array>
-#include <ice_impact/solver/solid_shell_settings.h>
+#include <map>
+#include <memory>
+#include <string>
 
 namespace IceImpact
 {
   namespace Solver
   {
+    class ElementTechnology;
+
     /** Element technology settings (subsection "Element"). */
     struct ElementSettings
     {
@@ -57,8 +61,15 @@ namespace IceImpact
       bool   bulk_viscosity = true;
       double bulk_viscosity_quadratic = 1.5;
       double bulk_viscosity_linear    = 0.06;
-      /** The solid-shell element of bodies with 'Element technology = solid shell'. */
-      SolidShellSettings solid_shell;
+      /**
+       * Every registered element technology (element_technology.h) with the
+       * entries parsed from this section, by name.
+       */
+      std::map<std::string, std::shared_ptr<const ElementTechnology>> technologies;
+
+      /** The technology @p name as parsed, or with its defaults before any parse. */
+      std::shared_ptr<const ElementTechnology>
+      technology(const std::string &name) const;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

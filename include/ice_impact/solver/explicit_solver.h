@@ -293,7 +293,10 @@ namespace IceImpact
        */
       double
       added_mass() const;
-      /** Mass of the solid-shell elements (collective). */
+      /**
+       * Mass of the elements whose technology takes part in selective mass
+       * scaling (ElementTechnology::has_thickness_modes(); collective).
+       */
       double
       shell_mass() const;
       /** Mass of the failed elements so far (collective). */
@@ -478,8 +481,9 @@ namespace IceImpact
       /** The owned cells with elements, sorted into the kernel's ranges (which it sets). */
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>
       cells_in_ranges();
-      bool
-      is_solid_shell(const typename dealii::DoFHandler<3>::active_cell_iterator &cell) const;
+      /** The element technology of the cell's body. */
+      const ElementTechnology &
+      technology_of(const typename dealii::DoFHandler<3>::active_cell_iterator &cell) const;
       /** The local vector offsets of the cell's nodes, in the element's vertex @p order. */
       std::array<unsigned int, 8>
       element_nodes(const typename dealii::DoFHandler<3>::active_cell_iterator &cell,
@@ -602,7 +606,7 @@ namespace IceImpact
       struct ElementRange
       {
         unsigned int begin, end, part;
-        bool         solid_shell; ///< its body's 'Element technology'
+        const ElementTechnology *technology; ///< its body's 'Element technology'
         bool         boundary;    ///< adds forces to ghost entries
       };
       const Material::Interface &

@@ -69,11 +69,13 @@ namespace IceImpact
      * stress uniform through the thickness (enhanced thickness strain),
      * the model's update at each thickness point, physical hourglass
      * control of the six remaining modes, failure from the thickness mean,
-     * and the nodal forces subtracted from @p nodes.force.
+     * and the nodal forces subtracted from @p nodes.force. The material
+     * must have isotropic elasticity (Material::Interface::isotropic_elasticity()).
      */
     KernelTotals
     compute_solid_shell_forces(const Material::Interface &model,
                                const ElementSettings &    settings,
+                               const SolidShellSettings & shell,
                                const double               time_step,
                                const NodalView &          nodes,
                                ElementArrays &            elements,
