@@ -3,6 +3,8 @@
 #include <ice_impact/contact/node_to_surface.h>
 #include <ice_impact/utilities/input_error.h>
 
+#include "bucket_grid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,36 +16,7 @@ namespace IceImpact
   {
     using namespace dealii;
 
-    namespace
-    {
-      using Box = std::array<double, 6>; // low x, y, z, high x, y, z
-
-      Box
-      empty_box()
-      {
-        const double inf = std::numeric_limits<double>::infinity();
-        return {{inf, inf, inf, -inf, -inf, -inf}};
-      }
-
-      void
-      extend(Box &box, const double *x)
-      {
-        for (unsigned int d = 0; d < 3; ++d)
-          {
-            box[d]     = std::min(box[d], x[d]);
-            box[d + 3] = std::max(box[d + 3], x[d]);
-          }
-      }
-
-      bool
-      overlap(const Box &a, const Box &b, const double reach)
-      {
-        for (unsigned int d = 0; d < 3; ++d)
-          if (a[d] - reach > b[d + 3] || b[d] - reach > a[d + 3])
-            return false;
-        return true;
-      }
-    } // namespace
+    using namespace BucketSearch;
 
 
     /** Closest point on a face, its normal and the gap (see project()). */
@@ -501,51 +474,14 @@ namespace IceImpact
       if (faces.empty() || slaves.empty())
         return;
 
-      // Bucket size: the largest grown face box, at most 64 buckets a side.
-      double extent = 0, bucket = 0;
-      for (unsigned int d = 0; d < 3; ++d)
-        extent = std::max(extent, all[d + 3] - all[d]);
-      for (const auto &box : boxes)
-        for (unsigned int d = 0; d < 3; ++d)
-          bucket = std::max(bucket, box[d + 3] - box[d]);
-      bucket = std::max(bucket, extent / 64);
-      unsigned int n[3];
-      for (unsigned int d = 0; d < 3; ++d)
-        n[d] = std::max(1u, static_cast<unsigned int>(std::ceil((all[d + 3] - all[d]) / bucket)));
-      const auto index_of = [&](const double x, const unsigned int d) {
-        const int i = static_cast<int>(std::floor((x - all[d]) / bucket));
-        return static_cast<unsigned int>(std::clamp(i, 0, static_cast<int>(n[d]) - 1));
-      };
-      std::vector<unsigned int> bucket_offsets(n[0] * n[1] * n[2] + 1, 0), bucket_faces;
-      for (int pass = 0; pass < 2; ++pass)
-        {
-          std::vector<unsigned int> fill(bucket_offsets.begin(), bucket_offsets.end() - 1);
-          for (unsigned int k = 0; k < faces.size(); ++k)
-            for (unsigned int i = index_of(boxes[k][0], 0); i <= index_of(boxes[k][3], 0); ++i)
-              for (unsigned int j = index_of(boxes[k][1], 1); j <= index_of(boxes[k][4], 1); ++j)
-                for (unsigned int l = index_of(boxes[k][2], 2); l <= index_of(boxes[k][5], 2); ++l)
-                  {
-                    const unsigned int b = (l * n[1] + j) * n[0] + i;
-                    if (pass == 0)
-                      ++bucket_offsets[b + 1];
-                    else
-                      bucket_faces[fill[b]++] = k;
-                  }
-          if (pass == 0)
-            {
-              for (unsigned int b = 0; b + 1 < bucket_offsets.size(); ++b)
-                bucket_offsets[b + 1] += bucket_offsets[b];
-              bucket_faces.resize(bucket_offsets.back());
-            }
-        }
-
+      const BucketGrid grid(boxes, all);
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
           const double *     x = &position.local_element(slaves[s]);
-          const unsigned int b = (index_of(x[2], 2) * n[1] + index_of(x[1], 1)) * n[0] + index_of(x[0], 0);
-          for (unsigned int q = bucket_offsets[b]; q < bucket_offsets[b + 1]; ++q)
+          const unsigned int b = grid.bucket_of(x);
+          for (unsigned int q = grid.offsets[b]; q < grid.offsets[b + 1]; ++q)
             {
-              const unsigned int k    = bucket_faces[q];
+              const unsigned int k    = grid.items[q];
               const Face &       face = faces[k];
               bool               near = true;
               for (unsigned int d = 0; d < 3; ++d)
@@ -646,7 +582,6 @@ namespace IceImpact
       if (parameters.kinematic)
         return totals;
       force_buffer = 0.;
-      const double mu = contact.friction_coefficient;
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
           const unsigned int i = slaves[s];
@@ -659,48 +594,10 @@ namespace IceImpact
               continue;
             }
 
-          const Face &  face      = faces[chosen];
-          const double *n         = contact_point.normal;
-          const double *v_node    = &velocity.local_element(i);
-          double        face_mass = 0, v_rel[3] = {v_node[0], v_node[1], v_node[2]}, vn = 0;
-          for (unsigned int a = 0; a < 4; ++a)
-            {
-              face_mass += contact_point.N[a] * mass.local_element(face.nodes[a]);
-              for (unsigned int d = 0; d < 3; ++d)
-                v_rel[d] -= contact_point.N[a] * velocity.local_element(face.nodes[a] + d);
-            }
-          for (unsigned int d = 0; d < 3; ++d)
-            vn += v_rel[d] * n[d];
-
-          const double depth = spring_depth(contact_point.gap, vn, dt, planes[chosen].size, history_entry);
-          if (!(depth < 0))
+          double f[3];
+          if (!pair_force(s, chosen, contact_point, dt, history_entry, f))
             continue;
-
-          const double m_node  = mass.local_element(i);
-          const double k       = contact.penalty_scale * std::min(m_node, face_mass) / (dt * dt);
-          const double reduced = m_node * face_mass / (m_node + face_mass);
-          // Spring and dashpot 2 ξ sqrt(k m_red) against the relative
-          // normal velocity (LS-DYNA's VDC), at most ½ m_red / Δt, which
-          // would stop the relative normal motion within two steps: a pair
-          // is seen from both sides (two passes), and an explicit dashpot
-          // of more than m_red / Δt per side overshoots. The pair never pulls.
-          const double dashpot = std::min(2 * contact.damping * std::sqrt(k * reduced), 0.5 * reduced / dt);
-          const double fn      = std::max(0., -k * depth - dashpot * vn);
-          double vt[3], slip = 0;
-          for (unsigned int d = 0; d < 3; ++d)
-            {
-              vt[d] = v_rel[d] - vn * n[d];
-              slip += vt[d] * vt[d];
-            }
-          slip = std::sqrt(slip);
-          // Coulomb, at most the force that ends the relative sliding in
-          // this step (reduced mass of node and face point; ½ for safety
-          // when several pairs act on one node).
-          const double friction = slip > 0 ? std::min(mu * fn, 0.5 * reduced * slip / dt) : 0.;
-          double       f[3];
-          for (unsigned int d = 0; d < 3; ++d)
-            f[d] = fn * n[d] - (slip > 0 ? friction * vt[d] / slip : 0.);
-          friction_work += friction * slip * dt;
+          const Face &face = faces[chosen];
           for (unsigned int d = 0; d < 3; ++d)
             {
               force_buffer.local_element(i + d) += f[d];
@@ -725,6 +622,57 @@ namespace IceImpact
             force.local_element(i + d) += f_new;
           }
       return totals;
+    }
+
+
+    bool
+    NodeToSurface::pair_force(const unsigned int s, const unsigned int chosen, const Projection &contact_point,
+                              const double dt, double *history_entry, double (&f)[3])
+    {
+      const unsigned int i  = slaves[s];
+      const double       mu = contact.friction_coefficient;
+      const Face &  face      = faces[chosen];
+      const double *n         = contact_point.normal;
+      const double *v_node    = &velocity.local_element(i);
+      double        face_mass = 0, v_rel[3] = {v_node[0], v_node[1], v_node[2]}, vn = 0;
+      for (unsigned int a = 0; a < 4; ++a)
+        {
+          face_mass += contact_point.N[a] * mass.local_element(face.nodes[a]);
+          for (unsigned int d = 0; d < 3; ++d)
+            v_rel[d] -= contact_point.N[a] * velocity.local_element(face.nodes[a] + d);
+        }
+      for (unsigned int d = 0; d < 3; ++d)
+        vn += v_rel[d] * n[d];
+
+      const double depth = spring_depth(contact_point.gap, vn, dt, planes[chosen].size, history_entry);
+      if (!(depth < 0))
+        return false;
+
+      const double m_node  = mass.local_element(i);
+      const double k       = contact.penalty_scale * std::min(m_node, face_mass) / (dt * dt);
+      const double reduced = m_node * face_mass / (m_node + face_mass);
+      // Spring and dashpot 2 ξ sqrt(k m_red) against the relative
+      // normal velocity (LS-DYNA's VDC), at most ½ m_red / Δt, which
+      // would stop the relative normal motion within two steps: a pair
+      // is seen from both sides (two passes), and an explicit dashpot
+      // of more than m_red / Δt per side overshoots. The pair never pulls.
+      const double dashpot = std::min(2 * contact.damping * std::sqrt(k * reduced), 0.5 * reduced / dt);
+      const double fn      = std::max(0., -k * depth - dashpot * vn);
+      double vt[3], slip = 0;
+      for (unsigned int d = 0; d < 3; ++d)
+        {
+          vt[d] = v_rel[d] - vn * n[d];
+          slip += vt[d] * vt[d];
+        }
+      slip = std::sqrt(slip);
+      // Coulomb, at most the force that ends the relative sliding in
+      // this step (reduced mass of node and face point; ½ for safety
+      // when several pairs act on one node).
+      const double friction = slip > 0 ? std::min(mu * fn, 0.5 * reduced * slip / dt) : 0.;
+      for (unsigned int d = 0; d < 3; ++d)
+        f[d] = fn * n[d] - (slip > 0 ? friction * vt[d] / slip : 0.);
+      friction_work += friction * slip * dt;
+      return true;
     }
 
 

@@ -138,37 +138,47 @@ namespace IceImpact
       const Tensor<1, 3> body_shift = time * view.body_velocity;
       const double       advance =
         time * (plate.velocity * plate.normal) - body_shift * plate.normal - initial_gap;
-      double spring_compression = 0;
-      {
-        const Point<3> p = plate.point(time);
-        double         moments[2] = {0, 0}; // Σ m c, Σ m
-        for (const unsigned int i : candidates)
-          {
-            Point<3> x;
-            for (unsigned int c = 0; c < 3; ++c)
-              x[c] = view.reference_position->local_element(i + c) +
-                     view.displacement->local_element(i + c);
-            const double g = (x - p) * plate.normal;
-            if (g < 0 && plate.covers(x, time))
-              {
-                moments[0] -= view.mass->local_element(i) * g;
-                moments[1] += view.mass->local_element(i);
-              }
-          }
-        Utilities::MPI::sum(moments, view.communicator, moments);
-        if (moments[1] > 0)
-          spring_compression = moments[0] / moments[1];
-      }
-      report.penetration = std::max(0., advance - spring_compression);
+      const double compression = spring_compression(time);
+      report.penetration       = std::max(0., advance - compression);
       if (!with_areas)
         return report;
 
       // Nominal area: section of the undeformed bodies (eroded cells
       // included) by the plate plane at the (net) penetration, both in the
       // body's frame.
-      const Point<3> plane_point =
-        plate.point(time) - body_shift - (advance - std::max(0., advance - spring_compression)) * plate.normal;
-      double         nominal     = 0;
+      report.nominal_area = nominal_area(plate.point(time) - body_shift -
+                                         (advance - std::max(0., advance - compression)) * plate.normal);
+      report.actual_area  = actual_area(history);
+      return report;
+    }
+
+
+    double
+    RigidPlateContact::spring_compression(const double time) const
+    {
+      const Point<3> p          = plate.point(time);
+      double         moments[2] = {0, 0}; // Σ m c, Σ m
+      for (const unsigned int i : candidates)
+        {
+          Point<3> x;
+          for (unsigned int c = 0; c < 3; ++c)
+            x[c] = view.reference_position->local_element(i + c) + view.displacement->local_element(i + c);
+          const double g = (x - p) * plate.normal;
+          if (g < 0 && plate.covers(x, time))
+            {
+              moments[0] -= view.mass->local_element(i) * g;
+              moments[1] += view.mass->local_element(i);
+            }
+        }
+      Utilities::MPI::sum(moments, view.communicator, moments);
+      return moments[1] > 0 ? moments[0] / moments[1] : 0.;
+    }
+
+
+    double
+    RigidPlateContact::nominal_area(const Point<3> &plane_point) const
+    {
+      double nominal = 0;
       for (const auto &cell : view.dof_handler->active_cell_iterators())
         if (cell->is_locally_owned())
           {
@@ -177,11 +187,14 @@ namespace IceImpact
               v[I] = cell->vertex(I);
             nominal += Geometry::hexahedron_section_area(v, plane_point, plate.normal);
           }
-      report.nominal_area = Utilities::MPI::sum(nominal, view.communicator);
+      return Utilities::MPI::sum(nominal, view.communicator);
+    }
 
-      // Actual area: a quarter of the plate-projected area of each exposed
-      // face (at the boundary or next to an eroded cell) goes to each of its
-      // nodes that is in contact.
+
+    double
+    RigidPlateContact::actual_area(const NodalHistory &history) const
+    {
+      // A face is exposed at the boundary or next to an eroded cell.
       VectorType status(history.force);
       status.update_ghost_values();
       const auto &                         partitioner = *status.get_partitioner();
@@ -215,13 +228,11 @@ namespace IceImpact
                 }
               if (n_touching == 0)
                 continue;
-              const double area =
-                0.5 * std::abs(cross_product_3d(x[3] - x[0], x[2] - x[1]) * plate.normal);
+              const double area = 0.5 * std::abs(cross_product_3d(x[3] - x[0], x[2] - x[1]) * plate.normal);
               actual += 0.25 * area * n_touching;
             }
         }
-      report.actual_area = Utilities::MPI::sum(actual, view.communicator);
-      return report;
+      return Utilities::MPI::sum(actual, view.communicator);
     }
   } // namespace Contact
 } // namespace IceImpact

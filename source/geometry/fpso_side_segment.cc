@@ -185,7 +185,17 @@ namespace IceImpact
           zs.insert(zs.end(), {z - t_girder / 2, z + t_girder / 2});
         const std::vector<std::vector<double>> steps = {subdivide(xs), subdivide(ys), subdivide(zs)};
 
-        // Material id of each grid cell by its centre, or a hole.
+        dealii::GridGenerator::subdivided_hyper_rectangle(tria, steps, dealii::Point<3>(0, y0, z0),
+                                                          material_ids(steps, y0, z0, webs, platforms, girders));
+        set_boundary_ids(tria, y0, y1, z0, z1);
+      }
+
+      /** Material id of each cell of the grid of @p steps by its centre, or a hole. */
+      dealii::Table<3, dealii::types::material_id>
+      material_ids(const std::vector<std::vector<double>> &steps, const double y0, const double z0,
+                   const std::vector<double> &webs, const std::vector<double> &platforms,
+                   const std::vector<double> &girders) const
+      {
         const std::array<std::size_t, 3> n = {{steps[0].size(), steps[1].size(), steps[2].size()}};
         dealii::Table<3, dealii::types::material_id> ids(n[0], n[1], n[2]);
         const auto within = [](const double c, const std::vector<double> &planes, const double t) {
@@ -223,8 +233,14 @@ namespace IceImpact
             if (i + 1 < n[0])
               xc += (steps[0][i] + steps[0][i + 1]) / 2;
           }
-        dealii::GridGenerator::subdivided_hyper_rectangle(tria, steps, dealii::Point<3>(0, y0, z0), ids);
+        return ids;
+      }
 
+      /** The boundary ids of the class documentation, from the faces' centres. */
+      void
+      set_boundary_ids(dealii::Triangulation<3> &tria, const double y0, const double y1, const double z0,
+                       const double z1) const
+      {
         const double tol = 1e-6 * h;
         for (const auto &cell : tria.active_cell_iterators())
           for (const unsigned int f : cell->face_indices())

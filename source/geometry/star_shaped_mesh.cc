@@ -9,6 +9,57 @@ namespace IceImpact
 {
   namespace Geometry
   {
+    namespace
+    {
+      /**
+       * Append the ni x nj x nk hexahedra with corners center + p(i+di,
+       * j+dj, k+dk) (di, dj, dk in {0, 1}) to @p vertices and @p cells.
+       */
+      template <typename Position>
+      void
+      add_cells(std::vector<dealii::Point<3>> &vertices, std::vector<dealii::CellData<3>> &cells,
+                const dealii::Point<3> &center, const unsigned int ni, const unsigned int nj, const unsigned int nk,
+                const Position &p)
+      {
+        const unsigned int first = vertices.size();
+        for (unsigned int k = 0; k <= nk; ++k)
+          for (unsigned int j = 0; j <= nj; ++j)
+            for (unsigned int i = 0; i <= ni; ++i)
+              vertices.push_back(center + p(i, j, k));
+        const auto id = [&](const unsigned int i, const unsigned int j, const unsigned int k) {
+          return first + i + (ni + 1) * (j + (nj + 1) * k);
+        };
+        for (unsigned int k = 0; k < nk; ++k)
+          for (unsigned int j = 0; j < nj; ++j)
+            for (unsigned int i = 0; i < ni; ++i)
+              {
+                std::array<unsigned int, 8> ids;
+                for (unsigned int c = 0; c < 8; ++c)
+                  ids[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+                add_oriented_hexahedron(vertices, ids, cells);
+              }
+      }
+
+
+      /** The mesh from its vertices and cells; boundary id 1 on the flat face of a half body, else 0. */
+      void
+      create_with_boundary_ids(dealii::Triangulation<3> &tria, std::vector<dealii::Point<3>> &vertices,
+                               std::vector<dealii::CellData<3>> &cells, const dealii::Point<3> &center,
+                               const bool half, const double L)
+      {
+        dealii::SubCellData       subcell;
+        std::vector<unsigned int> considered;
+        dealii::GridTools::delete_duplicated_vertices(vertices, cells, subcell, considered, 1e-9 * L);
+        tria.create_triangulation(vertices, cells, subcell);
+        for (const auto &cell : tria.active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              cell->face(f)->set_boundary_id(
+                half && std::abs(cell->face(f)->center()[2] - center[2]) < 1e-9 * L ? 1 : 0);
+      }
+    } // namespace
+
+
     double
     count_star_shaped_elements(const double smallest_distance,
                                const double largest_distance,
@@ -43,31 +94,9 @@ namespace IceImpact
 
       std::vector<dealii::Point<3>>    vertices;
       std::vector<dealii::CellData<3>> cells;
-      // Add the ni x nj x nk hexahedra with corners center + p(i+di, j+dj, k+dk).
-      const auto add_cells = [&](const unsigned int ni, const unsigned int nj,
-                                 const unsigned int nk, const auto &p) {
-        const unsigned int first = vertices.size();
-        for (unsigned int k = 0; k <= nk; ++k)
-          for (unsigned int j = 0; j <= nj; ++j)
-            for (unsigned int i = 0; i <= ni; ++i)
-              vertices.push_back(center + p(i, j, k));
-        const auto id = [&](const unsigned int i, const unsigned int j, const unsigned int k) {
-          return first + i + (ni + 1) * (j + (nj + 1) * k);
-        };
-        for (unsigned int k = 0; k < nk; ++k)
-          for (unsigned int j = 0; j < nj; ++j)
-            for (unsigned int i = 0; i < ni; ++i)
-              {
-                std::array<unsigned int, 8> ids;
-                for (unsigned int c = 0; c < 8; ++c)
-                  ids[c] = id(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-                add_oriented_hexahedron(vertices, ids, cells);
-              }
-      };
-
       // Inner cube: z in [-a, 0] (half) or [-a, a].
       const unsigned int nz = half ? n / 2 : n;
-      add_cells(n, n, nz, [&](unsigned int i, unsigned int j, unsigned int k) {
+      add_cells(vertices, cells, center, n, n, nz, [&](unsigned int i, unsigned int j, unsigned int k) {
         return dealii::Tensor<1, 3>({a * (2. * i / n - 1), a * (2. * j / n - 1), a * (1. * k / (n / 2) - 1)});
       });
       // Shells: the cube face point blended linearly to the surface point in
@@ -77,7 +106,7 @@ namespace IceImpact
       const auto shell = [&](const unsigned int axis, const double sign, const unsigned int ua,
                              const unsigned int va, const bool lower_half) {
         const unsigned int nv = lower_half ? n / 2 : n;
-        add_cells(n, nv, m, [&](unsigned int i, unsigned int j, unsigned int k) {
+        add_cells(vertices, cells, center, n, nv, m, [&](unsigned int i, unsigned int j, unsigned int k) {
           const double         u = 2. * i / n - 1;
           const double         v = lower_half ? 1. * j / nv - 1 : 2. * j / n - 1;
           dealii::Tensor<1, 3> cube, dir;
@@ -100,15 +129,7 @@ namespace IceImpact
       shell(1, -1, 0, 2, half);
       shell(1, +1, 0, 2, half);
 
-      dealii::SubCellData       subcell;
-      std::vector<unsigned int> considered;
-      dealii::GridTools::delete_duplicated_vertices(vertices, cells, subcell, considered, 1e-9 * L);
-      tria.create_triangulation(vertices, cells, subcell);
-      for (const auto &cell : tria.active_cell_iterators())
-        for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary())
-            cell->face(f)->set_boundary_id(
-              half && std::abs(cell->face(f)->center()[2] - center[2]) < 1e-9 * L ? 1 : 0);
+      create_with_boundary_ids(tria, vertices, cells, center, half, L);
     }
   } // namespace Geometry
 } // namespace IceImpact

@@ -44,6 +44,32 @@ namespace IceImpact
     void
     ExplicitSolver::build_node_sets()
     {
+      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      build_owned_nodes(dofs);
+      // Mass damping rates per owned DoF.
+      damping_rate.clear();
+      if (std::any_of(bodies.begin(), bodies.end(),
+                      [](const Body &b) { return b.boundary_conditions.mass_damping > 0; }))
+        {
+          damping_rate.assign(displacement.locally_owned_size(), 0.);
+          for (unsigned int k = 0; k < owned_nodes.size(); ++k)
+            for (unsigned int c = 0; c < 3; ++c)
+              damping_rate[owned_nodes[k] + c] = bodies[owned_node_bodies[k]].boundary_conditions.mass_damping;
+        }
+      build_pressure_faces(dofs);
+
+      std::vector<unsigned int> body_of_part;
+      for (const Part &part : parts)
+        body_of_part.push_back(part.body);
+      surface = Contact::extract_exterior_surface(dof_handler, has_element, face_neighbors,
+                                                  *displacement.get_partitioner(), body_of_part);
+      find_probe_nodes();
+    }
+
+
+    void
+    ExplicitSolver::build_owned_nodes(std::vector<types::global_dof_index> &dofs)
+    {
       probe_nodes.clear();
       for (unsigned int b = 0; b < bodies.size(); ++b)
         for (unsigned int k = 0; k < bodies[b].probes.size(); ++k)
@@ -52,9 +78,8 @@ namespace IceImpact
       prescribed_is_driven.clear();
       owned_nodes.clear();
       owned_node_bodies.clear();
-      std::vector<bool>                    seen(triangulation.n_vertices(), false);
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      const auto &                         partitioner = *displacement.get_partitioner();
+      std::vector<bool> seen(triangulation.n_vertices(), false);
+      const auto &      partitioner = *displacement.get_partitioner();
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (!cell->is_artificial() && has_element[cell->active_cell_index()])
           {
@@ -80,18 +105,15 @@ namespace IceImpact
                   }
               }
           }
-      // Mass damping rates per owned DoF.
-      damping_rate.clear();
-      if (std::any_of(bodies.begin(), bodies.end(),
-                      [](const Body &b) { return b.boundary_conditions.mass_damping > 0; }))
-        {
-          damping_rate.assign(displacement.locally_owned_size(), 0.);
-          for (unsigned int k = 0; k < owned_nodes.size(); ++k)
-            for (unsigned int c = 0; c < 3; ++c)
-              damping_rate[owned_nodes[k] + c] = bodies[owned_node_bodies[k]].boundary_conditions.mass_damping;
-        }
+    }
+
+
+    void
+    ExplicitSolver::build_pressure_faces(std::vector<types::global_dof_index> &dofs)
+    {
       // Faces under pressure, of owned cells (each face once), with their
       // last forces carried over by cell and face.
+      const auto &partitioner = *displacement.get_partitioner();
       std::map<std::pair<CellId, unsigned int>, Tensor<1, 3>> previous;
       for (unsigned int f = 0; f < pressure_faces.size(); ++f)
         previous[pressure_face_keys[f]] = pressure_faces[f].force;
@@ -130,13 +152,6 @@ namespace IceImpact
                 pressure_face_keys.push_back(key);
               }
         }
-
-      std::vector<unsigned int> body_of_part;
-      for (const Part &part : parts)
-        body_of_part.push_back(part.body);
-      surface = Contact::extract_exterior_surface(dof_handler, has_element, face_neighbors,
-                                                  *displacement.get_partitioner(), body_of_part);
-      find_probe_nodes();
     }
 
 

@@ -207,6 +207,15 @@ namespace IceImpact
       static double
       spring_depth(const double gap, const double vn, const double dt, const double size, double *state);
       /**
+       * The force @p f on slave @p s from face @p chosen, where it entered
+       * it at @p contact_point (the face's nodes take -N_a f): spring,
+       * dashpot and Coulomb friction, whose dissipation is booked; false
+       * (and no force) if the spring is not compressed.
+       */
+      bool
+      pair_force(const unsigned int s, const unsigned int chosen, const Projection &contact_point, const double dt,
+                 double *history_entry, double (&f)[3]);
+      /**
        * Kinematic method: the face that slave @p s, at the predicted
        * positions, is behind and approaches fastest (-1 if none), the
        * projection there and the node's gap to it now.

@@ -70,6 +70,16 @@ namespace IceImpact
       }
 
     private:
+      /** Σ m c / Σ m of the depths c of the nodes behind the plate at @p time (collective). */
+      double
+      spring_compression(const double time) const;
+      /** Section of the undeformed cells by the plane through @p plane_point (collective). */
+      double
+      nominal_area(const dealii::Point<3> &plane_point) const;
+      /** A quarter of each exposed face's plate-projected area per node of it in contact (collective). */
+      double
+      actual_area(const NodalHistory &history) const;
+
       RigidPlate plate;
       bool       kinematic = false;
       /** Owned nodes (local index, component 0) that may touch the plate. */

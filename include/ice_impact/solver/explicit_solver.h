@@ -515,8 +515,15 @@ namespace IceImpact
        */
       void
       build_nodal_data();
+      /** The owned nodes, their bodies, prescribed motions and probes; mass damping; pressure faces; the surface. */
       void
       build_node_sets();
+      /** Part of build_node_sets(): each owned node once, with its body, prescribed motion and probes. */
+      void
+      build_owned_nodes(std::vector<dealii::types::global_dof_index> &dofs);
+      /** Part of build_node_sets(): the owned boundary faces under pressure, their last forces kept. */
+      void
+      build_pressure_faces(std::vector<dealii::types::global_dof_index> &dofs);
       void
       compute_mass();
       void
