@@ -332,6 +332,21 @@ namespace IceImpact
     void
     NodeToSurface::exchange_faces()
     {
+      const std::vector<SurfaceFace> all = faces_within_reach();
+      reinit_vectors(all);
+      faces.resize(all.size());
+      for (unsigned int k = 0; k < all.size(); ++k)
+        {
+          faces[k].source = all[k];
+          for (unsigned int a = 0; a < 4; ++a)
+            faces[k].nodes[a] = partitioner->global_to_local(all[k].nodes[a]);
+        }
+    }
+
+
+    std::vector<SurfaceFace>
+    NodeToSurface::faces_within_reach() const
+    {
       const auto &solver_partitioner = *view.displacement->get_partitioner();
       const auto  current            = [&](const types::global_dof_index dof, double *x) {
         const unsigned int i = solver_partitioner.global_to_local(dof);
@@ -376,13 +391,17 @@ namespace IceImpact
       std::vector<SurfaceFace> all = owned_faces;
       for (const auto &[rank, received] : incoming)
         all.insert(all.end(), received.begin(), received.end());
+      return all;
+    }
 
-      // The interface's vectors: the solver's owned range, ghosts = the
-      // non-owned nodes of every face known here.
-      const IndexSet &owned = solver_partitioner.locally_owned_range();
+
+    void
+    NodeToSurface::reinit_vectors(const std::vector<SurfaceFace> &known)
+    {
+      const IndexSet &owned = view.displacement->get_partitioner()->locally_owned_range();
       IndexSet        ghosts(owned.size());
       std::vector<types::global_dof_index> ghost_dofs;
-      for (const auto &face : all)
+      for (const auto &face : known)
         for (const auto node : face.nodes)
           if (!owned.is_element(node))
             for (unsigned int d = 0; d < 3; ++d)
@@ -408,14 +427,6 @@ namespace IceImpact
               correction.reinit(partitioner);
               constraints.reinit(partitioner);
             }
-        }
-
-      faces.resize(all.size());
-      for (unsigned int k = 0; k < all.size(); ++k)
-        {
-          faces[k].source = all[k];
-          for (unsigned int a = 0; a < 4; ++a)
-            faces[k].nodes[a] = partitioner->global_to_local(all[k].nodes[a]);
         }
     }
 

@@ -102,27 +102,37 @@ namespace IceImpact
     }
 
 
-    void
-    TsaiWuIce::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
-                               const dealii::ArrayView<PointState> &states,
-                               const HistoryView &                  history) const
+    /**
+     * Plastic points of the associated flow rule wait here until there is
+     * one per SIMD lane, then iterate together
+     * (tsai_wu_associated_multiplier()): elastic points in between do not
+     * break the group up.
+     */
+    class TsaiWuIce::PlasticBatch
     {
-      AssertDimension(increments.size(), states.size());
-      // Plastic points of the associated flow rule wait here until there
-      // is one per SIMD lane, then iterate together
-      // (tsai_wu_associated_multiplier()): elastic points in between do not
-      // break the group up.
-      constexpr unsigned int W = Lanes<SimdLanes>::size;
-      struct Waiting
+    public:
+      PlasticBatch(const TsaiWuIce &model, const dealii::ArrayView<PointState> &states, const HistoryView &history)
+        : model(model)
+        , states(states)
+        , history(history)
+      {}
+
+      /** Point @p q with its elastic trial; the batch returns once it is full. */
+      void
+      add(const unsigned int q, const SymmetricTensor<2, 3> &stress, const TsaiWuCoefficients &c,
+          const TsaiWuTrial &trial)
       {
-        unsigned int          q;
-        SymmetricTensor<2, 3> stress;
-        TsaiWuCoefficients    c;
-        TsaiWuTrial           trial;
-      };
-      std::array<std::optional<Waiting>, W> waiting;
-      unsigned int                          n_waiting = 0;
-      const auto                            return_waiting = [&]() {
+        waiting[n_waiting].emplace(Waiting{q, stress, c, trial});
+        if (++n_waiting == W)
+          return_waiting();
+      }
+
+      /** Return the points that wait, one per lane. */
+      void
+      return_waiting()
+      {
+        if (n_waiting == 0)
+          return;
         double J2[W], p[W], a0[W], a1[W], a2[W], f[W], tolerance[W];
         for (unsigned int l = 0; l < W; ++l)
           {
@@ -139,19 +149,43 @@ namespace IceImpact
         using L = Lanes<SimdLanes>;
         SimdLanes       iterations;
         const SimdLanes x = tsai_wu_associated_multiplier(
-          L::load(J2), L::load(p), L::load(a0), L::load(a1), L::load(a2), L::load(f),
-          L::load(tolerance), elastic.bulk_modulus, elastic.shear_modulus,
+          L::load(J2), L::load(p), L::load(a0), L::load(a1), L::load(a2), L::load(f), L::load(tolerance),
+          model.elastic.bulk_modulus, model.elastic.shear_modulus,
           SimdLanes([&](auto l) { return l < n_waiting ? 1. : 0.; }) > 0., iterations);
         for (unsigned int l = 0; l < n_waiting; ++l)
           {
             const Waiting &w = *waiting[l];
-            TsaiWuReturn   r = tsai_wu_associated_result(w.trial, w.c, elastic.bulk_modulus,
-                                                       elastic.shear_modulus, x[l], iterations[l]);
-            finish_update(w.stress, w.c, r, states[w.q], history[w.q]);
+            TsaiWuReturn   r = tsai_wu_associated_result(w.trial, w.c, model.elastic.bulk_modulus,
+                                                       model.elastic.shear_modulus, x[l], iterations[l]);
+            model.finish_update(w.stress, w.c, r, states[w.q], history[w.q]);
           }
         n_waiting = 0;
-      };
+      }
 
+    private:
+      static constexpr unsigned int W = Lanes<SimdLanes>::size;
+      struct Waiting
+      {
+        unsigned int          q;
+        SymmetricTensor<2, 3> stress;
+        TsaiWuCoefficients    c;
+        TsaiWuTrial           trial;
+      };
+      const TsaiWuIce &                     model;
+      const dealii::ArrayView<PointState> & states;
+      const HistoryView &                   history;
+      std::array<std::optional<Waiting>, W> waiting;
+      unsigned int                          n_waiting = 0;
+    };
+
+
+    void
+    TsaiWuIce::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
+                               const dealii::ArrayView<PointState> &states,
+                               const HistoryView &                  history) const
+    {
+      AssertDimension(increments.size(), states.size());
+      PlasticBatch plastic(*this, states, history);
       for (unsigned int q = 0; q < states.size(); ++q)
         {
           PointState &state = states[q];
@@ -175,9 +209,7 @@ namespace IceImpact
               const TsaiWuTrial t(trial, c);
               if (t.plastic())
                 {
-                  waiting[n_waiting].emplace(Waiting{q, trial, c, t});
-                  if (++n_waiting == W)
-                    return_waiting();
+                  plastic.add(q, trial, c, t);
                   continue;
                 }
               r.stress = trial;
@@ -186,8 +218,7 @@ namespace IceImpact
             r = tsai_wu_non_dilatant_return(trial, c, elastic.shear_modulus);
           finish_update(trial, c, r, state, row);
         }
-      if (n_waiting > 0)
-        return_waiting();
+      plastic.return_waiting();
     }
 
 

@@ -234,8 +234,22 @@ namespace IceImpact
                     std::vector<FacePlane> &p) const;
       void
       search();
+      /** The faces within reach of this rank's slaves, and the vectors that hold their nodes. */
       void
       exchange_faces();
+      /**
+       * This rank's faces and those of other ranks within reach of its
+       * slaves' box (collective).
+       */
+      std::vector<SurfaceFace>
+      faces_within_reach() const;
+      /**
+       * The interface's vectors: the solver's owned range with the
+       * non-owned nodes of @p known as ghosts, rebuilt when any rank's
+       * ghosts changed (collective).
+       */
+      void
+      reinit_vectors(const std::vector<SurfaceFace> &known);
       void
       gather_nodal_values(const bool with_mass);
       bool

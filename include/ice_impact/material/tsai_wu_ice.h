@@ -181,6 +181,12 @@ namespace IceImpact
                     PointState &                 state,
                     double *                     row) const;
 
+      /**
+       * Plastic points of the associated flow rule, gathered until there
+       * is one per SIMD lane and then returned together (tsai_wu_ice.cc).
+       */
+      class PlasticBatch;
+
       /** Stress update of a point cracked in tension ('pressure only'). */
       void
       update_cracked(const SymmetricTensor<2, 3> &increment, PointState &state) const;
