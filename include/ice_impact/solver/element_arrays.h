@@ -19,10 +19,12 @@ namespace IceImpact
      * the element's position in the rank's element list. Elements are
      * sorted by material so that each material is one contiguous range.
      * A one-point hexahedron has one material point, its entry in
-     * `states`; a solid-shell element (solid_shell_kernel.h) has in
-     * addition its thickness points, each with its own state and history
-     * row, in `points` (its entry in `states` is then their thickness
-     * average, for output and erosion bookkeeping).
+     * `states`; an element technology with several stress points
+     * (ElementTechnology::points_per_element(): the solid shell's thickness
+     * points, the fully integrated hexahedron's Gauss points) has in
+     * addition its points, each with its own state and history row, in
+     * `points` (its entry in `states` is then their volume average, for
+     * failure, output and erosion bookkeeping).
      */
     struct ElementArrays
     {
@@ -44,18 +46,18 @@ namespace IceImpact
           double fade = 0;
           /** The non-local failure measures of the last update (see nonlocal_pressure). */
           double nonlocal_pressure = 0, nonlocal_strain = 0;
-          /** Thickness points of a solid-shell element (0 for a hexahedron). */
+          /** Stress points of the element (ElementTechnology::points_per_element()). */
           unsigned int n_points = 0;
         };
         Fixed               fixed;
         std::vector<double> history;
-        /** The thickness points' states and their history rows (solid shells). */
+        /** The stress points' states and their history rows. */
         std::vector<Material::PointState> points;
         std::vector<double>               point_history;
 
         /**
          * Bytes of a packed record whose history rows have @p stride values
-         * and which has room for @p max_points thickness points (the most
+         * and which has room for @p max_points stress points (the most
          * any element of the run has, ElementArrays::max_points): one size
          * for every element of a run.
          */
@@ -186,7 +188,7 @@ namespace IceImpact
        */
       std::vector<std::array<double, 3>> pair_mass;
       /**
-       * Thickness points: element e owns points [first_point[e],
+       * Stress points: element e owns points [first_point[e],
        * first_point[e] + n_points[e]) of `points`, with history rows of
        * history_stride values in point_history. Points are appended in the
        * order add_points() or assign() is called, so elements set up in
@@ -196,7 +198,7 @@ namespace IceImpact
       std::vector<unsigned int>         n_points;
       std::vector<Material::PointState> points;
       std::vector<double>               point_history;
-      /** The most thickness points any element of the run has (sizes a Record). */
+      /** The most stress points any element of the run has (sizes a Record). */
       unsigned int max_points = 0;
 
       double *
@@ -205,7 +207,7 @@ namespace IceImpact
         return point_history.data() + static_cast<std::size_t>(point) * history_stride;
       }
 
-      /** Give element e (which has none yet) @p count zeroed thickness points. */
+      /** Give element e (which has none yet) @p count zeroed stress points. */
       void
       add_points(const unsigned int e, const unsigned int count)
       {
@@ -293,7 +295,7 @@ namespace IceImpact
 
       /**
        * Resize to @p n elements; set history_stride first. New elements have
-       * no thickness points (add_points()).
+       * no stress points (add_points()).
        */
       void
       resize(const unsigned int n)

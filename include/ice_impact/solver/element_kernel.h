@@ -134,6 +134,15 @@ namespace IceImpact
     };
 
     /**
+     * Element @p e fails now: it carries no stress from now on, and its
+     * internal and hourglass energy leave the active balance for the eroded
+     * term of @p totals. Shared by every element technology's kernel.
+     */
+    void
+    fail_element(ElementArrays &elements, const unsigned int e, const Material::FailureMode failure,
+                 KernelTotals &totals);
+
+    /**
      * One-point (uniform strain) hexahedra with Flanagan-Belytschko
      * stiffness hourglass control for elements [begin, end) of one material:
      * strain increment and rotation on the mid-step configuration (Hughes-
@@ -143,15 +152,6 @@ namespace IceImpact
      * forces on the end-of-step configuration, subtracted from
      * @p nodes.force. Failed elements carry no stress or hourglass force.
      */
-    /**
-     * Element @p e fails now: it carries no stress from now on, and its
-     * internal and hourglass energy leave the active balance for the eroded
-     * term of @p totals. Shared by every element technology's kernel.
-     */
-    void
-    fail_element(ElementArrays &elements, const unsigned int e, const Material::FailureMode failure,
-                 KernelTotals &totals);
-
     KernelTotals
     compute_internal_forces(const Material::Interface &model,
                             const ElementSettings &    settings,
