@@ -23,13 +23,15 @@
 // (Element/Vectorized kernel = false), the reference of the vectorised kernel;
 // 'assumed-strain' runs them with Element/Hourglass control = assumed strain;
 // 'tangent-hourglass' with Element/Hourglass modulus = tangent;
+// 'fully-integrated' runs the ice as fully integrated hexahedra (Element
+// technology = fully integrated hexahedron, 8 Gauss points, mean dilatation);
 // 'local' runs the ice with the paper's local failure criterion
 // (Failure/Nonlocal length = 0) instead of the default non-local one
 // (0.1 m, both tests averaged; doc/ice_model.md), the A/B of its cost.
 //
 //   cmake --build build --target collision-benchmark
 //   mpirun -n N build/bench/collision-benchmark block|block:N|sphere|sphere-self [steps]
-//       [scalar|assumed-strain|tangent-hourglass|local]
+//       [scalar|assumed-strain|tangent-hourglass|fully-integrated|local]
 
 #include <deal.II/base/mpi.h>
 
@@ -177,14 +179,15 @@ main(int argc, char **argv)
   const bool        assumed_strain = variant == "assumed-strain";
   const bool        local          = variant == "local";
   const bool        tangent        = variant == "tangent-hourglass";
+  const bool        fully_integrated = variant == "fully-integrated";
   const bool        block  = name == "block" || name.rfind("block:", 0) == 0;
   const int         block_cells = name.rfind("block:", 0) == 0 ? std::atoi(name.c_str() + 6) : 32;
   if ((!block && name != "sphere" && name != "sphere-self") || block_cells < 1 ||
-      (argc > 3 && !scalar && !assumed_strain && !tangent && !local) || argc > 4)
+      (argc > 3 && !scalar && !assumed_strain && !tangent && !fully_integrated && !local) || argc > 4)
     {
       if (root)
         std::cerr << "usage: collision-benchmark block|block:N|sphere|sphere-self [steps] "
-                     "[scalar|assumed-strain|tangent-hourglass|local]\n";
+                     "[scalar|assumed-strain|tangent-hourglass|fully-integrated|local]\n";
       return 2;
     }
   const unsigned int max_steps =
@@ -208,6 +211,14 @@ main(int argc, char **argv)
       prm.enter_subsection("Boundary conditions");
       prm.set("Driven nodes", "plane z " + std::to_string(edge));
       prm.leave_subsection();
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+  if (fully_integrated)
+    {
+      prm.enter_subsection("Bodies");
+      prm.enter_subsection("iceberg");
+      prm.set("Element technology", "fully integrated hexahedron");
       prm.leave_subsection();
       prm.leave_subsection();
     }

@@ -444,10 +444,11 @@ namespace IceImpact
                             "plastic flow at constant volume and nearly incompressible "
                             "elasticity do not lock. false: every strain component at every "
                             "point, which locks in such flow.");
-          prm.declare_entry("Partition weight", "7", dealii::Patterns::Double(0.01),
+          prm.declare_entry("Partition weight", "8", dealii::Patterns::Double(0.01),
                             "Work of one element per step relative to a one-point hexahedron, "
-                            "for the balance of the MPI ranks (doc/benchmarks.md, 'Element "
-                            "technologies').");
+                            "for the balance of the MPI ranks: measured 5.9 on the README "
+                            "default and 9.7 on the block benchmark, where every point is "
+                            "plastic (doc/benchmarks.md, 'Fully integrated hexahedron').");
         }
 
         void
@@ -489,7 +490,7 @@ namespace IceImpact
 
       private:
         bool   mean_dilatation = true;
-        double weight          = 7;
+        double weight          = 8;
       };
     } // namespace
   }   // namespace Solver
@@ -498,5 +499,5 @@ namespace IceImpact
 ICE_IMPACT_REGISTER_ELEMENT_TECHNOLOGY(
   IceImpact::Solver::FullyIntegratedHexahedron, "fully integrated hexahedron",
   "hexahedra integrated at 2 x 2 x 2 Gauss points with the mean dilatation (B-bar), eight "
-  "material states each and no hourglass modes; about 7 times the one-point cost "
+  "material states each and no hourglass modes; 6 to 10 times the one-point cost "
   "('Element/Fully integrated hexahedron'; doc/formulation.md, 'Fully integrated hexahedron').")
