@@ -11,7 +11,9 @@
 // compared with the run that wrote it within 1e-6 of each column's peak
 // (normal force, kinetic, elastic, plastic energy, external work:
 // summation order differs between rank counts; this is the tolerance of
-// the rank-count test mpi_contact_erosion).
+// the rank-count test mpi_contact_erosion). And the same-rank resume once
+// more with the ice as fully integrated hexahedra, whose Gauss points are
+// saved and migrated with their elements.
 
 #include <deal.II/base/mpi.h>
 
@@ -107,6 +109,27 @@ main(int argc, char **argv)
                           std::string(worst == 0 ? "bitwise" : "worst " + fmt(worst, 2)) + ")");
   check(b->n_eroded() == eroded_at_end, "same eroded elements at the end");
 
+  {
+    // The same with fully integrated hexahedra: eight stress points per
+    // element, saved and migrated with it.
+    const Collision::Run full = testing::eroding_sphere(R"(
+      subsection Bodies
+        subsection iceberg
+          set Element technology = fully integrated hexahedron
+        end
+      end)");
+    auto          a_full    = full.make_solver(MPI_COMM_WORLD);
+    const History reference_full = advance(*a_full, "restart_full");
+    check(reference_full[checkpoint_step / 5 - 1][19] > 0 && a_full->n_eroded() > reference_full[checkpoint_step / 5 - 1][19],
+          "fully integrated hexahedra: elements erode before and after the checkpoint");
+    auto b_full = full.create_solver(MPI_COMM_WORLD);
+    b_full->resume(Solver::find_checkpoint("restart_full"));
+    const double worst_full = worst_difference(reference_full, advance(*b_full), false);
+    check(worst_full <= 1e-12, "fully integrated hexahedra: the resumed run reproduces every column to 1e-12 (" +
+                                 std::string(worst_full == 0 ? "bitwise" : "worst " + fmt(worst_full, 2)) + ")");
+    check(b_full->n_eroded() == a_full->n_eroded(), "fully integrated hexahedra: same eroded elements at the end");
+  }
+
   if (n_ranks == 2)
     {
       // A 1-rank run with its own checkpoint, on rank 0 alone; there also
@@ -137,6 +160,7 @@ main(int argc, char **argv)
   if (rank == 0)
     {
       std::filesystem::remove_all("restart_a");
+      std::filesystem::remove_all("restart_full");
       std::filesystem::remove_all("restart_serial");
       return testing::finish();
     }
