@@ -13,8 +13,10 @@
 #include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/energy_balance.h>
+#include <ice_impact/solver/instability_error.h>
 #include <ice_impact/solver/nonlocal_average.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
+#include <ice_impact/solver/time_settings.h>
 #include <ice_impact/solver/vtu_selection.h>
 #include <ice_impact/temperature/temperature_profile.h>
 
@@ -31,61 +33,14 @@ namespace IceImpact
   {
     using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
 
-    /** Time stepping and erosion settings (subsections "Time", "Erosion"). */
-    struct TimeSettings
-    {
-      double       end_time         = 0.1;
-      double       safety_factor    = 0.9;
-      double       fixed_time_step  = 0; ///< 0: stable step, re-estimated
-      unsigned int update_interval  = 10; ///< steps between stable-step estimates
-      unsigned int erosion_interval = 10; ///< steps between removals of failed elements
-      unsigned int nonlocal_interval = 1; ///< steps between updates of the non-local failure measures
-      bool         repartition      = true; ///< rebalance ranks when elements are removed
-      double       repartition_imbalance = 0.1; ///< ... if max/mean elements per rank exceeds 1 + this
-      /** Switch departed cells to FE_Nothing once this share of the elements has departed. */
-      double       compaction_fraction = 0.1;
-      /** |energy balance error| above which the run stops (0: never). */
-      double       energy_error_limit = 0.5;
-      /** Cells (by centre) that start eroded: a crack or gap through the body. */
-      NodeSelector initially_eroded;
-      /** Fragments of at most this many elements erode (0: none). */
-      unsigned int fragment_size_limit = 0;
-
-      static void
-      declare_parameters(dealii::ParameterHandler &prm);
-      void
-      parse_parameters(dealii::ParameterHandler &prm);
-    };
-
     using Contact::ContactReport;
-
-    /**
-     * Thrown when the run becomes unstable (NaN, an inverted element, an
-     * energy blow-up): what went wrong, in which step, at what time and
-     * where. The message names all of them and a remedy.
-     */
-    class InstabilityError : public std::runtime_error
-    {
-    public:
-      /**
-       * @p cell: "body 'b', component 'c', reference position (x, y, z)" or
-       * empty; @p remedy: what to change.
-       */
-      InstabilityError(const std::string &cause, const unsigned int step, const double time,
-                       const std::string &cell, const std::string &remedy);
-
-      std::string  cause;
-      unsigned int step; ///< the step that failed (the last good state is step - 1)
-      double       time; ///< its end time [s]
-      std::string  cell;
-    };
 
     /**
      * The explicit dynamics solver (doc/formulation.md): one DoFHandler with
      * hp::FECollection {FE_Q(1)^3, FE_Nothing^3} on a fully distributed
      * triangulation,
-     * lumped mass, central differences (Newmark β = 0, γ = ½), one-point
-     * hexahedra with hourglass control (element_kernel.h), contact
+     * lumped mass, central differences (Newmark β = 0, γ = ½), element
+     * technologies chosen per body (element_technology.h), contact
      * interfaces (contact/contact_interface.h: rigid plate, single- and
      * two-surface), kinematic boundary conditions, and erosion by switching
      * failed cells to FE_Nothing.
