@@ -415,16 +415,9 @@ namespace IceImpact
         {
           for (unsigned int l = 0; l < W; ++l)
             {
-              const unsigned int          e          = s.element[l];
-              const Material::PointState &state      = elements.states[e];
-              const double                p          = Material::pressure(state.stress);
-              const double                p_tension  = nonlocal ? elements.nonlocal_pressure[e] : p;
               end.failure[l] = !s.active[l] ? Material::FailureMode::none :
-                               nonlocal_strain ?
-                                               model.failure_mode(p_tension, p_tension, elements.nonlocal_strain[e]) :
-                                               model.failure_mode(p, p_tension,
-                                                                  model.failure_strain_measure(state) *
-                                                                    elements.failure_strain_scale[e]);
+                                              TensileDamage::element_failure(model, elements, s.element[l], nonlocal,
+                                                                             nonlocal_strain);
               end.fails[l] = end.failure[l] != Material::FailureMode::none;
             }
           for (unsigned int l = 0; l < W; ++l)

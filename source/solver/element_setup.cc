@@ -136,10 +136,12 @@ namespace IceImpact
           Xl[I][c] = X[order[I]][c];
       next.pair_mass[e] = technology.pair_mass(Xl, next.density[e]);
       next.internal_energy[e] = next.hourglass_energy[e] = next.bulk_viscosity[e] = 0;
-      std::ostringstream where;
-      where << cell->center();
-      AssertThrow(next.reference_volume[e] > 0,
-                  ExcMessage("the mesh has an inverted or degenerate cell at (" + where.str() + ")"));
+      if (!(next.reference_volume[e] > 0))
+        {
+          std::ostringstream where;
+          where << cell->center();
+          AssertThrow(false, ExcMessage("the mesh has an inverted or degenerate cell at (" + where.str() + ")"));
+        }
     }
 
 

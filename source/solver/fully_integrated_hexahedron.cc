@@ -293,12 +293,7 @@ namespace IceImpact
             }
 
           // The failure test of the one-point kernel, on the mean state.
-          const double          p         = Material::pressure(mean.stress);
-          const double          p_tension = nonlocal ? elements.nonlocal_pressure[e] : p;
-          Material::FailureMode failure =
-            nonlocal_strain ?
-              model.failure_mode(p_tension, p_tension, elements.nonlocal_strain[e]) :
-              model.failure_mode(p, p_tension, model.failure_strain_measure(mean) * elements.failure_strain_scale[e]);
+          Material::FailureMode failure = TensileDamage::element_failure(model, elements, e, nonlocal, nonlocal_strain);
           const double fade_old[1] = {elements.fade[e]};
           const double fade_new[1] = {TensileDamage::grown_damage(model, crack_band, elements, e, dt, failure)};
           const bool   fails       = failure != Material::FailureMode::none;

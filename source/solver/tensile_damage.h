@@ -24,6 +24,24 @@ namespace IceImpact
       using SymmetricLanes::row;
 
       /**
+       * Eq. 2's test of element @p e on its (mean) state: the pressure and
+       * strain measure of the element, or with a non-local criterion the
+       * averaged measures of the step's start (doc/ice_model.md, "Non-local
+       * failure").
+       */
+      inline Material::FailureMode
+      element_failure(const Material::Interface &model, const ElementArrays &elements, const unsigned int e,
+                      const bool nonlocal, const bool nonlocal_strain)
+      {
+        const Material::PointState &state     = elements.states[e];
+        const double                p         = Material::pressure(state.stress);
+        const double                p_tension = nonlocal ? elements.nonlocal_pressure[e] : p;
+        return nonlocal_strain ?
+                 model.failure_mode(p_tension, p_tension, elements.nonlocal_strain[e]) :
+                 model.failure_mode(p, p_tension, model.failure_strain_measure(state) * elements.failure_strain_scale[e]);
+      }
+
+      /**
        * Tensile failure as a process (doc/ice_model.md): once the tensile
        * criterion has held, the damage d of element @p e grows -- at crack
        * speed by fade_rate Δt each step, whatever the stress does then (the
