@@ -41,7 +41,7 @@ namespace IceImpact
     {
       constexpr unsigned int active_fe = 0;
       constexpr unsigned int eroded_fe = 1;
-      constexpr int          format_version = 1;
+      constexpr int          format_version = 2;
 
       /** Exact text of a double (17 significant digits round-trip). */
       std::string
@@ -203,17 +203,6 @@ namespace IceImpact
     }
 
 
-    std::vector<double *>
-    ExplicitSolver::summed_accumulators()
-    {
-      return {&accumulated.kinetic,        &accumulated.elastic,        &accumulated.plastic,
-              &accumulated.contact,        &accumulated.hourglass,      &accumulated.bulk_viscosity,
-              &accumulated.external_work,  &accumulated.eroded_kinetic, &accumulated.eroded_internal,
-              &accumulated.initial_kinetic, &accumulated.damping,       &kinetic_product,
-              &mass_eroded};
-    }
-
-
     std::size_t
     ExplicitSolver::cell_record_size(const unsigned int history_stride, const unsigned int max_points)
     {
@@ -330,14 +319,13 @@ namespace IceImpact
     ExplicitSolver::rank_shares(std::vector<std::vector<double>> &interface_global,
                                 std::vector<double> &             interface_local_sizes)
     {
-      // summed_accumulators() and restore_rank_shares() give the order.
+      // restore_rank_shares() reads them in this order.
       std::vector<double> local;
-      for (const double *x : summed_accumulators())
+      for (const double *x : energy.terms())
         local.push_back(*x);
+      local.push_back(mass_eroded);
       local.push_back(failed_not_removed);
       local.push_back(failed_in_tension);
-      local.insert(local.end(), part_eroded_internal.begin(), part_eroded_internal.end());
-      local.insert(local.end(), interface_work.begin(), interface_work.end());
       interface_global.assign(interfaces.size(), {});
       interface_local_sizes.clear();
       for (unsigned int k = 0; k < interfaces.size(); ++k)
@@ -357,14 +345,11 @@ namespace IceImpact
                                         const std::vector<double> &             interface_local_sizes)
     {
       unsigned int i = 0;
-      for (double *x : summed_accumulators())
+      for (double *x : energy.terms())
         *x = local.at(i++);
+      mass_eroded        = local.at(i++);
       failed_not_removed = local.at(i++);
       failed_in_tension  = local.at(i++);
-      for (double &x : part_eroded_internal)
-        x = local.at(i++);
-      for (double &x : interface_work)
-        x = local.at(i++);
       for (unsigned int k = 0; k < interfaces.size(); ++k)
         {
           const unsigned int        n = interface_local_sizes.at(k);
@@ -479,7 +464,6 @@ namespace IceImpact
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           cell->set_active_fe_index(CellRecord::kind(record_of(cell)) != CellRecord::empty ? active_fe : eroded_fe);
-      interface_work.assign(interfaces.size(), 0.);
       distribute_and_build();
 
       ElementArrays previous;

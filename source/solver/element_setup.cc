@@ -59,7 +59,7 @@ namespace IceImpact
           averaged.push_back({range.begin, range.end, parts[range.part].body,
                               material_of(range).nonlocal_failure_length(),
                               material_of(range).nonlocal_failure_strain()});
-      nonlocal_average.reinit(averaged, elements, displacement, communicator);
+      nonlocal_average.reinit(averaged, elements, nodal.displacement, communicator);
     }
 
 
@@ -102,7 +102,7 @@ namespace IceImpact
                                   std::vector<types::global_dof_index> &              dofs) const
     {
       cell->get_dof_indices(dofs);
-      const auto &                partitioner = *displacement.get_partitioner();
+      const auto &                partitioner = *nodal.displacement.get_partitioner();
       std::array<unsigned int, 8> nodes;
       for (unsigned int I = 0; I < 8; ++I)
         {

@@ -34,7 +34,7 @@ namespace IceImpact
           for (unsigned int e = range.begin; e < range.end; ++e)
             candidate[e] = !elements.states[e].failed;
       VectorType count;
-      count.reinit(mass);
+      count.reinit(nodal.mass);
       for (unsigned int e = 0; e < elements.size(); ++e)
         if (candidate[e])
           for (const unsigned int i : elements.nodes[e])
@@ -42,7 +42,7 @@ namespace IceImpact
       count.compress(VectorOperation::add);
       count.update_ghost_values();
       VectorType held;
-      held.reinit(mass);
+      held.reinit(nodal.mass);
       for (const auto &entry : prescribed)
         held.local_element(entry.first - entry.first % 3) = 1;
       held.update_ghost_values();
@@ -58,10 +58,8 @@ namespace IceImpact
             Material::PointState &state = elements.states[*e];
             state.failed                = true;
             state.stress                = SymmetricTensor<2, 3>();
-            const double energy = elements.internal_energy[*e] + elements.hourglass_energy[*e];
-            accumulated.eroded_internal += energy;
-            part_eroded_internal[range.part] += energy;
-            accumulated.hourglass -= elements.hourglass_energy[*e];
+            const double internal = elements.internal_energy[*e] + elements.hourglass_energy[*e];
+            energy.book_failed_element(range.part, internal, elements.hourglass_energy[*e]);
             elements.internal_energy[*e] = elements.hourglass_energy[*e] = 0;
             elements.plastic_energy[*e]  = 0;
           }
@@ -81,7 +79,7 @@ namespace IceImpact
       // work of its last forces (contact, pressure) would be booked next
       // step, and it has none. The mass-scaled pair masses keep the
       // half-step measure.
-      VectorType eroding_mass(mass);
+      VectorType eroding_mass(nodal.mass);
       eroding_mass = 0;
       for (unsigned int e = 0; e < elements.size(); ++e)
         if (elements.states[e].failed)
@@ -91,10 +89,10 @@ namespace IceImpact
                 elements.density[e] * elements.reference_volume[e] / 8.;
       eroding_mass.compress(VectorOperation::add);
       double lumped_loss = 0;
-      for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
+      for (unsigned int i = 0; i < nodal.velocity.locally_owned_size(); ++i)
         {
-          const double dm = eroding_mass.local_element(i), v = velocity.local_element(i);
-          const bool   gone = dm >= (1. - 1e-12) * mass.local_element(i);
+          const double dm = eroding_mass.local_element(i), v = nodal.velocity.local_element(i);
+          const bool   gone = dm >= (1. - 1e-12) * nodal.mass.local_element(i);
           lumped_loss += 0.5 * dm * v * (gone ? velocity_before_update[i] : v);
         }
       return lumped_loss;
@@ -106,8 +104,8 @@ namespace IceImpact
     {
       fail_small_fragments();
       const double lumped_loss            = eroding_kinetic_energy();
-      const double scaled_before          = Utilities::MPI::sum(mass_scaling.kinetic_energy(velocity), communicator);
-      const double kinetic_product_before = Utilities::MPI::sum(kinetic_product, communicator);
+      const double scaled_before = Utilities::MPI::sum(mass_scaling.kinetic_energy(nodal.velocity), communicator);
+      const double kinetic_product_before = energy.global_kinetic(communicator);
 
       // The failed elements depart: their cells no longer carry elements.
       std::vector<int> previous_index(triangulation.n_active_cells(), -1);
@@ -158,10 +156,9 @@ namespace IceImpact
       // (recomputed next step) is carried over globally, as ownership may
       // have moved.
       const double kinetic_loss = Utilities::MPI::sum(lumped_loss, communicator) + scaled_before -
-                                  Utilities::MPI::sum(mass_scaling.kinetic_energy(velocity), communicator);
+                                  Utilities::MPI::sum(mass_scaling.kinetic_energy(nodal.velocity), communicator);
       const bool   root         = Utilities::MPI::this_mpi_process(communicator) == 0;
-      accumulated.eroded_kinetic += root ? kinetic_loss : 0.;
-      kinetic_product = root ? kinetic_product_before - kinetic_loss : 0.;
+      energy.book_eroded_kinetic(kinetic_loss, kinetic_product_before, root);
       total_eroded += n_removed;
       failed_not_removed = 0;
       unsigned int deformable = 0;

@@ -65,7 +65,7 @@ namespace IceImpact
                            bodies[b].component_names.size() == 1 ?
                              bodies[b].name :
                              bodies[b].name + "/" + bodies[b].component_names[c]});
-      part_eroded_internal.assign(parts.size(), 0.);
+      energy.reset(parts.size(), interfaces.size());
     }
 
 
@@ -95,7 +95,6 @@ namespace IceImpact
         }
       create_coarse_mesh();
 
-      interface_work.assign(interfaces.size(), 0.);
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && time.initially_eroded.selects(cell->center(), {}, length_scale))
           cell->set_active_fe_index(eroded_fe);
@@ -119,18 +118,18 @@ namespace IceImpact
         {
           const unsigned int        i  = owned_nodes[k];
           const BoundaryConditions &bc = bodies[owned_node_bodies[k]].boundary_conditions;
-          const Point<3> x(reference_position.local_element(i), reference_position.local_element(i + 1),
-                           reference_position.local_element(i + 2));
+          const Point<3> x(nodal.reference_position.local_element(i), nodal.reference_position.local_element(i + 1),
+                           nodal.reference_position.local_element(i + 2));
           if (bc.initial_velocity_region.selects(x, {}, length_scale))
             for (unsigned int c = 0; c < 3; ++c)
-              velocity.local_element(i + c) = bc.initial_velocity_function ?
+              nodal.velocity.local_element(i + c) = bc.initial_velocity_function ?
                                                 bc.initial_velocity_function->value(x, c) :
                                                 bc.initial_velocity[c];
         }
-      apply_prescribed_velocities(1., 0.);
-      velocity.update_ghost_values();
-      accumulated.initial_kinetic = local_kinetic_energy();
-      kinetic_product             = accumulated.initial_kinetic;
+      double no_correction = 0;
+      apply_prescribed_velocities(1., 0., no_correction);
+      nodal.velocity.update_ghost_values();
+      energy.start(local_kinetic_energy());
 
       const double stable = estimate_stable_time_step();
       if (time.fixed_time_step > 0)
@@ -236,18 +235,13 @@ namespace IceImpact
       DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant);
       const IndexSet owned = dof_handler.locally_owned_dofs();
       interface_histories.resize(interfaces.size());
-      std::vector<VectorType *> vectors = {&reference_position, &displacement, &velocity, &force,
-                                           &mass, &reaction, &damping_force};
+      std::vector<VectorType *> interface_vectors;
       for (auto &h : interface_histories)
         {
-          vectors.push_back(&h.force);
-          vectors.push_back(&h.state);
+          interface_vectors.push_back(&h.force);
+          interface_vectors.push_back(&h.state);
         }
-      for (VectorType *v : vectors)
-        if (dof_handler.n_dofs() > 0)
-          v->reinit(owned, locally_relevant, communicator);
-        else // every element eroded; deal.II cannot partition an empty index space
-          v->reinit(owned, communicator);
+      nodal.reinit(owned, locally_relevant, communicator, interface_vectors);
 
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       boundary_cell.assign(triangulation.n_active_cells(), 0);
@@ -257,8 +251,8 @@ namespace IceImpact
             cell->get_dof_indices(dofs);
             for (unsigned int k = 0; k < dofs.size(); ++k)
               {
-                reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
-                if (cell->is_locally_owned() && !displacement.in_local_range(dofs[k]))
+                nodal.reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
+                if (cell->is_locally_owned() && !nodal.displacement.in_local_range(dofs[k]))
                   boundary_cell[cell->active_cell_index()] = 1;
               }
           }
@@ -348,10 +342,10 @@ namespace IceImpact
       view.communicator       = communicator;
       view.dof_handler        = &dof_handler;
       view.has_element        = &has_element;
-      view.reference_position = &reference_position;
-      view.displacement       = &displacement;
-      view.velocity           = &velocity;
-      view.mass               = &mass;
+      view.reference_position = &nodal.reference_position;
+      view.displacement       = &nodal.displacement;
+      view.velocity           = &nodal.velocity;
+      view.mass               = &nodal.mass;
       view.nodes              = &owned_nodes;
       view.surface            = &surface;
       view.length_scale       = length_scale;
@@ -415,7 +409,7 @@ namespace IceImpact
     std::vector<VectorType *>
     ExplicitSolver::nodal_fields()
     {
-      std::vector<VectorType *> fields = {&displacement, &velocity, &reaction, &damping_force};
+      std::vector<VectorType *> fields = nodal.carried_by_cells();
       for (auto &h : interface_histories)
         {
           fields.push_back(&h.force);

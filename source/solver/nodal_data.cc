@@ -29,15 +29,15 @@ namespace IceImpact
     void
     ExplicitSolver::compute_mass()
     {
-      mass = 0;
+      nodal.mass = 0;
       for (unsigned int e = 0; e < elements.size(); ++e)
         {
           const double m = elements.density[e] * elements.reference_volume[e] / 8.;
           for (unsigned int I = 0; I < 8; ++I)
             for (unsigned int c = 0; c < 3; ++c)
-              mass.local_element(elements.nodes[e][I] + c) += m;
+              nodal.mass.local_element(elements.nodes[e][I] + c) += m;
         }
-      mass.compress(VectorOperation::add);
+      nodal.mass.compress(VectorOperation::add);
     }
 
 
@@ -51,7 +51,7 @@ namespace IceImpact
       if (std::any_of(bodies.begin(), bodies.end(),
                       [](const Body &b) { return b.boundary_conditions.mass_damping > 0; }))
         {
-          damping_rate.assign(displacement.locally_owned_size(), 0.);
+          damping_rate.assign(nodal.displacement.locally_owned_size(), 0.);
           for (unsigned int k = 0; k < owned_nodes.size(); ++k)
             for (unsigned int c = 0; c < 3; ++c)
               damping_rate[owned_nodes[k] + c] = bodies[owned_node_bodies[k]].boundary_conditions.mass_damping;
@@ -62,7 +62,7 @@ namespace IceImpact
       for (const Part &part : parts)
         body_of_part.push_back(part.body);
       surface = Contact::extract_exterior_surface(dof_handler, has_element, face_neighbors,
-                                                  *displacement.get_partitioner(), body_of_part);
+                                                  *nodal.displacement.get_partitioner(), body_of_part);
       find_probe_nodes();
     }
 
@@ -79,7 +79,7 @@ namespace IceImpact
       owned_nodes.clear();
       owned_node_bodies.clear();
       std::vector<bool> seen(triangulation.n_vertices(), false);
-      const auto &      partitioner = *displacement.get_partitioner();
+      const auto &      partitioner = *nodal.displacement.get_partitioner();
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (!cell->is_artificial() && has_element[cell->active_cell_index()])
           {
@@ -113,7 +113,7 @@ namespace IceImpact
     {
       // Faces under pressure, of owned cells (each face once), with their
       // last forces carried over by cell and face.
-      const auto &partitioner = *displacement.get_partitioner();
+      const auto &partitioner = *nodal.displacement.get_partitioner();
       std::map<std::pair<CellId, unsigned int>, Tensor<1, 3>> previous;
       for (unsigned int f = 0; f < pressure_faces.size(); ++f)
         previous[pressure_face_keys[f]] = pressure_faces[f].force;
@@ -173,8 +173,8 @@ namespace IceImpact
             if (owned_node_bodies[k] == probe.body)
               {
                 const unsigned int i = owned_nodes[k];
-                const Point<3>     X(reference_position.local_element(i), reference_position.local_element(i + 1),
-                                     reference_position.local_element(i + 2));
+                const VectorType & R = nodal.reference_position;
+                const Point<3>     X(R.local_element(i), R.local_element(i + 1), R.local_element(i + 2));
                 if (X.distance(p.point) < closest)
                   {
                     closest = X.distance(p.point);
@@ -223,7 +223,7 @@ namespace IceImpact
                   if (!(I & (1u << d)))
                     pairs.push_back({node(I), node(I | (1u << d)), beta[d]});
           }
-      mass_scaling.reinit(owned_pairs, ghost_pairs, prescribed, mass);
+      mass_scaling.reinit(owned_pairs, ghost_pairs, prescribed, nodal.mass);
     }
   } // namespace Solver
 } // namespace IceImpact

@@ -18,41 +18,14 @@ namespace IceImpact
     double
     ExplicitSolver::local_kinetic_energy() const
     {
-      double ke = 0;
-      for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
-        ke += 0.5 * mass.local_element(i) * velocity.local_element(i) * velocity.local_element(i);
-      return ke + mass_scaling.kinetic_energy(velocity);
+      return nodal.lumped_kinetic_energy() + mass_scaling.kinetic_energy(nodal.velocity);
     }
 
 
     EnergyBalance
     ExplicitSolver::energies() const
     {
-      // Plastic: the dissipation of plastic flow the kernel accumulates
-      // from the models' plastic strain increments; elastic: the rest of the
-      // stress work (doc/formulation.md, "Energy account").
-      double plastic = 0, internal = 0;
-      for (unsigned int e = 0; e < elements.size(); ++e)
-        {
-          if (elements.states[e].failed)
-            continue;
-          plastic += elements.plastic_energy[e];
-          internal += elements.internal_energy[e];
-        }
-      EnergyBalance result;
-      result.kinetic         = Utilities::MPI::sum(kinetic_product, communicator);
-      result.plastic         = Utilities::MPI::sum(plastic, communicator);
-      result.elastic         = Utilities::MPI::sum(internal, communicator) - result.plastic;
-      for (const double w : interface_work)
-        result.contact += Utilities::MPI::sum(w, communicator);
-      result.hourglass       = Utilities::MPI::sum(accumulated.hourglass, communicator);
-      result.bulk_viscosity  = Utilities::MPI::sum(accumulated.bulk_viscosity, communicator);
-      result.damping         = Utilities::MPI::sum(accumulated.damping, communicator);
-      result.external_work   = Utilities::MPI::sum(accumulated.external_work, communicator);
-      result.eroded_kinetic  = Utilities::MPI::sum(accumulated.eroded_kinetic, communicator);
-      result.eroded_internal = Utilities::MPI::sum(accumulated.eroded_internal, communicator);
-      result.initial_kinetic = Utilities::MPI::sum(accumulated.initial_kinetic, communicator);
-      return result;
+      return energy.global(elements, communicator);
     }
 
 
@@ -68,7 +41,7 @@ namespace IceImpact
               local[3 * range.part + 1] += elements.plastic_energy[e];
             }
       for (unsigned int p = 0; p < parts.size(); ++p)
-        local[3 * p + 2] = part_eroded_internal[p];
+        local[3 * p + 2] = energy.part_eroded(p);
       std::vector<double> global(local.size());
       Utilities::MPI::sum(local, communicator, global);
       std::vector<PartEnergy> result(parts.size());
@@ -88,11 +61,11 @@ namespace IceImpact
         {
           double *           row = &local[5 * owned_node_bodies[k]];
           const unsigned int i   = owned_nodes[k];
-          const double       m   = mass.local_element(i);
+          const double       m   = nodal.mass.local_element(i);
           row[0] += m;
           for (unsigned int c = 0; c < 3; ++c)
             {
-              const double v = velocity.local_element(i + c);
+              const double v = nodal.velocity.local_element(i + c);
               row[1 + c] += m * v;
               row[4] += 0.5 * m * v * v;
             }
@@ -120,12 +93,12 @@ namespace IceImpact
         for (const unsigned int i : probe_nodes[p].nodes)
           {
             double *     row = &local[8 * p];
-            const double m   = mass.local_element(i);
+            const double m   = nodal.mass.local_element(i);
             row[0] += m;
             for (unsigned int c = 0; c < 3; ++c)
               {
-                row[1 + c] += m * displacement.local_element(i + c);
-                row[4 + c] += m * velocity.local_element(i + c);
+                row[1 + c] += m * nodal.displacement.local_element(i + c);
+                row[4 + c] += m * nodal.velocity.local_element(i + c);
               }
             row[7] += 1;
           }
@@ -162,8 +135,8 @@ namespace IceImpact
     ExplicitSolver::total_mass() const
     {
       double m = 0;
-      for (unsigned int i = 0; i < mass.locally_owned_size(); i += 3)
-        m += mass.local_element(i);
+      for (unsigned int i = 0; i < nodal.mass.locally_owned_size(); i += 3)
+        m += nodal.mass.local_element(i);
       return Utilities::MPI::sum(m, communicator);
     }
 
@@ -171,10 +144,7 @@ namespace IceImpact
     std::vector<double>
     ExplicitSolver::interface_energies() const
     {
-      std::vector<double> energies;
-      for (const double w : interface_work)
-        energies.push_back(Utilities::MPI::sum(w, communicator));
-      return energies;
+      return energy.interface_energies(communicator);
     }
 
 
@@ -201,7 +171,7 @@ namespace IceImpact
       Tensor<1, 3> local;
       for (unsigned int k = 0; k < prescribed.size(); ++k)
         if (prescribed_is_driven[k])
-          local[prescribed[k].first % 3] += reaction.local_element(prescribed[k].first);
+          local[prescribed[k].first % 3] += nodal.reaction.local_element(prescribed[k].first);
       Tensor<1, 3> total;
       for (unsigned int c = 0; c < 3; ++c)
         total[c] = Utilities::MPI::sum(local[c], communicator);

@@ -112,7 +112,7 @@ namespace IceImpact
     double
     ExplicitSolver::estimate_stable_time_step() const
     {
-      const NodalView view{reference_position.begin(), displacement.begin(), velocity.begin(),
+      const NodalView view{nodal.reference_position.begin(), nodal.displacement.begin(), nodal.velocity.begin(),
                            nullptr};
       double local = std::numeric_limits<double>::infinity();
       for (const ElementRange &range : ranges)
@@ -140,7 +140,7 @@ namespace IceImpact
 
 
     double
-    ExplicitSolver::apply_prescribed_velocities(const double dt_mean, const double previous_step)
+    ExplicitSolver::apply_prescribed_velocities(const double dt_mean, const double previous_step, double &kinetic)
     {
       // Called after the free update v = v^{n+½} + Δt_mean f/m. The reaction
       // R^{n+1} = m (v_prescribed - v^{n+½}) / Δt_mean - f^{n+1}
@@ -150,17 +150,17 @@ namespace IceImpact
       double work = 0;
       for (const auto &[i, value] : prescribed)
         {
-          const double m      = mass.local_element(i);
-          const double v_free = velocity.local_element(i);
+          const double m      = nodal.mass.local_element(i);
+          const double v_free = nodal.velocity.local_element(i);
           if (previous_step > 0)
             {
-              const double v_old = v_free - dt_mean * force.local_element(i) / m;
+              const double v_old = v_free - dt_mean * nodal.force.local_element(i) / m;
               const double R     = m * (value - v_free) / dt_mean;
-              work += 0.5 * (reaction.local_element(i) + R) * v_old * previous_step;
-              kinetic_product += 0.5 * m * v_old * (value - v_free);
-              reaction.local_element(i) = R;
+              work += 0.5 * (nodal.reaction.local_element(i) + R) * v_old * previous_step;
+              kinetic += 0.5 * m * v_old * (value - v_free);
+              nodal.reaction.local_element(i) = R;
             }
-          velocity.local_element(i) = value;
+          nodal.velocity.local_element(i) = value;
         }
       return work;
     }
@@ -181,14 +181,13 @@ namespace IceImpact
                                "coefficient'");
       const Contact::Step step{t_new, dt};
       const double        rigid_partner_work = add_contact_forces(step);
-      accumulated.external_work += add_gravity(bodies, owned_nodes, owned_node_bodies, mass, velocity,
-                                               dt, step_number == 0, force);
+      energy.book_external_work(
+        add_gravity(bodies, owned_nodes, owned_node_bodies, nodal.mass, nodal.velocity, dt, step_number == 0,
+                    nodal.force));
       const double dt_new = next_time_step();
       update_velocities(step, dt_new, rigid_partner_work);
 
-      accumulated.hourglass += totals.hourglass_work;
-      accumulated.bulk_viscosity += totals.bulk_viscosity_work;
-      accumulated.eroded_internal += totals.eroded_internal;
+      energy.book_element_step(totals);
       failed_not_removed += totals.newly_failed;
       failed_in_tension += totals.failed_in_tension;
       current_time = t_new;
@@ -201,22 +200,16 @@ namespace IceImpact
     void
     ExplicitSolver::update_displacements()
     {
-      // u^{n+1} = u^n + Δt v^{n+½} on owned and ghost entries alike (the
-      // ghost velocities are current), so u needs no communication.
       const AddElapsed timer(timings.update);
-      const auto       n = displacement.locally_owned_size() + displacement.get_partitioner()->n_ghost_indices();
-      double *         u = displacement.begin();
-      const double *   v = velocity.begin();
-      for (unsigned int i = 0; i < n; ++i)
-        u[i] += dt * v[i];
+      nodal.update_displacements(dt);
     }
 
 
     KernelTotals
     ExplicitSolver::compute_element_forces(const double t_new)
     {
-      KernelTotals     totals;
-      const NodalView  view{reference_position.begin(), displacement.begin(), velocity.begin(), force.begin()};
+      KernelTotals    totals;
+      const NodalView view = nodal.view();
       // Rigid bodies carry no stress: their nodes' motion is prescribed.
       const auto compute = [&](const bool boundary) {
         const AddElapsed timer(timings.internal_force);
@@ -226,13 +219,12 @@ namespace IceImpact
               const KernelTotals part = range.technology->internal_forces(material_of(range), element_settings, dt,
                                                                           view, elements, range.begin, range.end);
               totals.add(part);
-              part_eroded_internal[range.part] += part.eroded_internal;
+              energy.book_part_erosion(range.part, part.eroded_internal);
             }
       };
       {
         const AddElapsed timer(timings.internal_force);
-        std::fill(force.begin(), force.begin() + force.locally_owned_size() + force.get_partitioner()->n_ghost_indices(),
-                  0.);
+        nodal.zero_forces();
       }
       if (!nonlocal_average.empty() && step_number % time.nonlocal_interval == 0)
         {
@@ -247,16 +239,16 @@ namespace IceImpact
       if (!pressure_faces.empty())
         {
           const AddElapsed timer(timings.internal_force);
-          accumulated.external_work += add_pressure_forces(t_new, dt);
+          energy.book_external_work(add_pressure_forces(t_new, dt));
         }
       {
         const AddElapsed timer(timings.communication);
-        force.compress_start(0, VectorOperation::add);
+        nodal.start_force_exchange();
       }
       compute(false);
       {
         const AddElapsed timer(timings.communication);
-        force.compress_finish(VectorOperation::add);
+        nodal.finish_force_exchange();
       }
       local_element_cycles += elements.size();
       timings.material += totals.material_seconds;
@@ -272,8 +264,8 @@ namespace IceImpact
       double           rigid_partner_work = 0;
       for (unsigned int k = 0; k < interfaces.size(); ++k)
         {
-          const auto totals = interfaces[k]->compute_forces(step, interface_histories[k], force);
-          interface_work[k] += totals.contact_work;
+          const auto totals = interfaces[k]->compute_forces(step, interface_histories[k], nodal.force);
+          energy.book_interface_work(k, totals.contact_work);
           rigid_partner_work += totals.plate_work;
         }
       return rigid_partner_work;
@@ -296,37 +288,18 @@ namespace IceImpact
       // v^{n+3/2} = v^{n+½} + Δt_mean M⁻¹ f^{n+1}.
       const double dt_mean    = 0.5 * (dt + dt_new);
       int          not_finite = -1; ///< an owned entry that became NaN or infinite
+      double       kinetic    = 0;  ///< ½ Σ m v^{n+½}·v^{n+3/2}, the kinetic energy of the integer step
       {
         const AddElapsed timer(timings.update);
         if (!damping_rate.empty())
           add_mass_damping();
         if (!mass_scaling.empty())
-          mass_scaling.effective_force(force, velocity, dt_mean);
-        // Kinetic energy at the integer step, ½ m v^{n+½}·v^{n+3/2}: with
-        // the trapezoidal work terms it makes the discrete energy of the
-        // central-difference scheme exactly conserved for linear forces.
-        double *      v = velocity.begin();
-        const double *f = force.begin();
-        const double *m = mass.begin();
-        kinetic_product = 0;
+          mass_scaling.effective_force(nodal.force, nodal.velocity, dt_mean);
         // Only a step that may remove eroded elements needs v^{n+½} after the update.
         if (steps_since_removal + 1 >= time.erosion_interval)
-          velocity_before_update.assign(v, v + velocity.locally_owned_size());
-        for (unsigned int i = 0; i < velocity.locally_owned_size(); ++i)
-          {
-            // A node whose elements have all departed (its cells await
-            // compaction) has no mass: it stays where it is.
-            if (m[i] == 0)
-              {
-                v[i] = 0;
-                continue;
-              }
-            const double v_old = v[i];
-            v[i] += dt_mean * f[i] / m[i];
-            kinetic_product += 0.5 * m[i] * v_old * v[i];
-            if (!std::isfinite(v[i]))
-              not_finite = i;
-          }
+          velocity_before_update.assign(nodal.velocity.begin(),
+                                        nodal.velocity.begin() + nodal.velocity.locally_owned_size());
+        kinetic = nodal.update_velocities(dt_mean, not_finite);
       }
       {
         // Constraint contact acts on the updated velocities.
@@ -334,26 +307,26 @@ namespace IceImpact
         for (unsigned int k = 0; k < interfaces.size(); ++k)
           {
             double     correction = 0;
-            const auto totals     = interfaces[k]->correct_velocities(step, dt_new, dt_mean, force, velocity,
+            const auto totals     = interfaces[k]->correct_velocities(step, dt_new, dt_mean, nodal.force, nodal.velocity,
                                                                   interface_histories[k], correction);
-            kinetic_product += correction;
-            interface_work[k] += totals.contact_work;
+            kinetic += correction;
+            energy.book_interface_work(k, totals.contact_work);
             rigid_partner_work += totals.plate_work;
           }
       }
       double reaction_work = 0;
       {
         const AddElapsed timer(timings.update);
-        reaction_work = apply_prescribed_velocities(dt_mean, dt);
+        reaction_work = apply_prescribed_velocities(dt_mean, dt, kinetic);
       }
       throw_if_not_finite(not_finite, step.time);
       {
         const AddElapsed timer(timings.communication);
-        velocity.update_ghost_values();
+        nodal.exchange_velocities();
       }
       const AddElapsed timer(timings.update);
-      kinetic_product += mass_scaling.kinetic_product(velocity);
-      accumulated.external_work += reaction_work + rigid_partner_work;
+      energy.set_kinetic_product(kinetic + mass_scaling.kinetic_product(nodal.velocity));
+      energy.book_external_work(reaction_work + rigid_partner_work);
     }
 
 
@@ -397,8 +370,8 @@ namespace IceImpact
       Point<3>     x[4];
       for (unsigned int a = 0; a < 4; ++a)
         for (unsigned int c = 0; c < 3; ++c)
-          x[a][c] = reference_position.local_element(face.nodes[a] + c) +
-                    displacement.local_element(face.nodes[a] + c);
+          x[a][c] = nodal.reference_position.local_element(face.nodes[a] + c) +
+                    nodal.displacement.local_element(face.nodes[a] + c);
       return -0.125 * p * cross_product_3d(x[2] - x[0], x[3] - x[1]);
     }
 
@@ -419,8 +392,8 @@ namespace IceImpact
           for (unsigned int a = 0; a < 4; ++a)
             for (unsigned int c = 0; c < 3; ++c)
               {
-                force.local_element(face.nodes[a] + c) += F[c];
-                work += 0.5 * (face.force[c] + F[c]) * time_step * velocity.local_element(face.nodes[a] + c);
+                nodal.force.local_element(face.nodes[a] + c) += F[c];
+                work += 0.5 * (face.force[c] + F[c]) * time_step * nodal.velocity.local_element(face.nodes[a] + c);
               }
           face.force = F;
         }
@@ -437,11 +410,11 @@ namespace IceImpact
       for (unsigned int i = 0; i < damping_rate.size(); ++i)
         if (damping_rate[i] > 0)
           {
-            const double v = velocity.local_element(i);
-            const double f = -damping_rate[i] * mass.local_element(i) * v;
-            accumulated.damping -= 0.5 * (damping_force.local_element(i) + f) * dt * v;
-            damping_force.local_element(i) = f;
-            force.local_element(i) += f;
+            const double v = nodal.velocity.local_element(i);
+            const double f = -damping_rate[i] * nodal.mass.local_element(i) * v;
+            energy.book_damping(-(0.5 * (nodal.damping_force.local_element(i) + f) * dt * v));
+            nodal.damping_force.local_element(i) = f;
+            nodal.force.local_element(i) += f;
           }
     }
   } // namespace Solver

@@ -134,7 +134,7 @@ namespace IceImpact
       const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
         3, DataComponentInterpretation::component_is_part_of_vector);
       // DataOut reads ghost entries: give it ghosted copies.
-      VectorType u(displacement), v(velocity);
+      VectorType u(nodal.displacement), v(nodal.velocity);
       u.update_ghost_values();
       v.update_ghost_values();
       // With every element eroded there are no DoFs (and no cells to show);

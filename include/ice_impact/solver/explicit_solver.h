@@ -12,8 +12,9 @@
 #include <ice_impact/solver/body.h>
 #include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/element_kernel.h>
-#include <ice_impact/solver/energy_balance.h>
+#include <ice_impact/solver/energy_account.h>
 #include <ice_impact/solver/instability_error.h>
+#include <ice_impact/solver/nodal_state.h>
 #include <ice_impact/solver/nonlocal_average.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
 #include <ice_impact/solver/time_settings.h>
@@ -31,8 +32,6 @@ namespace IceImpact
 {
   namespace Solver
   {
-    using VectorType = dealii::LinearAlgebra::distributed::Vector<double>;
-
     using Contact::ContactReport;
 
     /**
@@ -275,22 +274,22 @@ namespace IceImpact
       const VectorType &
       get_displacement() const
       {
-        return displacement;
+        return nodal.displacement;
       }
       const VectorType &
       get_velocity() const
       {
-        return velocity;
+        return nodal.velocity;
       }
       const VectorType &
       get_mass() const
       {
-        return mass;
+        return nodal.mass;
       }
       const VectorType &
       get_reference_position() const
       {
-        return reference_position;
+        return nodal.reference_position;
       }
       ElementArrays &
       get_elements()
@@ -337,12 +336,6 @@ namespace IceImpact
       static constexpr unsigned int active_fe = 0, eroded_fe = 1;
 
       // The parts of a checkpoint (checkpoint.cc).
-      /**
-       * The accumulators each rank holds a share of, in the one order in
-       * which a checkpoint writes and reads them.
-       */
-      std::vector<double *>
-      summed_accumulators();
       /** Bytes of a cell's record in cells.data: a flag, the element record, the nodal values. */
       std::size_t
       cell_record_size(const unsigned int history_stride, const unsigned int max_points);
@@ -548,9 +541,12 @@ namespace IceImpact
       /** Send the owners' has_element of each cell to the ranks that see it as a ghost. */
       void
       exchange_element_flags();
-      /** Set prescribed velocities; returns the reaction work of this step. */
+      /**
+       * Set prescribed velocities; returns the reaction work of this step and
+       * corrects the kinetic energy product @p kinetic for the override.
+       */
       double
-      apply_prescribed_velocities(const double time_step_mean, const double previous_step);
+      apply_prescribed_velocities(const double time_step_mean, const double previous_step, double &kinetic);
       /** ½ Σ m v² over the owned DoFs. */
       double
       local_kinetic_energy() const;
@@ -596,7 +592,8 @@ namespace IceImpact
       dealii::DoFHandler<3>                       dof_handler;
       dealii::IndexSet                            locally_relevant;
 
-      VectorType reference_position, displacement, velocity, force, mass, reaction;
+      /** X, u, v, f, the lumped mass, reactions and damping forces, with the scheme's updates. */
+      NodalState nodal;
       /**
        * v^{n+½} of the owned entries before this step's update to v^{n+3/2}:
        * a node that loses all its mass by erosion takes its kinetic term
@@ -604,8 +601,6 @@ namespace IceImpact
        * the steps that may remove elements, valid within advance() only.
        */
       std::vector<double> velocity_before_update;
-      /** Mass-proportional damping force -α m v^{n-½} of the last step (for its trapezoidal work). */
-      VectorType damping_force;
       /** α of each owned DoF's body (empty if no body is damped). */
       std::vector<double> damping_rate;
       /** A face that carries its body's pressure: nodes (local, component 0, outward cyclic order). */
@@ -630,8 +625,6 @@ namespace IceImpact
       add_pressure_forces(const double time, const double time_step);
       /** Each interface's nodal forces of the last step and own nodal state. */
       std::vector<Contact::NodalHistory> interface_histories;
-      /** Each interface's stored + dissipated energy (local sums). */
-      std::vector<double> interface_work;
 
       ElementArrays                                                      elements;
       /** The averaged measures of a non-local failure criterion (elements.nonlocal_pressure, _strain). */
@@ -691,9 +684,7 @@ namespace IceImpact
       bool         body_eroded           = false; ///< every element has failed
       double       mass_eroded           = 0; ///< local
 
-      EnergyBalance accumulated; ///< local sums of the incremental terms
-      std::vector<double> part_eroded_internal; ///< local, per part
-      double        kinetic_product = 0; ///< local ½ Σ m v^{n-½}·v^{n+½}
+      EnergyAccount energy; ///< this rank's share of the energy account
       double        local_element_cycles = 0;
       Timings       timings;
     };
