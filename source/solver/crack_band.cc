@@ -24,9 +24,9 @@ namespace IceImpact
             continue;
           const Material::CrackBand band(material);
           double          counts[2] = {0, 0}; // snapping back, all
-          for (const ElementRange &range : ranges)
-            if (parts[range.part].body == b && range.technology->regularises_failure())
-              for (unsigned int e = range.begin; e < range.end; ++e)
+          for (const ElementSet &set : element_sets)
+            if (set.body == b && set.technology->regularises_failure())
+              for (unsigned int e = set.begin; e < set.end; ++e)
                 {
                   counts[1] += 1;
                   counts[0] += elements.softening_strain[e] <= band.onset_strain();

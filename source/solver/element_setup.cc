@@ -1,5 +1,5 @@
 // Building the element arrays from the owned cells (ExplicitSolver::build_elements):
-// the kernel's ranges, the nodes in each element's vertex order, a new
+// the element sets, the nodes in each element's vertex order, a new
 // element's reference data and the size-dependent scales of every element.
 
 #include <deal.II/base/mpi.h>
@@ -22,7 +22,7 @@ namespace IceImpact
     ExplicitSolver::build_elements(const ElementArrays *     previous,
                                    const std::vector<int> &previous_index)
     {
-      std::vector<typename DoFHandler<3>::active_cell_iterator> cells = cells_in_ranges();
+      std::vector<typename DoFHandler<3>::active_cell_iterator> cells = cells_in_sets();
       ElementArrays next;
       // One stride for all: the longest history of the run's materials.
       next.history_stride = 0;
@@ -54,11 +54,11 @@ namespace IceImpact
       element_cells = std::move(cells);
 
       std::vector<NonlocalAverage::Range> averaged;
-      for (const ElementRange &range : ranges)
-        if (range.technology->regularises_failure())
-          averaged.push_back({range.begin, range.end, parts[range.part].body,
-                              material_of(range).nonlocal_failure_length(),
-                              material_of(range).nonlocal_failure_strain()});
+      for (const ElementSet &set : element_sets)
+        if (set.technology->regularises_failure())
+          averaged.push_back({set.begin, set.end, set.body,
+                              set.material->nonlocal_failure_length(),
+                              set.material->nonlocal_failure_strain()});
       nonlocal_average.reinit(averaged, elements, nodal.displacement, communicator);
     }
 
@@ -71,7 +71,7 @@ namespace IceImpact
 
 
     std::vector<typename DoFHandler<3>::active_cell_iterator>
-    ExplicitSolver::cells_in_ranges()
+    ExplicitSolver::cells_in_sets()
     {
       std::vector<typename DoFHandler<3>::active_cell_iterator> cells;
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -85,13 +85,14 @@ namespace IceImpact
         return std::make_pair(!boundary_cell[cell->active_cell_index()], cell->material_id());
       };
       std::stable_sort(cells.begin(), cells.end(), [&](const auto &a, const auto &b) { return key(a) < key(b); });
-      ranges.clear();
+      element_sets.clear();
       for (unsigned int e = 0; e < cells.size(); ++e)
-        if (e == 0 || key(cells[e - 1]) != key(cells[e]))
-          ranges.push_back({e, e + 1, cells[e]->material_id(), &technology_of(cells[e]),
-                            static_cast<bool>(boundary_cell[cells[e]->active_cell_index()])});
-        else
-          ranges.back().end = e + 1;
+        {
+          const unsigned int part = cells[e]->material_id();
+          const Body &       body = bodies[parts[part].body];
+          element_sets.append(e, part, parts[part].body, *body.technology, *body.material,
+                              boundary_cell[cells[e]->active_cell_index()]);
+        }
       return cells;
     }
 

@@ -29,9 +29,9 @@ namespace IceImpact
       if (time.fragment_size_limit == 0)
         return;
       std::vector<bool> candidate(elements.size(), false);
-      for (const ElementRange &range : ranges)
-        if (!material_of(range).is_rigid())
-          for (unsigned int e = range.begin; e < range.end; ++e)
+      for (const ElementSet &set : element_sets)
+        if (set.deformable())
+          for (unsigned int e = set.begin; e < set.end; ++e)
             candidate[e] = !elements.states[e].failed;
       VectorType count;
       count.reinit(nodal.mass);
@@ -51,15 +51,15 @@ namespace IceImpact
         small_fragments(elements.nodes, candidate, count, held, time.fragment_size_limit);
       // As a failing element in the kernel: no stress from now on, its
       // internal and hourglass energy to the eroded internal energy.
-      for (const ElementRange &range : ranges)
-        for (auto e = std::lower_bound(fragment.begin(), fragment.end(), range.begin);
-             e != fragment.end() && *e < range.end; ++e)
+      for (const ElementSet &set : element_sets)
+        for (auto e = std::lower_bound(fragment.begin(), fragment.end(), set.begin);
+             e != fragment.end() && *e < set.end; ++e)
           {
             Material::PointState &state = elements.states[*e];
             state.failed                = true;
             state.stress                = SymmetricTensor<2, 3>();
             const double internal = elements.internal_energy[*e] + elements.hourglass_energy[*e];
-            energy.book_failed_element(range.part, internal, elements.hourglass_energy[*e]);
+            energy.book_failed_element(set.part, internal, elements.hourglass_energy[*e]);
             elements.internal_energy[*e] = elements.hourglass_energy[*e] = 0;
             elements.plastic_energy[*e]  = 0;
           }
@@ -161,11 +161,7 @@ namespace IceImpact
       energy.book_eroded_kinetic(kinetic_loss, kinetic_product_before, root);
       total_eroded += n_removed;
       failed_not_removed = 0;
-      unsigned int deformable = 0;
-      for (const ElementRange &range : ranges)
-        if (!material_of(range).is_rigid())
-          deformable += range.end - range.begin;
-      body_eroded = Utilities::MPI::sum(deformable, communicator) == 0;
+      body_eroded = Utilities::MPI::sum(element_sets.n_deformable(), communicator) == 0;
     }
 
 

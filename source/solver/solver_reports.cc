@@ -33,12 +33,12 @@ namespace IceImpact
     ExplicitSolver::part_energies() const
     {
       std::vector<double> local(3 * parts.size(), 0.);
-      for (const ElementRange &range : ranges)
-        for (unsigned int e = range.begin; e < range.end; ++e)
+      for (const ElementSet &set : element_sets)
+        for (unsigned int e = set.begin; e < set.end; ++e)
           if (!elements.states[e].failed)
             {
-              local[3 * range.part] += elements.internal_energy[e];
-              local[3 * range.part + 1] += elements.plastic_energy[e];
+              local[3 * set.part] += elements.internal_energy[e];
+              local[3 * set.part + 1] += elements.plastic_energy[e];
             }
       for (unsigned int p = 0; p < parts.size(); ++p)
         local[3 * p + 2] = energy.part_eroded(p);
@@ -201,9 +201,9 @@ namespace IceImpact
     ExplicitSolver::shell_mass() const
     {
       double m = 0;
-      for (const ElementRange &range : ranges)
-        if (range.technology->has_thickness_modes())
-          for (unsigned int e = range.begin; e < range.end; ++e)
+      for (const ElementSet &set : element_sets)
+        if (set.technology->has_thickness_modes())
+          for (unsigned int e = set.begin; e < set.end; ++e)
             if (!elements.states[e].failed)
               m += elements.density[e] * elements.reference_volume[e];
       return Utilities::MPI::sum(m, communicator);

@@ -114,11 +114,7 @@ namespace IceImpact
     {
       const NodalView view{nodal.reference_position.begin(), nodal.displacement.begin(), nodal.velocity.begin(),
                            nullptr};
-      double local = std::numeric_limits<double>::infinity();
-      for (const ElementRange &range : ranges)
-        if (!material_of(range).is_rigid())
-          local = std::min(local, range.technology->stable_time_step(material_of(range), view, elements, range.begin,
-                                                                     range.end, element_settings.finite_deformation));
+      const double local = element_sets.stable_time_step(element_settings, view, elements);
       double stable = Utilities::MPI::min(local, communicator) * time.safety_factor;
       // Every element eroded: nothing limits the step any more.
       if (std::isinf(stable) && dt > 0 && n_active_elements() == 0)
@@ -210,17 +206,9 @@ namespace IceImpact
     {
       KernelTotals    totals;
       const NodalView view = nodal.view();
-      // Rigid bodies carry no stress: their nodes' motion is prescribed.
       const auto compute = [&](const bool boundary) {
         const AddElapsed timer(timings.internal_force);
-        for (const ElementRange &range : ranges)
-          if (range.boundary == boundary && !material_of(range).is_rigid())
-            {
-              const KernelTotals part = range.technology->internal_forces(material_of(range), element_settings, dt,
-                                                                          view, elements, range.begin, range.end);
-              totals.add(part);
-              energy.book_part_erosion(range.part, part.eroded_internal);
-            }
+        element_sets.add_internal_forces(boundary, element_settings, dt, view, elements, totals, energy);
       };
       {
         const AddElapsed timer(timings.internal_force);

@@ -12,6 +12,7 @@
 #include <ice_impact/solver/body.h>
 #include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/element_kernel.h>
+#include <ice_impact/solver/element_sets.h>
 #include <ice_impact/solver/energy_account.h>
 #include <ice_impact/solver/instability_error.h>
 #include <ice_impact/solver/nodal_state.h>
@@ -426,9 +427,9 @@ namespace IceImpact
        */
       void
       build_elements(const ElementArrays *previous, const std::vector<int> &previous_index);
-      /** The owned cells with elements, sorted into the kernel's ranges (which it sets). */
+      /** The owned cells with elements, sorted into the element sets (which it builds). */
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>
-      cells_in_ranges();
+      cells_in_sets();
       /** The element technology of the cell's body. */
       const ElementTechnology &
       technology_of(const typename dealii::DoFHandler<3>::active_cell_iterator &cell) const;
@@ -557,21 +558,6 @@ namespace IceImpact
       std::vector<VectorType *>
       nodal_fields();
 
-      /**
-       * Elements [begin, end) of one part, so of one material, all on the
-       * partition boundary (some node is a ghost) or all interior.
-       */
-      struct ElementRange
-      {
-        unsigned int begin, end, part;
-        const ElementTechnology *technology; ///< its body's 'Element technology'
-        bool         boundary;    ///< adds forces to ghost entries
-      };
-      const Material::Interface &
-      material_of(const ElementRange &range) const
-      {
-        return *bodies[parts[range.part].body].material;
-      }
       /** Prescribed velocities of the nodes of body @p b at @p x. */
       void
       add_prescribed(const Body &b, const unsigned int node, const dealii::Point<3> &x,
@@ -630,7 +616,7 @@ namespace IceImpact
       /** The averaged measures of a non-local failure criterion (elements.nonlocal_pressure, _strain). */
       NonlocalAverage                                                    nonlocal_average;
       /** The boundary, then the interior elements of each part on this rank. */
-      std::vector<ElementRange>                                          ranges;
+      ElementSets element_sets;
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>  element_cells;
       /**
        * Whether each active cell (active cell index; owned and ghost) carries
