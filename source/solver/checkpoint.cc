@@ -238,9 +238,8 @@ namespace IceImpact
       write_row(out, "safety_factor", {time.safety_factor});
       write_row(out, "step", {double(step_number)});
       write_row(out, "steps_since_dt_update", {double(steps_since_dt_update)});
-      write_row(out, "steps_since_removal", {double(steps_since_removal)});
-      write_row(out, "total_eroded", {double(total_eroded)});
-      write_row(out, "body_eroded", {double(body_eroded)});
+      for (const auto &[name, value] : erosion.scalars())
+        write_row(out, name, {value});
       for (unsigned int k = 0; k < interfaces.size(); ++k)
         write_row(out, "interface_" + std::to_string(k), interface_global[k]);
       write_row(out, "interface_local_sizes", interface_local_sizes);
@@ -323,9 +322,7 @@ namespace IceImpact
       std::vector<double> local;
       for (const double *x : energy.terms())
         local.push_back(*x);
-      local.push_back(mass_eroded);
-      local.push_back(failed_not_removed);
-      local.push_back(failed_in_tension);
+      erosion.save_shares(local);
       interface_global.assign(interfaces.size(), {});
       interface_local_sizes.clear();
       for (unsigned int k = 0; k < interfaces.size(); ++k)
@@ -347,9 +344,7 @@ namespace IceImpact
       unsigned int i = 0;
       for (double *x : energy.terms())
         *x = local.at(i++);
-      mass_eroded        = local.at(i++);
-      failed_not_removed = local.at(i++);
-      failed_in_tension  = local.at(i++);
+      erosion.restore_shares(local, i);
       for (unsigned int k = 0; k < interfaces.size(); ++k)
         {
           const unsigned int        n = interface_local_sizes.at(k);
@@ -424,9 +419,7 @@ namespace IceImpact
       dt                    = file.value("time_step");
       step_number           = file.value("step");
       steps_since_dt_update = file.value("steps_since_dt_update");
-      steps_since_removal   = file.value("steps_since_removal");
-      total_eroded          = file.value("total_eroded");
-      body_eroded           = file.value("body_eroded") != 0;
+      erosion.restore_scalars([&](const std::string &name) { return file.value(name); });
       // The pressure faces' forces of the last step, for the trapezoidal
       // work of the next: they were computed from the state just restored,
       // so computing them again gives the same bits.
@@ -481,7 +474,7 @@ namespace IceImpact
             departed += CellRecord::kind(record_of(cell)) == CellRecord::departed;
           }
       exchange_element_flags();
-      departed_cells = Utilities::MPI::sum(departed, communicator);
+      erosion.set_departed_cells(Utilities::MPI::sum(departed, communicator));
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && CellRecord::kind(record_of(cell)) != CellRecord::empty)
           {

@@ -118,28 +118,23 @@ namespace IceImpact
           if (elements.states[e].failed)
             {
               has_element[c] = 0;
-              mass_eroded += elements.density[e] * elements.reference_volume[e];
+              erosion.book_departed_element(elements.density[e] * elements.reference_volume[e]);
               ++removed;
             }
           else
             work += part_weight(element_cells[e]->material_id());
         }
       const unsigned int n_removed = Utilities::MPI::sum(removed, communicator);
-      departed_cells += n_removed;
-      const unsigned int n_ranks   = Utilities::MPI::n_mpi_processes(communicator);
-      const unsigned int remaining = elements.size() - removed;
-      const unsigned int n_remaining = Utilities::MPI::sum(remaining, communicator);
-      const bool rebalance =
-        time.repartition && n_ranks > 1 &&
-        Utilities::MPI::max(work, communicator) >
-          (1 + time.repartition_imbalance) * Utilities::MPI::sum(work, communicator) / n_ranks;
+      erosion.book_departures(n_removed);
+      const unsigned int n_remaining = Utilities::MPI::sum<unsigned int>(elements.size() - removed, communicator);
+      const bool         rebalance   = erosion.rebalance_due(work, communicator);
       ElementArrays previous = std::move(elements);
       element_cells.clear();
 
       // Switching cells to FE_Nothing costs a DoF redistribution (most of
       // a removal's cost); departed cells without it differ only in that
       // their nodes stay in the vectors, massless and at rest.
-      if (rebalance || departed_cells >= time.compaction_fraction * n_remaining)
+      if (erosion.compaction_due(n_remaining, rebalance))
         compact_departed_cells(rebalance, std::move(previous), std::move(previous_index));
       else
         {
@@ -159,9 +154,7 @@ namespace IceImpact
                                   Utilities::MPI::sum(mass_scaling.kinetic_energy(nodal.velocity), communicator);
       const bool   root         = Utilities::MPI::this_mpi_process(communicator) == 0;
       energy.book_eroded_kinetic(kinetic_loss, kinetic_product_before, root);
-      total_eroded += n_removed;
-      failed_not_removed = 0;
-      body_eroded = Utilities::MPI::sum(element_sets.n_deformable(), communicator) == 0;
+      erosion.book_removal(n_removed, Utilities::MPI::sum(element_sets.n_deformable(), communicator));
     }
 
 

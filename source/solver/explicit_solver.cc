@@ -55,6 +55,7 @@ namespace IceImpact
       , time(time_settings)
       , triangulation(communicator)
       , dof_handler(triangulation)
+      , erosion(time_settings)
     {
       fe.push_back(FESystem<3>(FE_Q<3>(1), 3));
       fe.push_back(FESystem<3>(FE_Nothing<3>(), 3));
@@ -281,7 +282,7 @@ namespace IceImpact
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (!cell->is_artificial())
           has_element[cell->active_cell_index()] = cell->active_fe_index() == active_fe;
-      departed_cells = 0;
+      erosion.set_departed_cells(0);
     }
 
 

@@ -182,7 +182,7 @@ namespace IceImpact
     unsigned int
     ExplicitSolver::n_failed_in_tension() const
     {
-      return Utilities::MPI::sum(failed_in_tension, communicator);
+      return Utilities::MPI::sum(erosion.local_failed_in_tension(), communicator);
     }
 
 
@@ -213,7 +213,7 @@ namespace IceImpact
     double
     ExplicitSolver::eroded_mass() const
     {
-      return Utilities::MPI::sum(mass_eroded, communicator);
+      return Utilities::MPI::sum(erosion.local_eroded_mass(), communicator);
     }
   } // namespace Solver
 } // namespace IceImpact

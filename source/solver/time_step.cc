@@ -184,12 +184,15 @@ namespace IceImpact
       update_velocities(step, dt_new, rigid_partner_work);
 
       energy.book_element_step(totals);
-      failed_not_removed += totals.newly_failed;
-      failed_in_tension += totals.failed_in_tension;
+      erosion.book_element_step(totals);
       current_time = t_new;
       dt           = dt_new;
       ++step_number;
-      remove_failed_elements_if_due();
+      if (erosion.removal_due(communicator))
+        {
+          const AddElapsed timer(timings.erosion);
+          remove_failed_elements();
+        }
     }
 
 
@@ -284,7 +287,7 @@ namespace IceImpact
         if (!mass_scaling.empty())
           mass_scaling.effective_force(nodal.force, nodal.velocity, dt_mean);
         // Only a step that may remove eroded elements needs v^{n+½} after the update.
-        if (steps_since_removal + 1 >= time.erosion_interval)
+        if (erosion.removal_step_next())
           velocity_before_update.assign(nodal.velocity.begin(),
                                         nodal.velocity.begin() + nodal.velocity.locally_owned_size());
         kinetic = nodal.update_velocities(dt_mean, not_finite);
@@ -332,20 +335,6 @@ namespace IceImpact
       throw InstabilityError("the velocity became NaN or infinite", step_number + 1, t_new, describe_element(at),
                              "check the material parameters and initial velocities, or "
                              "reduce 'Time/Safety factor'");
-    }
-
-
-    void
-    ExplicitSolver::remove_failed_elements_if_due()
-    {
-      if (++steps_since_removal < time.erosion_interval)
-        return;
-      steps_since_removal = 0;
-      if (Utilities::MPI::sum(failed_not_removed, communicator) > 0)
-        {
-          const AddElapsed timer(timings.erosion);
-          remove_failed_elements();
-        }
     }
 
 

@@ -14,6 +14,7 @@
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/element_sets.h>
 #include <ice_impact/solver/energy_account.h>
+#include <ice_impact/solver/erosion_ledger.h>
 #include <ice_impact/solver/instability_error.h>
 #include <ice_impact/solver/nodal_state.h>
 #include <ice_impact/solver/nonlocal_average.h>
@@ -98,14 +99,14 @@ namespace IceImpact
       bool
       finished() const
       {
-        return current_time >= time.end_time * (1 - 1e-12) || body_eroded;
+        return current_time >= time.end_time * (1 - 1e-12) || erosion.whole_body_eroded();
       }
 
       /** Whether every deformable element has failed: the run then ends early. */
       bool
       whole_body_eroded() const
       {
-        return body_eroded;
+        return erosion.whole_body_eroded();
       }
 
       double
@@ -221,7 +222,7 @@ namespace IceImpact
       unsigned int
       n_eroded() const
       {
-        return total_eroded;
+        return erosion.n_eroded();
       }
 
       /** Elements failed so far by the tensile cut-off (collective). */
@@ -393,9 +394,6 @@ namespace IceImpact
       /** An InstabilityError naming an element at @p not_finite if any rank passes one >= 0 (collective). */
       void
       throw_if_not_finite(const int not_finite, const double t_new) const;
-      /** Every 'Erosion/Removal interval' steps, if any element failed. */
-      void
-      remove_failed_elements_if_due();
 
       /**
        * One mesh of all bodies: cells tagged by part, no shared vertices;
@@ -629,7 +627,6 @@ namespace IceImpact
        * departures leave alone.
        */
       std::vector<char> boundary_cell;
-      unsigned int      departed_cells = 0; ///< global, since the last compaction
       /** Face neighbours of the cells this rank sees (for the exterior surface). */
       Contact::FaceNeighbors face_neighbors;
       /** Boundary ids of the faces at each vertex of the cells this rank sees. */
@@ -662,15 +659,10 @@ namespace IceImpact
       double       dt           = 0;
       unsigned int step_number  = 0;
       unsigned int steps_since_dt_update = 0;
-      unsigned int steps_since_removal   = 0;
-      unsigned int failed_not_removed    = 0; ///< local
-      unsigned int failed_in_tension     = 0; ///< local, all time
       unsigned int fragment_elements_failed = 0; ///< global, since setup or resume
-      unsigned int total_eroded          = 0; ///< global
-      bool         body_eroded           = false; ///< every element has failed
-      double       mass_eroded           = 0; ///< local
 
-      EnergyAccount energy; ///< this rank's share of the energy account
+      EnergyAccount energy;  ///< this rank's share of the energy account
+      ErosionLedger erosion; ///< failed, removed and departed elements; when the next removal is due
       double        local_element_cycles = 0;
       Timings       timings;
     };
