@@ -423,8 +423,7 @@ namespace IceImpact
       // The pressure faces' forces of the last step, for the trapezoidal
       // work of the next: they were computed from the state just restored,
       // so computing them again gives the same bits.
-      for (PressureFace &face : pressure_faces)
-        face.force = pressure_face_force(face, current_time);
+      loads.set_pressure_forces(bodies, nodal, current_time);
       // A resume after a failure may ask for a smaller step.
       if (time.fixed_time_step > 0)
         dt = time.fixed_time_step;

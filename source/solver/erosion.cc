@@ -43,7 +43,7 @@ namespace IceImpact
       count.update_ghost_values();
       VectorType held;
       held.reinit(nodal.mass);
-      for (const auto &entry : prescribed)
+      for (const auto &entry : loads.prescribed())
         held.local_element(entry.first - entry.first % 3) = 1;
       held.update_ghost_values();
 

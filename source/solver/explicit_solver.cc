@@ -128,7 +128,7 @@ namespace IceImpact
                                                 bc.initial_velocity[c];
         }
       double no_correction = 0;
-      apply_prescribed_velocities(1., 0., no_correction);
+      loads.apply_prescribed_velocities(nodal, 1., 0., no_correction);
       nodal.velocity.update_ghost_values();
       energy.start(local_kinetic_energy());
 
@@ -300,39 +300,6 @@ namespace IceImpact
         [&](const Iterator &cell, const unsigned int flag) {
           has_element[cell->active_cell_index()] = static_cast<char>(flag);
         });
-    }
-
-
-    void
-    ExplicitSolver::add_prescribed(const Body &b, const unsigned int node, const Point<3> &x,
-                                   const std::set<types::boundary_id> &boundary_ids)
-    {
-      const BoundaryConditions &bc    = b.boundary_conditions;
-      const bool                fixed = bc.fixed.selects(x, boundary_ids, length_scale);
-      // A rigid body moves as a whole with its driven velocity.
-      const bool driven = b.is_rigid() || bc.driven.selects(x, boundary_ids, length_scale);
-      if (fixed && driven && !b.is_rigid())
-        throw InputError("Bodies/" + b.name + "/Boundary conditions/Driven nodes",
-                         "selects nodes that 'Fixed nodes' also selects (e.g. at " + format(x[0]) +
-                           ", " + format(x[1]) + ", " + format(x[2]) + ")");
-      for (unsigned int c = 0; c < 3; ++c)
-        {
-          const bool        driven_c = driven && (b.is_rigid() || bc.driven_components[c]);
-          const std::size_t before   = prescribed.size();
-          if (fixed)
-            prescribed.emplace_back(node + c, 0.);
-          else if (driven_c)
-            prescribed.emplace_back(node + c, bc.driven_velocity[c]);
-          else
-            for (const auto &[axis, value] : bc.symmetry_planes)
-              if (axis == c && std::abs(x[axis] - value) <= 1e-6 * length_scale)
-                {
-                  prescribed.emplace_back(node + c, 0.);
-                  break;
-                }
-          if (prescribed.size() > before)
-            prescribed_is_driven.push_back(driven_c && !fixed);
-        }
     }
 
 

@@ -46,16 +46,7 @@ namespace IceImpact
     {
       std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
       build_owned_nodes(dofs);
-      // Mass damping rates per owned DoF.
-      damping_rate.clear();
-      if (std::any_of(bodies.begin(), bodies.end(),
-                      [](const Body &b) { return b.boundary_conditions.mass_damping > 0; }))
-        {
-          damping_rate.assign(nodal.displacement.locally_owned_size(), 0.);
-          for (unsigned int k = 0; k < owned_nodes.size(); ++k)
-            for (unsigned int c = 0; c < 3; ++c)
-              damping_rate[owned_nodes[k] + c] = bodies[owned_node_bodies[k]].boundary_conditions.mass_damping;
-        }
+      loads.set_mass_damping(bodies, owned_nodes, owned_node_bodies, nodal.displacement.locally_owned_size());
       build_pressure_faces(dofs);
 
       std::vector<unsigned int> body_of_part;
@@ -74,8 +65,7 @@ namespace IceImpact
       for (unsigned int b = 0; b < bodies.size(); ++b)
         for (unsigned int k = 0; k < bodies[b].probes.size(); ++k)
           probe_nodes.push_back({b, k, {}});
-      prescribed.clear();
-      prescribed_is_driven.clear();
+      loads.clear_prescribed();
       owned_nodes.clear();
       owned_node_bodies.clear();
       std::vector<bool> seen(triangulation.n_vertices(), false);
@@ -95,7 +85,7 @@ namespace IceImpact
                 owned_nodes.push_back(node);
 
                 owned_node_bodies.push_back(parts[cell->material_id()].body);
-                add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_boundary_ids[vertex]);
+                loads.add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_boundary_ids[vertex], length_scale);
                 for (ProbeNodes &probe : probe_nodes)
                   {
                     const Probe &p = bodies[probe.body].probes[probe.probe];
@@ -114,11 +104,7 @@ namespace IceImpact
       // Faces under pressure, of owned cells (each face once), with their
       // last forces carried over by cell and face.
       const auto &partitioner = *nodal.displacement.get_partitioner();
-      std::map<std::pair<CellId, unsigned int>, Tensor<1, 3>> previous;
-      for (unsigned int f = 0; f < pressure_faces.size(); ++f)
-        previous[pressure_face_keys[f]] = pressure_faces[f].force;
-      pressure_faces.clear();
-      pressure_face_keys.clear();
+      loads.start_pressure_faces();
       // deal.II numbers a face's vertices lexicographically; 0, 1, 3, 2 is cyclic.
       constexpr unsigned int cyclic[4] = {0, 1, 3, 2};
       for (const auto &cell : dof_handler.active_cell_iterators())
@@ -133,7 +119,7 @@ namespace IceImpact
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary() && bc.pressure_boundaries.count(cell->face(f)->boundary_id()))
               {
-                PressureFace face;
+                NodalLoads::PressureFace face;
                 face.body   = b;
                 face.center = cell->face(f)->center();
                 for (unsigned int a = 0; a < 4; ++a)
@@ -145,11 +131,7 @@ namespace IceImpact
                                x2 = cell->face(f)->vertex(cyclic[2]), x3 = cell->face(f)->vertex(cyclic[3]);
                 if (cross_product_3d(x2 - x0, x3 - x1) * (face.center - cell->center()) < 0)
                   std::swap(face.nodes[1], face.nodes[3]);
-                const auto key = std::make_pair(cell->id(), f);
-                const auto old = previous.find(key);
-                face.force     = old != previous.end() ? old->second : Tensor<1, 3>();
-                pressure_faces.push_back(face);
-                pressure_face_keys.push_back(key);
+                loads.add_pressure_face(face, cell->id(), f);
               }
         }
     }
@@ -223,7 +205,7 @@ namespace IceImpact
                   if (!(I & (1u << d)))
                     pairs.push_back({node(I), node(I | (1u << d)), beta[d]});
           }
-      mass_scaling.reinit(owned_pairs, ghost_pairs, prescribed, nodal.mass);
+      mass_scaling.reinit(owned_pairs, ghost_pairs, loads.prescribed(), nodal.mass);
     }
   } // namespace Solver
 } // namespace IceImpact

@@ -168,10 +168,7 @@ namespace IceImpact
     Tensor<1, 3>
     ExplicitSolver::driven_reaction() const
     {
-      Tensor<1, 3> local;
-      for (unsigned int k = 0; k < prescribed.size(); ++k)
-        if (prescribed_is_driven[k])
-          local[prescribed[k].first % 3] += nodal.reaction.local_element(prescribed[k].first);
+      const Tensor<1, 3> local = loads.local_driven_reaction(nodal);
       Tensor<1, 3> total;
       for (unsigned int c = 0; c < 3; ++c)
         total[c] = Utilities::MPI::sum(local[c], communicator);

@@ -1,6 +1,5 @@
 // ExplicitSolver's time step: the stages of advance() (doc/formulation.md,
-// "Time integration"), the stable step, surface pressure, damping and
-// prescribed velocities.
+// "Time integration") and the stable step.
 
 #include <deal.II/base/mpi.h>
 
@@ -46,43 +45,6 @@ namespace IceImpact
         double &          total;
         Clock::time_point start;
       };
-
-      /**
-       * Add the body force m_i g of each node's body to the owned entries of
-       * @p force (@p nodes: component 0 of the owned nodes) and return
-       * its work over the step that led to u^{n+1}, trapezoidal as every
-       * other work term (doc/formulation.md, "Gravity"):
-       * ½ (f^n + f^{n+1})·Δt v^{n+½} with f constant, except in the first
-       * step, which starts from f^0 = 0 (v^{½} = v^0, see setup()).
-       */
-      double
-      add_gravity(const std::vector<Body> &        bodies,
-                  const std::vector<unsigned int> &nodes,
-                  const std::vector<unsigned int> &node_bodies,
-                  const VectorType &               mass,
-                  const VectorType &               velocity,
-                  const double                     time_step,
-                  const bool                       first_step,
-                  VectorType &                     force)
-      {
-        if (std::all_of(bodies.begin(), bodies.end(), [](const Body &b) {
-              return b.boundary_conditions.gravity.norm_square() == 0;
-            }))
-          return 0; // no pass over the nodes where nothing is loaded
-        double power = 0;
-        for (unsigned int k = 0; k < nodes.size(); ++k)
-          {
-            const Tensor<1, 3> &g = bodies[node_bodies[k]].boundary_conditions.gravity;
-            for (unsigned int c = 0; c < 3; ++c)
-              {
-                const unsigned int i = nodes[k] + c;
-                const double       f = mass.local_element(i) * g[c];
-                force.local_element(i) += f;
-                power += f * velocity.local_element(i);
-              }
-          }
-        return (first_step ? 0.5 : 1.) * time_step * power;
-      }
     } // namespace
 
 
@@ -135,33 +97,6 @@ namespace IceImpact
     }
 
 
-    double
-    ExplicitSolver::apply_prescribed_velocities(const double dt_mean, const double previous_step, double &kinetic)
-    {
-      // Called after the free update v = v^{n+½} + Δt_mean f/m. The reaction
-      // R^{n+1} = m (v_prescribed - v^{n+½}) / Δt_mean - f^{n+1}
-      //         = m (v_prescribed - v_free) / Δt_mean
-      // does the work ½ (R^n + R^{n+1}) · Δu^{n+½} over the step, and the
-      // kinetic energy product (see advance()) is corrected for the override.
-      double work = 0;
-      for (const auto &[i, value] : prescribed)
-        {
-          const double m      = nodal.mass.local_element(i);
-          const double v_free = nodal.velocity.local_element(i);
-          if (previous_step > 0)
-            {
-              const double v_old = v_free - dt_mean * nodal.force.local_element(i) / m;
-              const double R     = m * (value - v_free) / dt_mean;
-              work += 0.5 * (nodal.reaction.local_element(i) + R) * v_old * previous_step;
-              kinetic += 0.5 * m * v_old * (value - v_free);
-              nodal.reaction.local_element(i) = R;
-            }
-          nodal.velocity.local_element(i) = value;
-        }
-      return work;
-    }
-
-
     void
     ExplicitSolver::advance()
     {
@@ -178,8 +113,7 @@ namespace IceImpact
       const Contact::Step step{t_new, dt};
       const double        rigid_partner_work = add_contact_forces(step);
       energy.book_external_work(
-        add_gravity(bodies, owned_nodes, owned_node_bodies, nodal.mass, nodal.velocity, dt, step_number == 0,
-                    nodal.force));
+        NodalLoads::add_gravity(bodies, owned_nodes, owned_node_bodies, nodal, dt, step_number == 0));
       const double dt_new = next_time_step();
       update_velocities(step, dt_new, rigid_partner_work);
 
@@ -227,11 +161,10 @@ namespace IceImpact
       compute(true);
       // Surface pressure, also on ghost entries: with the boundary
       // elements' forces, before they travel.
-      if (!pressure_faces.empty())
-        {
-          const AddElapsed timer(timings.internal_force);
-          energy.book_external_work(add_pressure_forces(t_new, dt));
-        }
+      {
+        const AddElapsed timer(timings.internal_force);
+        energy.book_external_work(loads.add_pressure_forces(bodies, nodal, t_new, dt));
+      }
       {
         const AddElapsed timer(timings.communication);
         nodal.start_force_exchange();
@@ -282,8 +215,7 @@ namespace IceImpact
       double       kinetic    = 0;  ///< ½ Σ m v^{n+½}·v^{n+3/2}, the kinetic energy of the integer step
       {
         const AddElapsed timer(timings.update);
-        if (!damping_rate.empty())
-          add_mass_damping();
+        loads.add_mass_damping(nodal, dt, energy);
         if (!mass_scaling.empty())
           mass_scaling.effective_force(nodal.force, nodal.velocity, dt_mean);
         // Only a step that may remove eroded elements needs v^{n+½} after the update.
@@ -308,7 +240,7 @@ namespace IceImpact
       double reaction_work = 0;
       {
         const AddElapsed timer(timings.update);
-        reaction_work = apply_prescribed_velocities(dt_mean, dt, kinetic);
+        reaction_work = loads.apply_prescribed_velocities(nodal, dt_mean, dt, kinetic);
       }
       throw_if_not_finite(not_finite, step.time);
       {
@@ -338,61 +270,5 @@ namespace IceImpact
     }
 
 
-    Tensor<1, 3>
-    ExplicitSolver::pressure_face_force(const PressureFace &face, const double time) const
-    {
-      Function<3> &function = *bodies[face.body].boundary_conditions.pressure;
-      function.set_time(time);
-      const double p = function.value(face.center);
-      Point<3>     x[4];
-      for (unsigned int a = 0; a < 4; ++a)
-        for (unsigned int c = 0; c < 3; ++c)
-          x[a][c] = nodal.reference_position.local_element(face.nodes[a] + c) +
-                    nodal.displacement.local_element(face.nodes[a] + c);
-      return -0.125 * p * cross_product_3d(x[2] - x[0], x[3] - x[1]);
-    }
-
-
-    double
-    ExplicitSolver::add_pressure_forces(const double time, const double time_step)
-    {
-      // A follower load: p(X_c, t) on the current area vector of the face,
-      // ½ (x_3 − x_1) × (x_4 − x_2), the exact ∫ n dA of a bilinear face,
-      // a quarter to each node (exact for a parallelogram under uniform p).
-      // Its work is trapezoidal, ½ (F^n + F^{n+1})·Δu^{n+½} over the
-      // face's nodes, as every other force's (doc/formulation.md, "Pressure
-      // and mass damping").
-      double work = 0;
-      for (PressureFace &face : pressure_faces)
-        {
-          const Tensor<1, 3> F = pressure_face_force(face, time);
-          for (unsigned int a = 0; a < 4; ++a)
-            for (unsigned int c = 0; c < 3; ++c)
-              {
-                nodal.force.local_element(face.nodes[a] + c) += F[c];
-                work += 0.5 * (face.force[c] + F[c]) * time_step * nodal.velocity.local_element(face.nodes[a] + c);
-              }
-          face.force = F;
-        }
-      return work;
-    }
-
-
-    void
-    ExplicitSolver::add_mass_damping()
-    {
-      // f = -α m v^{n+½} at step n+1, booked as dissipation with the
-      // trapezoidal work ½ (f^n + f^{n+1})·Δt v^{n+½} (doc/formulation.md,
-      // "Pressure and mass damping").
-      for (unsigned int i = 0; i < damping_rate.size(); ++i)
-        if (damping_rate[i] > 0)
-          {
-            const double v = nodal.velocity.local_element(i);
-            const double f = -damping_rate[i] * nodal.mass.local_element(i) * v;
-            energy.book_damping(-(0.5 * (nodal.damping_force.local_element(i) + f) * dt * v));
-            nodal.damping_force.local_element(i) = f;
-            nodal.force.local_element(i) += f;
-          }
-    }
   } // namespace Solver
 } // namespace IceImpact

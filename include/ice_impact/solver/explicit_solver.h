@@ -16,6 +16,7 @@
 #include <ice_impact/solver/energy_account.h>
 #include <ice_impact/solver/erosion_ledger.h>
 #include <ice_impact/solver/instability_error.h>
+#include <ice_impact/solver/nodal_loads.h>
 #include <ice_impact/solver/nodal_state.h>
 #include <ice_impact/solver/nonlocal_average.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
@@ -468,7 +469,7 @@ namespace IceImpact
       /** Part of build_node_sets(): each owned node once, with its body, prescribed motion and probes. */
       void
       build_owned_nodes(std::vector<dealii::types::global_dof_index> &dofs);
-      /** Part of build_node_sets(): the owned boundary faces under pressure, their last forces kept. */
+      /** Part of build_node_sets(): the owned boundary faces under pressure (to loads), their last forces kept. */
       void
       build_pressure_faces(std::vector<dealii::types::global_dof_index> &dofs);
       void
@@ -540,12 +541,6 @@ namespace IceImpact
       /** Send the owners' has_element of each cell to the ranks that see it as a ghost. */
       void
       exchange_element_flags();
-      /**
-       * Set prescribed velocities; returns the reaction work of this step and
-       * corrects the kinetic energy product @p kinetic for the override.
-       */
-      double
-      apply_prescribed_velocities(const double time_step_mean, const double previous_step, double &kinetic);
       /** ½ Σ m v² over the owned DoFs. */
       double
       local_kinetic_energy() const;
@@ -555,11 +550,6 @@ namespace IceImpact
       /** The nodal vectors that travel with their cells through erosion. */
       std::vector<VectorType *>
       nodal_fields();
-
-      /** Prescribed velocities of the nodes of body @p b at @p x. */
-      void
-      add_prescribed(const Body &b, const unsigned int node, const dealii::Point<3> &x,
-                     const std::set<dealii::types::boundary_id> &boundary_ids);
 
       MPI_Comm                                    communicator;
       std::vector<Body>                           bodies;
@@ -578,6 +568,8 @@ namespace IceImpact
 
       /** X, u, v, f, the lumped mass, reactions and damping forces, with the scheme's updates. */
       NodalState nodal;
+      /** Prescribed velocities, pressure, mass damping and gravity on the nodes. */
+      NodalLoads loads;
       /**
        * v^{n+½} of the owned entries before this step's update to v^{n+3/2}:
        * a node that loses all its mass by erosion takes its kinetic term
@@ -585,28 +577,6 @@ namespace IceImpact
        * the steps that may remove elements, valid within advance() only.
        */
       std::vector<double> velocity_before_update;
-      /** α of each owned DoF's body (empty if no body is damped). */
-      std::vector<double> damping_rate;
-      /** A face that carries its body's pressure: nodes (local, component 0, outward cyclic order). */
-      struct PressureFace
-      {
-        std::array<unsigned int, 4> nodes;
-        unsigned int                body;
-        dealii::Point<3>            center; ///< reference, where p(x, t) is evaluated
-        dealii::Tensor<1, 3>        force;  ///< on each node, last step
-      };
-      std::vector<PressureFace> pressure_faces;
-      /** Cell and face of each of pressure_faces, to carry its force through rebuilds. */
-      std::vector<std::pair<dealii::CellId, unsigned int>> pressure_face_keys;
-      /** Add the mass damping forces of step n+1 to the owned entries of force; book their work. */
-      void
-      add_mass_damping();
-      /** The force on each node of @p face at @p time, in the present configuration (a quarter of -p ∫ n dA). */
-      dealii::Tensor<1, 3>
-      pressure_face_force(const PressureFace &face, const double time) const;
-      /** Add the pressure forces at t^{n+1} to @p force (owned and ghost entries); returns their work. */
-      double
-      add_pressure_forces(const double time, const double time_step);
       /** Each interface's nodal forces of the last step and own nodal state. */
       std::vector<Contact::NodalHistory> interface_histories;
 
@@ -649,11 +619,6 @@ namespace IceImpact
       Contact::ExteriorSurface surface;
       /** Selective mass scaling of the solid-shell thickness modes. */
       SelectiveMassScaling mass_scaling;
-      /** Owned DoF indices (local) with a prescribed velocity, and its value. */
-      std::vector<std::pair<unsigned int, double>> prescribed;
-      /** Whether each prescribed entry belongs to the driven layer. */
-      std::vector<bool> prescribed_is_driven;
-
       double       length_scale = 1; ///< body size, for tolerances
       double       current_time = 0;
       double       dt           = 0;
