@@ -85,7 +85,8 @@ namespace IceImpact
                 owned_nodes.push_back(node);
 
                 owned_node_bodies.push_back(parts[cell->material_id()].body);
-                loads.add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_boundary_ids[vertex], length_scale);
+                loads.add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_boundary_ids[vertex],
+                                     length_scale);
                 for (ProbeNodes &probe : probe_nodes)
                   {
                     const Probe &p = bodies[probe.body].probes[probe.probe];

@@ -89,7 +89,10 @@ namespace IceImpact
       bool
       rebalance_due(const double work, const MPI_Comm communicator) const;
 
-      /** After a removal of @p n_removed elements (global), with @p deformable_left elements of deformable bodies (global). */
+      /**
+       * After a removal of @p n_removed elements (global), with
+       * @p deformable_left elements of deformable bodies left (global).
+       */
       void
       book_removal(const unsigned int n_removed, const unsigned int deformable_left)
       {

@@ -50,6 +50,10 @@ namespace IceImpact
      * The time loop never allocates or re-initialises FEValues: element
      * connectivity and reference data are built once (and again only after
      * erosion), and the kernel works on the vectors' local storage.
+     *
+     * The solver owns the mesh and the DoFs and coordinates its parts
+     * (doc/extending.md, "The solver's parts"): NodalState, ElementSets,
+     * NodalLoads, EnergyAccount, ErosionLedger and the cell record.
      */
     class ExplicitSolver
     {

@@ -52,7 +52,10 @@ namespace IceImpact
       void
       add_prescribed(const Body &b, const unsigned int node, const dealii::Point<3> &x,
                      const std::set<dealii::types::boundary_id> &boundary_ids, const double length_scale);
-      /** The damping rate α of each owned DoF's body (@p nodes: component 0 of the owned nodes), if any body is damped. */
+      /**
+       * The damping rate α of each owned DoF's body (@p nodes: component 0
+       * of the owned nodes), if any body is damped.
+       */
       void
       set_mass_damping(const std::vector<Body> &bodies, const std::vector<unsigned int> &nodes,
                        const std::vector<unsigned int> &node_bodies, const unsigned int n_owned_entries);
