@@ -50,6 +50,10 @@ namespace IceImpact
     TsaiWuIce::parse_parameters(dealii::ParameterHandler &prm)
     {
       elastic.parse_parameters(prm);
+      // Once: the solver asks for the crack speed of every element it sets
+      // up, after every erosion (60 bisection steps each cost 14 % of the
+      // eroding sphere benchmark, doc/benchmarks.md).
+      rayleigh_wave_speed = elastic.rayleigh_wave_speed();
       const std::string entry = "Yield coefficient table";
       table = std::make_unique<YieldCoefficientTable>(
         parse_number_table(prm.get(entry), entry, 4), entry);

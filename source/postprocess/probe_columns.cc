@@ -15,7 +15,7 @@ namespace IceImpact
       void
       evaluate(const Solver::ExplicitSolver &solver, Columns &columns) override
       {
-        for (const Solver::ExplicitSolver::ProbeMotion &p : solver.probe_motions())
+        for (const Solver::ProbeMotion &p : solver.probe_motions())
           {
             for (unsigned int c = 0; c < 3; ++c)
               columns.add(std::string("u") + "xyz"[c] + ":" + p.name, p.displacement[c]);

@@ -63,7 +63,7 @@ namespace IceImpact
             elements.internal_energy[*e] = elements.hourglass_energy[*e] = 0;
             elements.plastic_energy[*e]  = 0;
           }
-      fragment_elements_failed += Utilities::MPI::sum(static_cast<unsigned int>(fragment.size()), communicator);
+      erosion.book_fragment_failures(Utilities::MPI::sum(static_cast<unsigned int>(fragment.size()), communicator));
     }
 
 

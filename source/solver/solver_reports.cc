@@ -29,7 +29,7 @@ namespace IceImpact
     }
 
 
-    std::vector<ExplicitSolver::PartEnergy>
+    std::vector<PartEnergy>
     ExplicitSolver::part_energies() const
     {
       std::vector<double> local(3 * parts.size(), 0.);
@@ -51,7 +51,7 @@ namespace IceImpact
     }
 
 
-    std::vector<ExplicitSolver::BodyMotion>
+    std::vector<BodyMotion>
     ExplicitSolver::body_motions() const
     {
       // Mass, momentum x, y, z and kinetic energy per body: owned nodes only,
@@ -84,7 +84,7 @@ namespace IceImpact
     }
 
 
-    std::vector<ExplicitSolver::ProbeMotion>
+    std::vector<ProbeMotion>
     ExplicitSolver::probe_motions() const
     {
       // Σ m, Σ m u, Σ m v and the node count per probe, over owned nodes.

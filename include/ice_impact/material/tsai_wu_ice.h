@@ -117,7 +117,7 @@ namespace IceImpact
       double
       crack_speed() const override
       {
-        return failure.crack_speed_for(elastic.rayleigh_wave_speed());
+        return failure.crack_speed_for(rayleigh_wave_speed);
       }
 
       double
@@ -195,6 +195,8 @@ namespace IceImpact
       IceFailureCriterion                    failure;
       bool                                   failure_at_mean = true;
       FlowRule                               flow            = FlowRule::associated;
+      /** c_R of the elastic constants, for 'Crack speed' in units of c_R. */
+      double rayleigh_wave_speed = 0;
     };
   } // namespace Material
 } // namespace IceImpact

@@ -64,6 +64,13 @@ namespace IceImpact
         mass_eroded += mass;
       }
 
+      /** @p n elements (global) failed as parts of small fragments ('Erosion/Fragment size limit'). */
+      void
+      book_fragment_failures(const unsigned int n)
+      {
+        fragment_elements_failed += n;
+      }
+
       /** @p n_removed elements (global) left the arrays in this removal: their cells are departed. */
       void
       book_departures(const unsigned int n_removed)
@@ -114,6 +121,12 @@ namespace IceImpact
       {
         return total_eroded;
       }
+      /** Elements failed as parts of small fragments since setup or resume (global). */
+      unsigned int
+      n_fragment_elements_failed() const
+      {
+        return fragment_elements_failed;
+      }
       /** Whether every element of the deformable bodies has failed. */
       bool
       whole_body_eroded() const
@@ -163,6 +176,7 @@ namespace IceImpact
       unsigned int        total_eroded        = 0;     ///< global
       bool                body_eroded         = false; ///< every deformable element has failed
       double              mass_eroded         = 0;     ///< this rank's
+      unsigned int        fragment_elements_failed = 0; ///< global, since setup or resume
     };
   } // namespace Solver
 } // namespace IceImpact

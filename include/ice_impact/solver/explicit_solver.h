@@ -20,6 +20,7 @@
 #include <ice_impact/solver/nodal_state.h>
 #include <ice_impact/solver/nonlocal_average.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
+#include <ice_impact/solver/solver_reports.h>
 #include <ice_impact/solver/time_settings.h>
 #include <ice_impact/solver/vtu_selection.h>
 #include <ice_impact/temperature/temperature_profile.h>
@@ -134,37 +135,15 @@ namespace IceImpact
       EnergyBalance
       energies() const;
 
-      /** Energy held and lost by one component (collective sums). */
-      struct PartEnergy
-      {
-        double internal = 0; ///< stress work on its active elements (elastic + plastic)
-        double plastic  = 0; ///< plastic dissipation of its active elements
-        double eroded   = 0; ///< internal energy its eroded elements took away
-      };
-      /** Per component, in the order of get_parts() (collective). */
+      /** Energy held and lost by each component, in the order of get_parts() (collective). */
       std::vector<PartEnergy>
       part_energies() const;
 
-      /** Mass, momentum and kinetic energy of one body (as LS-DYNA's MATSUM). */
-      struct BodyMotion
-      {
-        double               mass = 0;    ///< Σ m_i of its nodes [kg]
-        dealii::Tensor<1, 3> momentum;    ///< Σ m_i v_i^{n+½} [N s]
-        double               kinetic = 0; ///< ½ Σ m_i |v_i^{n+½}|² [J]
-      };
-      /** Per body, in the order of get_bodies() (collective). */
+      /** Mass, momentum and kinetic energy of each body, in the order of get_bodies() (collective). */
       std::vector<BodyMotion>
       body_motions() const;
 
-      /** Mass-weighted mean motion of a probe's nodes (Body::probes). */
-      struct ProbeMotion
-      {
-        std::string          name;
-        unsigned int         nodes = 0;    ///< that still belong to elements
-        dealii::Tensor<1, 3> displacement; ///< u^n [m]
-        dealii::Tensor<1, 3> velocity;     ///< v^{n+½} [m/s]
-      };
-      /** Every body's probes, bodies in order (collective). */
+      /** Mean motion of every body's probes, bodies in order (collective). */
       std::vector<ProbeMotion>
       probe_motions() const;
 
@@ -238,7 +217,7 @@ namespace IceImpact
       unsigned int
       n_fragment_elements_failed() const
       {
-        return fragment_elements_failed;
+        return erosion.n_fragment_elements_failed();
       }
 
       /** Global counts (collective). */
@@ -321,17 +300,6 @@ namespace IceImpact
       }
 
       /** Wall-clock seconds spent in each part of the loop on this rank. */
-      struct Timings
-      {
-        /**
-         * internal_force includes material (the constitutive update);
-         * communication is the ghost exchange of forces and velocities
-         * (including any wait for a slower rank), in neither
-         * internal_force nor update.
-         */
-        double internal_force = 0, material = 0, contact = 0, erosion = 0, update = 0,
-               communication = 0;
-      };
       const Timings &
       get_timings() const
       {
@@ -628,7 +596,6 @@ namespace IceImpact
       double       dt           = 0;
       unsigned int step_number  = 0;
       unsigned int steps_since_dt_update = 0;
-      unsigned int fragment_elements_failed = 0; ///< global, since setup or resume
 
       EnergyAccount energy;  ///< this rank's share of the energy account
       ErosionLedger erosion; ///< failed, removed and departed elements; when the next removal is due
