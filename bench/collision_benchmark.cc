@@ -156,15 +156,6 @@ namespace
     return static_cast<double>(v.capacity() * sizeof(T));
   }
 
-  /** Bytes of the element arrays (Solver::ElementArrays) of this rank. */
-  double
-  element_array_bytes(const Solver::ElementArrays &e)
-  {
-    return bytes(e.nodes) + bytes(e.states) + bytes(e.history) + bytes(e.hourglass) +
-           bytes(e.reference_volume) + bytes(e.density) + bytes(e.internal_energy) +
-           bytes(e.hourglass_energy) + bytes(e.plastic_energy) + bytes(e.bulk_viscosity) +
-           bytes(e.cell_index);
-  }
 } // namespace
 
 int
@@ -277,7 +268,7 @@ main(int argc, char **argv)
   const auto & dofs      = solver->get_dof_handler();
   const double tria_b    = sum(dofs.get_triangulation().memory_consumption());
   const double dof_b     = sum(dofs.memory_consumption());
-  const double element_b = sum(element_array_bytes(solver->get_elements()) +
+  const double element_b = sum(static_cast<double>(solver->get_elements().memory_consumption()) +
                                bytes(solver->get_element_cells()));
   const double nodal_b   = sum(6 * solver->get_velocity().memory_consumption());
 

@@ -327,6 +327,19 @@ namespace IceImpact
             point_history.clear();
           }
       }
+
+      /** Bytes held by the arrays (their capacity), every array resize() sizes and the points. */
+      std::size_t
+      memory_consumption() const
+      {
+        const auto bytes = [](const auto &v) { return v.capacity() * sizeof(v[0]); };
+        return bytes(nodes) + bytes(states) + bytes(history) + bytes(hourglass) + bytes(reference_volume) +
+               bytes(density) + bytes(internal_energy) + bytes(hourglass_energy) + bytes(bulk_viscosity) +
+               bytes(plastic_energy) + bytes(cell_index) + bytes(step_factor) + bytes(fade) + bytes(fade_rate) +
+               bytes(softening_strain) + bytes(failure_strain_scale) + bytes(nonlocal_pressure) +
+               bytes(nonlocal_strain) + bytes(pair_mass) + bytes(first_point) + bytes(n_points) + bytes(points) +
+               bytes(point_history);
+      }
     };
   } // namespace Solver
 } // namespace IceImpact
