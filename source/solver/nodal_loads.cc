@@ -11,18 +11,6 @@ namespace IceImpact
   {
     using namespace dealii;
 
-    namespace
-    {
-      std::string
-      format(const double x)
-      {
-        std::ostringstream s;
-        s << x;
-        return s.str();
-      }
-    } // namespace
-
-
     void
     NodalLoads::clear_prescribed()
     {
@@ -40,9 +28,12 @@ namespace IceImpact
       // A rigid body moves as a whole with its driven velocity.
       const bool driven = b.is_rigid() || bc.driven.selects(x, boundary_ids, length_scale);
       if (fixed && driven && !b.is_rigid())
-        throw InputError("Bodies/" + b.name + "/Boundary conditions/Driven nodes",
-                         "selects nodes that 'Fixed nodes' also selects (e.g. at " + format(x[0]) + ", " +
-                           format(x[1]) + ", " + format(x[2]) + ")");
+        {
+          std::ostringstream at;
+          at << x[0] << ", " << x[1] << ", " << x[2];
+          throw InputError("Bodies/" + b.name + "/Boundary conditions/Driven nodes",
+                           "selects nodes that 'Fixed nodes' also selects (e.g. at " + at.str() + ")");
+        }
       for (unsigned int c = 0; c < 3; ++c)
         {
           const bool        driven_c = driven && (b.is_rigid() || bc.driven_components[c]);
