@@ -39,8 +39,6 @@ namespace IceImpact
 
     namespace
     {
-      constexpr unsigned int active_fe = 0;
-      constexpr unsigned int eroded_fe = 1;
       constexpr int          format_version = 2;
 
       /** Exact text of a double (17 significant digits round-trip). */
@@ -264,22 +262,22 @@ namespace IceImpact
       const unsigned int n_values = 3 * fields.size();
       const CellRecord   layout(elements.history_stride, elements.max_points, n_values);
       const std::size_t  size = layout.size();
-      std::vector<int>   element_of(triangulation.n_active_cells(), -1);
+      std::vector<int>   element_of(mesh.triangulation.n_active_cells(), -1);
       for (unsigned int e = 0; e < elements.size(); ++e)
         element_of[element_cells[e]->active_cell_index()] = e;
 
       // This rank's cells are positions [first, first + n) of the partition.
-      const auto position = [&](const auto &cell) { return cell_position[cell->id().get_coarse_cell_id()]; };
+      const auto position = [&](const auto &cell) { return mesh.cell_position[cell->id().get_coarse_cell_id()]; };
       unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
+      for (const auto &cell : mesh.triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             first = std::min<unsigned int>(first, position(cell));
             ++owned_cells;
           }
       std::vector<char>                    bytes(owned_cells * size, 0);
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             const int e = element_of[cell->active_cell_index()];
@@ -292,7 +290,7 @@ namespace IceImpact
             // one every rank gets.
             if (e < 0)
               {
-                layout.write(record, cell->active_fe_index() == active_fe ? CellRecord::departed : CellRecord::empty);
+                layout.write(record, cell->active_fe_index() == mesh.active_fe ? CellRecord::departed : CellRecord::empty);
                 if (CellRecord::kind(record) == CellRecord::empty)
                   continue;
               }
@@ -387,8 +385,8 @@ namespace IceImpact
       if (saved_ranks == n_ranks)
         cells_per_rank.assign(counts.begin(), counts.end());
       const double n_cells = std::accumulate(counts.begin(), counts.end(), 0.);
-      create_coarse_mesh(cells_per_rank);
-      AssertThrow(cell_position.size() == n_cells, mismatch("the mesh"));
+      mesh.create(bodies, [this](const unsigned int part) { return part_weight(part); }, cells_per_rank);
+      AssertThrow(mesh.cell_position.size() == n_cells, mismatch("the mesh"));
       release_body_meshes();
       read_cell_records(directory, stride, points);
 
@@ -441,9 +439,9 @@ namespace IceImpact
       const unsigned int              n_values = 3 * fields.size();
       const CellRecord                layout(stride, points, n_values);
       const std::size_t               size = layout.size();
-      const auto position = [&](const auto &cell) { return cell_position[cell->id().get_coarse_cell_id()]; };
+      const auto position = [&](const auto &cell) { return mesh.cell_position[cell->id().get_coarse_cell_id()]; };
       unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
+      for (const auto &cell : mesh.triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
           {
             first = std::min<unsigned int>(first, position(cell));
@@ -453,28 +451,28 @@ namespace IceImpact
       transfer_records(communicator, directory + "/cells.data", MPI_MODE_RDONLY, first, owned_cells, size,
                        bytes.data());
       const auto record_of = [&](const auto &cell) { return &bytes[(position(cell) - first) * size]; };
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
-          cell->set_active_fe_index(CellRecord::kind(record_of(cell)) != CellRecord::empty ? active_fe : eroded_fe);
+          cell->set_active_fe_index(CellRecord::kind(record_of(cell)) != CellRecord::empty ? mesh.active_fe : mesh.eroded_fe);
       distribute_and_build();
 
       ElementArrays previous;
       previous.history_stride = stride;
       previous.max_points     = points;
-      std::vector<int>                     previous_index(triangulation.n_active_cells(), -1);
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      std::vector<int>                     previous_index(mesh.triangulation.n_active_cells(), -1);
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
       // Departed cells keep their DoFs, as in the run that wrote the
       // checkpoint, so that the next compaction comes at the same step.
       unsigned int departed = 0;
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           {
-            has_element[cell->active_cell_index()] = CellRecord::kind(record_of(cell)) == CellRecord::element;
+            mesh.has_element[cell->active_cell_index()] = CellRecord::kind(record_of(cell)) == CellRecord::element;
             departed += CellRecord::kind(record_of(cell)) == CellRecord::departed;
           }
-      exchange_element_flags();
+      mesh.exchange_element_flags();
       erosion.set_departed_cells(Utilities::MPI::sum(departed, communicator));
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && CellRecord::kind(record_of(cell)) != CellRecord::empty)
           {
             const char *  record = record_of(cell);

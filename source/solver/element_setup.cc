@@ -32,7 +32,7 @@ namespace IceImpact
       next.max_points = 0;
       for (const Body &b : bodies)
         next.max_points = std::max(next.max_points, b.technology->points_per_element());
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
       for (unsigned int e = 0; e < cells.size(); ++e)
         {
           double X[8][3];
@@ -74,15 +74,15 @@ namespace IceImpact
     ExplicitSolver::cells_in_sets()
     {
       std::vector<typename DoFHandler<3>::active_cell_iterator> cells;
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && has_element[cell->active_cell_index()])
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && mesh.has_element[cell->active_cell_index()])
           cells.push_back(cell);
       // Each part (so each material) one contiguous range for the kernel,
       // its boundary elements first: they add forces to ghost entries,
       // which go to their owners while the interior elements are computed
       // (advance()).
       const auto key = [&](const auto &cell) {
-        return std::make_pair(!boundary_cell[cell->active_cell_index()], cell->material_id());
+        return std::make_pair(!mesh.boundary_cell[cell->active_cell_index()], cell->material_id());
       };
       std::stable_sort(cells.begin(), cells.end(), [&](const auto &a, const auto &b) { return key(a) < key(b); });
       element_sets.clear();
@@ -91,7 +91,7 @@ namespace IceImpact
           const unsigned int part = cells[e]->material_id();
           const Body &       body = bodies[parts[part].body];
           element_sets.append(e, part, parts[part].body, *body.technology, *body.material,
-                              boundary_cell[cells[e]->active_cell_index()]);
+                              mesh.boundary_cell[cells[e]->active_cell_index()]);
         }
       return cells;
     }
@@ -180,8 +180,8 @@ namespace IceImpact
           unsigned int held = 0;
           for (const unsigned int f : {2 * d, 2 * d + 1})
             {
-              const int neighbor = face_neighbors[cell->active_cell_index()][f];
-              held += neighbor >= 0 && has_element[neighbor];
+              const int neighbor = mesh.face_neighbors[cell->active_cell_index()][f];
+              held += neighbor >= 0 && mesh.has_element[neighbor];
             }
           support[d] = held == 0 ? Support::free : held == 1 ? Support::one_side : Support::both_sides;
         }

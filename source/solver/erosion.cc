@@ -108,7 +108,7 @@ namespace IceImpact
       const double kinetic_product_before = energy.global_kinetic(communicator);
 
       // The failed elements depart: their cells no longer carry elements.
-      std::vector<int> previous_index(triangulation.n_active_cells(), -1);
+      std::vector<int> previous_index(mesh.triangulation.n_active_cells(), -1);
       unsigned int     removed = 0;
       double           work    = 0; // of the remaining elements, by partition weight
       for (unsigned int e = 0; e < elements.size(); ++e)
@@ -117,7 +117,7 @@ namespace IceImpact
           previous_index[c]    = e;
           if (elements.states[e].failed)
             {
-              has_element[c] = 0;
+              mesh.has_element[c] = 0;
               erosion.book_departed_element(elements.density[e] * elements.reference_volume[e]);
               ++removed;
             }
@@ -138,7 +138,7 @@ namespace IceImpact
         compact_departed_cells(rebalance, std::move(previous), std::move(previous_index));
       else
         {
-          exchange_element_flags();
+          mesh.exchange_element_flags();
           build_elements(&previous, previous_index);
         }
       build_nodal_data();
@@ -181,24 +181,24 @@ namespace IceImpact
       // Nodal values by vertex, for every node this rank stores.
       const std::vector<VectorType *>      fields   = nodal_fields();
       const unsigned int                   n_values = 3 * fields.size();
-      std::vector<double>                  saved(triangulation.n_vertices() * n_values);
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+      std::vector<double>                  saved(mesh.triangulation.n_vertices() * n_values);
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && cell->active_fe_index() == mesh.active_fe)
           for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, double &value) {
             saved[cell->vertex_index(v) * n_values + j] = value;
           });
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && cell->active_fe_index() == active_fe &&
-            !has_element[cell->active_cell_index()])
-          cell->set_active_fe_index(eroded_fe);
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->active_fe_index() == mesh.active_fe &&
+            !mesh.has_element[cell->active_cell_index()])
+          cell->set_active_fe_index(mesh.eroded_fe);
       if (rebalance)
         migrate_cells(previous, previous_index, saved);
       else
         {
           distribute_and_build();
-          for (const auto &cell : dof_handler.active_cell_iterators())
-            if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+          for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+            if (!cell->is_artificial() && cell->active_fe_index() == mesh.active_fe)
               for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, double &value) {
                 value = saved[cell->vertex_index(v) * n_values + j];
               });
@@ -217,26 +217,26 @@ namespace IceImpact
       // its nodes' values.
       const std::vector<VectorType *>      fields     = nodal_fields();
       const unsigned int                   n_values   = 3 * fields.size();
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      const auto                           is_element = [&](const unsigned int c) { return has_element[c] != 0; };
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
+      const auto                           is_element = [&](const unsigned int c) { return mesh.has_element[c] != 0; };
       const CellRecord   layout(previous.history_stride, previous.max_points, n_values);
       std::vector<std::tuple<unsigned int, unsigned int, double>> owned; // position, active cell index, weight
-      for (const auto &cell : triangulation.active_cell_iterators())
+      for (const auto &cell : mesh.triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
-          owned.emplace_back(cell_position[cell->id().get_coarse_cell_id()], cell->active_cell_index(),
+          owned.emplace_back(mesh.cell_position[cell->id().get_coarse_cell_id()], cell->active_cell_index(),
                              is_element(cell->active_cell_index()) ? 1000 * part_weight(cell->material_id()) : 1.);
       std::sort(owned.begin(), owned.end());
       std::vector<double> weights;
       for (const auto &[position, c, weight] : owned)
         weights.push_back(weight);
       const std::vector<unsigned int> owner_in_order = CellPartition::weighted_owners(weights, communicator);
-      std::vector<unsigned int>       new_owner(triangulation.n_active_cells());
+      std::vector<unsigned int>       new_owner(mesh.triangulation.n_active_cells());
       for (unsigned int k = 0; k < owned.size(); ++k)
         new_owner[std::get<1>(owned[k])] = owner_in_order[k];
 
       std::vector<std::vector<char>> records;
       CellPartition::migrate(
-        triangulation, new_owner,
+        mesh.triangulation, new_owner,
         [&](const Triangulation<3>::active_cell_iterator &cell) {
           std::vector<char>  bytes(layout.size(), 0);
           const unsigned int c = cell->active_cell_index();
@@ -252,19 +252,19 @@ namespace IceImpact
         },
         [&](const Triangulation<3>::active_cell_iterator &cell, std::vector<char> &&bytes) {
           if (records.empty())
-            records.resize(triangulation.n_active_cells());
+            records.resize(mesh.triangulation.n_active_cells());
           records[cell->active_cell_index()] = std::move(bytes);
         });
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           cell->set_active_fe_index(CellRecord::kind(records[cell->active_cell_index()].data()) == CellRecord::element ?
-                                      active_fe :
-                                      eroded_fe);
+                                      mesh.active_fe :
+                                      mesh.eroded_fe);
       distribute_and_build();
       previous.resize(0);
-      previous_index.assign(triangulation.n_active_cells(), -1);
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && cell->active_fe_index() == active_fe)
+      previous_index.assign(mesh.triangulation.n_active_cells(), -1);
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && cell->active_fe_index() == mesh.active_fe)
           {
             const std::vector<char> &bytes = records[cell->active_cell_index()];
             const double *           nodal = layout.nodal_values(bytes.data());

@@ -53,12 +53,9 @@ namespace IceImpact
       , interfaces(std::move(contact_interfaces))
       , element_settings(element_settings)
       , time(time_settings)
-      , triangulation(communicator)
-      , dof_handler(triangulation)
+      , mesh(communicator)
       , erosion(time_settings)
     {
-      fe.push_back(FESystem<3>(FE_Q<3>(1), 3));
-      fe.push_back(FESystem<3>(FE_Nothing<3>(), 3));
       AssertThrow(!bodies.empty(), ExcMessage("a run needs at least one body"));
       for (unsigned int b = 0; b < bodies.size(); ++b)
         for (unsigned int c = 0; c < bodies[b].component_names.size(); ++c)
@@ -70,10 +67,7 @@ namespace IceImpact
     }
 
 
-    ExplicitSolver::~ExplicitSolver()
-    {
-      dof_handler.clear();
-    }
+    ExplicitSolver::~ExplicitSolver() = default;
 
 
     void
@@ -94,11 +88,11 @@ namespace IceImpact
                                " m deep: the bodies overlap at t = 0; place them apart or "
                                "touching (contact acts once they meet)");
         }
-      create_coarse_mesh();
+      mesh.create(bodies, [this](const unsigned int part) { return part_weight(part); });
 
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && time.initially_eroded.selects(cell->center(), {}, length_scale))
-          cell->set_active_fe_index(eroded_fe);
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && time.initially_eroded.selects(cell->center(), {}, mesh.length_scale))
+          cell->set_active_fe_index(mesh.eroded_fe);
       distribute_and_build();
       build_elements(nullptr, {});
       report_crack_band_snap_back();
@@ -107,7 +101,7 @@ namespace IceImpact
       for (unsigned int p = 0; p < probes.size(); ++p)
         if (probes[p].nodes == 0)
           throw InputError("Output/Probes", "probe '" + probes[p].name + "' selects no node of body '" +
-                                              bodies[probe_nodes[p].body].name + "'");
+                                              bodies[node_sets.probes[p].body].name + "'");
       set_temperatures();
       release_body_meshes();
       for (const auto &interface : interfaces)
@@ -115,13 +109,13 @@ namespace IceImpact
 
       // Initial velocity (doc/formulation.md); v^{1/2} = v^0: the first
       // half step is taken without forces (f^0 = 0, gravity included).
-      for (unsigned int k = 0; k < owned_nodes.size(); ++k)
+      for (unsigned int k = 0; k < node_sets.owned.size(); ++k)
         {
-          const unsigned int        i  = owned_nodes[k];
-          const BoundaryConditions &bc = bodies[owned_node_bodies[k]].boundary_conditions;
+          const unsigned int        i  = node_sets.owned[k];
+          const BoundaryConditions &bc = bodies[node_sets.owned_body[k]].boundary_conditions;
           const Point<3> x(nodal.reference_position.local_element(i), nodal.reference_position.local_element(i + 1),
                            nodal.reference_position.local_element(i + 2));
-          if (bc.initial_velocity_region.selects(x, {}, length_scale))
+          if (bc.initial_velocity_region.selects(x, {}, mesh.length_scale))
             for (unsigned int c = 0; c < 3; ++c)
               nodal.velocity.local_element(i + c) = bc.initial_velocity_function ?
                                                 bc.initial_velocity_function->value(x, c) :
@@ -147,81 +141,6 @@ namespace IceImpact
     }
 
 
-    void
-    ExplicitSolver::create_coarse_mesh(const std::vector<unsigned int> &cells_per_rank)
-    {
-      // Vertices are not merged: bodies that touch stay separate and meet
-      // only through contact.
-      std::vector<Point<3>>    vertices;
-      std::vector<CellData<3>> cells;
-      SubCellData              faces;
-      unsigned int             first_part = 0;
-      for (const Body &b : bodies)
-        {
-          auto [body_vertices, body_cells, body_faces] = GridTools::get_coarse_mesh_description(*b.mesh);
-          const unsigned int offset = vertices.size();
-          vertices.insert(vertices.end(), body_vertices.begin(), body_vertices.end());
-          for (CellData<3> &cell : body_cells)
-            {
-              AssertThrow(cell.material_id < b.component_names.size(),
-                          ExcMessage("body '" + b.name + "' has a cell of component " +
-                                     std::to_string(cell.material_id) + " but only " +
-                                     std::to_string(b.component_names.size()) + " components"));
-              cell.material_id += first_part;
-              for (unsigned int &v : cell.vertices)
-                v += offset;
-              cells.push_back(cell);
-            }
-          for (CellData<2> &quad : body_faces.boundary_quads)
-            {
-              for (unsigned int &v : quad.vertices)
-                v += offset;
-              faces.boundary_quads.push_back(quad);
-            }
-          for (CellData<1> &line : body_faces.boundary_lines)
-            {
-              for (unsigned int &v : line.vertices)
-                v += offset;
-              faces.boundary_lines.push_back(line);
-            }
-          first_part += b.component_names.size();
-        }
-      // The shapes' vertex lists need not be consistently oriented, which
-      // deal.II's Debug library checks.
-      GridTools::consistently_order_cells(cells);
-      const BoundingBox<3> box(vertices);
-      length_scale = box.get_boundary_points().first.distance(box.get_boundary_points().second);
-
-      // Every rank builds the whole mesh once, keeps its own cells and
-      // their ghosts, and drops the rest (solver/cell_partition.h).
-      Triangulation<3> mesh;
-      mesh.create_triangulation(vertices, cells, faces);
-      vertices = {};
-      cells    = {};
-      faces    = SubCellData();
-      cell_position = CellPartition::locality_order(mesh);
-      AssertThrow(cells_per_rank.empty() ||
-                    std::accumulate(cells_per_rank.begin(), cells_per_rank.end(), 0u) ==
-                      mesh.n_active_cells(),
-                  ExcMessage("the partition to restore has " +
-                             std::to_string(std::accumulate(cells_per_rank.begin(),
-                                                            cells_per_rank.end(), 0u)) +
-                             " cells but the mesh of the parameter file has " +
-                             std::to_string(mesh.n_active_cells()) +
-                             ": resume with the parameters of the run that wrote the checkpoint "
-                             "(its parameters.prm)"));
-      std::vector<unsigned int> counts = cells_per_rank;
-      if (counts.empty())
-        {
-          std::vector<double> weights(mesh.n_active_cells());
-          for (const auto &cell : mesh.active_cell_iterators())
-            weights[cell_position[cell->active_cell_index()]] = part_weight(cell->material_id());
-          counts = CellPartition::weighted_counts(weights, Utilities::MPI::n_mpi_processes(communicator));
-        }
-      CellPartition::create_distributed(mesh, cell_position, counts, triangulation);
-    }
-
-
     double
     ExplicitSolver::part_weight(const unsigned int part) const
     {
@@ -232,9 +151,8 @@ namespace IceImpact
     void
     ExplicitSolver::distribute_and_build()
     {
-      dof_handler.distribute_dofs(fe);
-      DoFTools::extract_locally_relevant_dofs(dof_handler, locally_relevant);
-      const IndexSet owned = dof_handler.locally_owned_dofs();
+      mesh.distribute_dofs();
+      erosion.set_departed_cells(0);
       interface_histories.resize(interfaces.size());
       std::vector<VectorType *> interface_vectors;
       for (auto &h : interface_histories)
@@ -242,64 +160,16 @@ namespace IceImpact
           interface_vectors.push_back(&h.force);
           interface_vectors.push_back(&h.state);
         }
-      nodal.reinit(owned, locally_relevant, communicator, interface_vectors);
+      nodal.reinit(mesh.dof_handler.locally_owned_dofs(), mesh.locally_relevant, communicator, interface_vectors);
 
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      boundary_cell.assign(triangulation.n_active_cells(), 0);
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial() && cell->active_fe_index() == active_fe)
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && cell->active_fe_index() == mesh.active_fe)
           {
             cell->get_dof_indices(dofs);
             for (unsigned int k = 0; k < dofs.size(); ++k)
-              {
-                nodal.reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
-                if (cell->is_locally_owned() && !nodal.displacement.in_local_range(dofs[k]))
-                  boundary_cell[cell->active_cell_index()] = 1;
-              }
+              nodal.reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
           }
-      reset_element_flags();
-    }
-
-
-    void
-    ExplicitSolver::reset_element_flags()
-    {
-      // The tables below change only when the ranks' cells do: the face
-      // neighbours (for the exterior surface), and the boundary ids of the
-      // faces touching each vertex, from every cell this rank sees (an owned
-      // node's cells are all owned or ghost).
-      face_neighbors = Contact::find_face_neighbors(dof_handler);
-      vertex_boundary_ids.assign(triangulation.n_vertices(), {});
-      for (const auto &cell : triangulation.active_cell_iterators())
-        if (!cell->is_artificial())
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary())
-              for (const unsigned int k : cell->face(f)->vertex_indices())
-                vertex_boundary_ids[cell->face(f)->vertex_index(k)].insert(cell->face(f)->boundary_id());
-
-      // deal.II keeps the FE indices of ghost cells current.
-      has_element.assign(triangulation.n_active_cells(), 0);
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial())
-          has_element[cell->active_cell_index()] = cell->active_fe_index() == active_fe;
-      erosion.set_departed_cells(0);
-    }
-
-
-    void
-    ExplicitSolver::exchange_element_flags()
-    {
-      if (Utilities::MPI::n_mpi_processes(communicator) == 1)
-        return;
-      using Iterator = DoFHandler<3>::active_cell_iterator;
-      GridTools::exchange_cell_data_to_ghosts<unsigned int, DoFHandler<3>>(
-        dof_handler,
-        [&](const Iterator &cell) -> std_cxx17::optional<unsigned int> {
-          return static_cast<unsigned int>(has_element[cell->active_cell_index()]);
-        },
-        [&](const Iterator &cell, const unsigned int flag) {
-          has_element[cell->active_cell_index()] = static_cast<char>(flag);
-        });
     }
 
 
@@ -308,15 +178,15 @@ namespace IceImpact
     {
       Contact::SolverView view;
       view.communicator       = communicator;
-      view.dof_handler        = &dof_handler;
-      view.has_element        = &has_element;
+      view.dof_handler        = &mesh.dof_handler;
+      view.has_element        = &mesh.has_element;
       view.reference_position = &nodal.reference_position;
       view.displacement       = &nodal.displacement;
       view.velocity           = &nodal.velocity;
       view.mass               = &nodal.mass;
-      view.nodes              = &owned_nodes;
+      view.nodes              = &node_sets.owned;
       view.surface            = &surface;
-      view.length_scale       = length_scale;
+      view.length_scale       = mesh.length_scale;
       // The rigid plate measures penetration in the frame of the first
       // deformable body with a driven layer (the iceberg's back layer).
       for (const Body &b : bodies)

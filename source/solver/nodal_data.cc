@@ -44,58 +44,16 @@ namespace IceImpact
     void
     ExplicitSolver::build_node_sets()
     {
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      build_owned_nodes(dofs);
-      loads.set_mass_damping(bodies, owned_nodes, owned_node_bodies, nodal.displacement.locally_owned_size());
+      node_sets.build(mesh, bodies, parts, nodal, loads);
+      loads.set_mass_damping(bodies, node_sets.owned, node_sets.owned_body, nodal.displacement.locally_owned_size());
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
       build_pressure_faces(dofs);
 
       std::vector<unsigned int> body_of_part;
       for (const Part &part : parts)
         body_of_part.push_back(part.body);
-      surface = Contact::extract_exterior_surface(dof_handler, has_element, face_neighbors,
+      surface = Contact::extract_exterior_surface(mesh.dof_handler, mesh.has_element, mesh.face_neighbors,
                                                   *nodal.displacement.get_partitioner(), body_of_part);
-      find_probe_nodes();
-    }
-
-
-    void
-    ExplicitSolver::build_owned_nodes(std::vector<types::global_dof_index> &dofs)
-    {
-      probe_nodes.clear();
-      for (unsigned int b = 0; b < bodies.size(); ++b)
-        for (unsigned int k = 0; k < bodies[b].probes.size(); ++k)
-          probe_nodes.push_back({b, k, {}});
-      loads.clear_prescribed();
-      owned_nodes.clear();
-      owned_node_bodies.clear();
-      std::vector<bool> seen(triangulation.n_vertices(), false);
-      const auto &      partitioner = *nodal.displacement.get_partitioner();
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial() && has_element[cell->active_cell_index()])
-          {
-            cell->get_dof_indices(dofs);
-            for (const unsigned int v : cell->vertex_indices())
-              {
-                const unsigned int vertex = cell->vertex_index(v);
-                if (seen[vertex] || !partitioner.in_local_range(dofs[3 * v]))
-                  continue;
-                seen[vertex]            = true;
-                const unsigned int node = partitioner.global_to_local(dofs[3 * v]);
-                const Point<3> &   x    = cell->vertex(v);
-                owned_nodes.push_back(node);
-
-                owned_node_bodies.push_back(parts[cell->material_id()].body);
-                loads.add_prescribed(bodies[owned_node_bodies.back()], node, x, vertex_boundary_ids[vertex],
-                                     length_scale);
-                for (ProbeNodes &probe : probe_nodes)
-                  {
-                    const Probe &p = bodies[probe.body].probes[probe.probe];
-                    if (probe.body == owned_node_bodies.back() && !p.nearest &&
-                        p.nodes.selects(x, vertex_boundary_ids[vertex], length_scale))
-                      probe.nodes.push_back(node);
-                  }
-              }
-          }
     }
 
 
@@ -108,9 +66,9 @@ namespace IceImpact
       loads.start_pressure_faces();
       // deal.II numbers a face's vertices lexicographically; 0, 1, 3, 2 is cyclic.
       constexpr unsigned int cyclic[4] = {0, 1, 3, 2};
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         {
-          if (!cell->is_locally_owned() || !has_element[cell->active_cell_index()])
+          if (!cell->is_locally_owned() || !mesh.has_element[cell->active_cell_index()])
             continue;
           const unsigned int b  = parts[cell->material_id()].body;
           const auto &       bc = bodies[b].boundary_conditions;
@@ -139,51 +97,14 @@ namespace IceImpact
 
 
     void
-    ExplicitSolver::find_probe_nodes()
-    {
-      // Selector probes were filled while the owned nodes were listed; a
-      // nearest-node probe takes the node closest to its point on all
-      // ranks, the lowest rank on a tie (the node of the lowest index there).
-      const unsigned int rank = Utilities::MPI::this_mpi_process(communicator);
-      for (ProbeNodes &probe : probe_nodes)
-        {
-          const Probe &p = bodies[probe.body].probes[probe.probe];
-          if (!p.nearest)
-            continue;
-          double       closest = std::numeric_limits<double>::infinity();
-          unsigned int best    = 0;
-          for (unsigned int k = 0; k < owned_nodes.size(); ++k)
-            if (owned_node_bodies[k] == probe.body)
-              {
-                const unsigned int i = owned_nodes[k];
-                const VectorType & R = nodal.reference_position;
-                const Point<3>     X(R.local_element(i), R.local_element(i + 1), R.local_element(i + 2));
-                if (X.distance(p.point) < closest)
-                  {
-                    closest = X.distance(p.point);
-                    best    = i;
-                  }
-              }
-          const double       global  = Utilities::MPI::min(closest, communicator);
-          const unsigned int chooser = Utilities::MPI::min(closest == global && std::isfinite(closest) ?
-                                                             rank :
-                                                             std::numeric_limits<unsigned int>::max(),
-                                                           communicator);
-          if (chooser == rank)
-            probe.nodes.push_back(best);
-        }
-    }
-
-
-    void
     ExplicitSolver::setup_mass_scaling()
     {
       // Fibres of the owned solid-shell cells, and of the ghost ones, which
       // tell where other ranks' fibres reach (selective_mass_scaling.h).
       std::vector<SelectiveMassScaling::Pair> owned_pairs, ghost_pairs;
-      std::vector<types::global_dof_index> dofs(fe[active_fe].n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (!cell->is_artificial() && has_element[cell->active_cell_index()] &&
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && mesh.has_element[cell->active_cell_index()] &&
             technology_of(cell).has_thickness_modes() && !bodies[parts[cell->material_id()].body].is_rigid())
           {
             double X[8][3], Xl[8][3];

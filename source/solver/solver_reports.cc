@@ -54,70 +54,14 @@ namespace IceImpact
     std::vector<BodyMotion>
     ExplicitSolver::body_motions() const
     {
-      // Mass, momentum x, y, z and kinetic energy per body: owned nodes only,
-      // so every node counts once.
-      std::vector<double> local(5 * bodies.size(), 0.);
-      for (unsigned int k = 0; k < owned_nodes.size(); ++k)
-        {
-          double *           row = &local[5 * owned_node_bodies[k]];
-          const unsigned int i   = owned_nodes[k];
-          const double       m   = nodal.mass.local_element(i);
-          row[0] += m;
-          for (unsigned int c = 0; c < 3; ++c)
-            {
-              const double v = nodal.velocity.local_element(i + c);
-              row[1 + c] += m * v;
-              row[4] += 0.5 * m * v * v;
-            }
-        }
-      std::vector<double> global(local.size());
-      Utilities::MPI::sum(local, communicator, global);
-      std::vector<BodyMotion> result(bodies.size());
-      for (unsigned int b = 0; b < bodies.size(); ++b)
-        {
-          result[b].mass = global[5 * b];
-          for (unsigned int c = 0; c < 3; ++c)
-            result[b].momentum[c] = global[5 * b + 1 + c];
-          result[b].kinetic = global[5 * b + 4];
-        }
-      return result;
+      return node_sets.body_motions(nodal, bodies.size(), communicator);
     }
 
 
     std::vector<ProbeMotion>
     ExplicitSolver::probe_motions() const
     {
-      // Σ m, Σ m u, Σ m v and the node count per probe, over owned nodes.
-      std::vector<double> local(8 * probe_nodes.size(), 0.);
-      for (unsigned int p = 0; p < probe_nodes.size(); ++p)
-        for (const unsigned int i : probe_nodes[p].nodes)
-          {
-            double *     row = &local[8 * p];
-            const double m   = nodal.mass.local_element(i);
-            row[0] += m;
-            for (unsigned int c = 0; c < 3; ++c)
-              {
-                row[1 + c] += m * nodal.displacement.local_element(i + c);
-                row[4 + c] += m * nodal.velocity.local_element(i + c);
-              }
-            row[7] += 1;
-          }
-      std::vector<double> global(local.size());
-      Utilities::MPI::sum(local, communicator, global);
-      std::vector<ProbeMotion> result(probe_nodes.size());
-      for (unsigned int p = 0; p < probe_nodes.size(); ++p)
-        {
-          const double *row = &global[8 * p];
-          result[p].name    = bodies[probe_nodes[p].body].probes[probe_nodes[p].probe].name;
-          result[p].nodes   = static_cast<unsigned int>(row[7]);
-          if (row[0] > 0)
-            for (unsigned int c = 0; c < 3; ++c)
-              {
-                result[p].displacement[c] = row[1 + c] / row[0];
-                result[p].velocity[c]     = row[4 + c] / row[0];
-              }
-        }
-      return result;
+      return node_sets.probe_motions(nodal, bodies, communicator);
     }
 
 

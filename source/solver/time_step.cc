@@ -113,7 +113,7 @@ namespace IceImpact
       const Contact::Step step{t_new, dt};
       const double        rigid_partner_work = add_contact_forces(step);
       energy.book_external_work(
-        NodalLoads::add_gravity(bodies, owned_nodes, owned_node_bodies, nodal, dt, step_number == 0));
+        NodalLoads::add_gravity(bodies, node_sets.owned, node_sets.owned_body, nodal, dt, step_number == 0));
       const double dt_new = next_time_step();
       update_velocities(step, dt_new, rigid_partner_work);
 

@@ -65,7 +65,7 @@ namespace IceImpact
       // The fields every model has, then the history fields that the
       // models name (Material::Interface::history_names()): the union over
       // the bodies' materials; a cell whose model lacks a field shows 0.
-      const unsigned int n_cells = triangulation.n_active_cells();
+      const unsigned int n_cells = mesh.triangulation.n_active_cells();
       names = {"sigma_xx", "sigma_yy", "sigma_zz",    "sigma_yz", "sigma_xz", "sigma_xy",
                "von_mises", "pressure", "J2",         "eps_eq",   "temperature", "depth",
                "part",     "mpi_rank", "damage",     "nonlocal_pressure", "internal_energy", "hourglass_energy"};
@@ -128,7 +128,7 @@ namespace IceImpact
       const unsigned int               n_fields  = names.size();
 
       DataOut<3> data_out;
-      data_out.attach_dof_handler(dof_handler);
+      data_out.attach_dof_handler(mesh.dof_handler);
       show_only(data_out, shown);
 
       const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_field(
@@ -139,7 +139,7 @@ namespace IceImpact
       v.update_ghost_values();
       // With every element eroded there are no DoFs (and no cells to show);
       // deal.II cannot ghost an empty vector, so the snapshot is cells only.
-      if (dof_handler.n_dofs() > 0)
+      if (mesh.dof_handler.n_dofs() > 0)
         {
           if (selection.shows("displacement"))
             data_out.add_data_vector(u, std::vector<std::string>(3, "displacement"),

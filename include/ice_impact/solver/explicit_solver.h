@@ -1,15 +1,12 @@
 #pragma once
 
-#include <deal.II/base/index_set.h>
-#include <deal.II/distributed/fully_distributed_tria.h>
-#include <deal.II/dofs/dof_handler.h>
-#include <deal.II/hp/fe_collection.h>
 #include <deal.II/lac/la_parallel_vector.h>
 
 #include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/contact/exterior_surface.h>
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/body.h>
+#include <ice_impact/solver/distributed_mesh.h>
 #include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/element_sets.h>
@@ -18,6 +15,7 @@
 #include <ice_impact/solver/instability_error.h>
 #include <ice_impact/solver/nodal_loads.h>
 #include <ice_impact/solver/nodal_state.h>
+#include <ice_impact/solver/node_sets.h>
 #include <ice_impact/solver/nonlocal_average.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
 #include <ice_impact/solver/solver_reports.h>
@@ -27,7 +25,6 @@
 
 #include <array>
 #include <memory>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,9 +49,9 @@ namespace IceImpact
      * connectivity and reference data are built once (and again only after
      * erosion), and the kernel works on the vectors' local storage.
      *
-     * The solver owns the mesh and the DoFs and coordinates its parts
-     * (doc/extending.md, "The solver's parts"): NodalState, ElementSets,
-     * NodalLoads, EnergyAccount, ErosionLedger and the cell record.
+     * The solver coordinates its parts (doc/extending.md, "The solver's
+     * parts"): DistributedMesh, NodalState, ElementSets, NodalLoads,
+     * EnergyAccount, ErosionLedger and the cell record.
      */
     class ExplicitSolver
     {
@@ -255,7 +252,7 @@ namespace IceImpact
       const dealii::DoFHandler<3> &
       get_dof_handler() const
       {
-        return dof_handler;
+        return mesh.dof_handler;
       }
       const VectorType &
       get_displacement() const
@@ -307,9 +304,6 @@ namespace IceImpact
       }
 
     private:
-      /** The finite elements of the collection: active cells, and departed (eroded) ones. */
-      static constexpr unsigned int active_fe = 0, eroded_fe = 1;
-
       // The parts of a checkpoint (checkpoint.cc).
       /** Bytes of a cell's record in cells.data: a flag, the element record, the nodal values. */
       std::size_t
@@ -369,13 +363,6 @@ namespace IceImpact
       throw_if_not_finite(const int not_finite, const double t_new) const;
 
       /**
-       * One mesh of all bodies: cells tagged by part, no shared vertices;
-       * rank r owns @p cells_per_rank[r] cells of the locality order, or if
-       * empty a range of equal total part_weight() (solver/cell_partition.h).
-       */
-      void
-      create_coarse_mesh(const std::vector<unsigned int> &cells_per_rank = {});
-      /**
        * The work of an element of part @p part per step relative to a
        * one-point hexahedron ('Element/Solid shell/Partition weight' for
        * solid shells, else 1), by which the ranks are balanced.
@@ -389,6 +376,7 @@ namespace IceImpact
        */
       void
       release_body_meshes();
+      /** The mesh's DoFs for the current FE indices; the nodal vectors laid out on them, with X. */
       void
       distribute_and_build();
       /**
@@ -438,9 +426,6 @@ namespace IceImpact
       /** The owned nodes, their bodies, prescribed motions and probes; mass damping; pressure faces; the surface. */
       void
       build_node_sets();
-      /** Part of build_node_sets(): each owned node once, with its body, prescribed motion and probes. */
-      void
-      build_owned_nodes(std::vector<dealii::types::global_dof_index> &dofs);
       /** Part of build_node_sets(): the owned boundary faces under pressure (to loads), their last forces kept. */
       void
       build_pressure_faces(std::vector<dealii::types::global_dof_index> &dofs);
@@ -504,15 +489,6 @@ namespace IceImpact
                            const std::vector<VectorType *> &                          fields,
                            std::vector<dealii::types::global_dof_index> &             dofs,
                            const Action &                                             action);
-      /**
-       * has_element from the FE indices; face_neighbors, vertex_boundary_ids
-       * (after distribute_dofs).
-       */
-      void
-      reset_element_flags();
-      /** Send the owners' has_element of each cell to the ranks that see it as a ghost. */
-      void
-      exchange_element_flags();
       /** ½ Σ m v² over the owned DoFs. */
       double
       local_kinetic_energy() const;
@@ -530,13 +506,8 @@ namespace IceImpact
       ElementSettings                             element_settings;
       TimeSettings                                time;
 
-      /** Each rank's own cells and one layer of ghosts, never the whole mesh. */
-      dealii::parallel::fullydistributed::Triangulation<3> triangulation;
-      /** Position of each cell (coarse cell id) in the order of the partition. */
-      std::vector<unsigned int> cell_position;
-      dealii::hp::FECollection<3>                 fe;
-      dealii::DoFHandler<3>                       dof_handler;
-      dealii::IndexSet                            locally_relevant;
+      /** The mesh of all bodies, its DoFs and which cells carry elements. */
+      DistributedMesh mesh;
 
       /** X, u, v, f, the lumped mass, reactions and damping forces, with the scheme's updates. */
       NodalState nodal;
@@ -558,40 +529,12 @@ namespace IceImpact
       /** The boundary, then the interior elements of each part on this rank. */
       ElementSets element_sets;
       std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>  element_cells;
-      /**
-       * Whether each active cell (active cell index; owned and ghost) carries
-       * an element: FE_Q and not departed.
-       */
-      std::vector<char> has_element;
-      /**
-       * Whether each locally owned cell (active cell index) has a node owned
-       * by another rank; set with the DoFs (distribute_and_build()), which
-       * departures leave alone.
-       */
-      std::vector<char> boundary_cell;
-      /** Face neighbours of the cells this rank sees (for the exterior surface). */
-      Contact::FaceNeighbors face_neighbors;
-      /** Boundary ids of the faces at each vertex of the cells this rank sees. */
-      std::vector<std::set<dealii::types::boundary_id>> vertex_boundary_ids;
-      /** Owned node indices (local, component 0) of the active cells. */
-      std::vector<unsigned int> owned_nodes;
-      /** Body of each of owned_nodes. */
-      std::vector<unsigned int> owned_node_bodies;
-      /** Every body's probes in order: the body, the probe, and its owned nodes (local, component 0). */
-      struct ProbeNodes
-      {
-        unsigned int              body, probe;
-        std::vector<unsigned int> nodes;
-      };
-      std::vector<ProbeNodes> probe_nodes;
-      /** Find the owned nodes of every probe (part of build_node_sets()). */
-      void
-      find_probe_nodes();
+      /** The owned nodes, their bodies and the probes' nodes. */
+      NodeSets node_sets;
       /** The exterior surface of the active cells. */
       Contact::ExteriorSurface surface;
       /** Selective mass scaling of the solid-shell thickness modes. */
       SelectiveMassScaling mass_scaling;
-      double       length_scale = 1; ///< body size, for tolerances
       double       current_time = 0;
       double       dt           = 0;
       unsigned int step_number  = 0;
