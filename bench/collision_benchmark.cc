@@ -37,6 +37,7 @@
 
 #include <ice_impact/application.h>
 #include <ice_impact/collision/collision_run.h>
+#include <ice_impact/solver/vtu_output.h>
 
 #include <deal.II/distributed/tria.h>
 
@@ -255,7 +256,7 @@ main(int argc, char **argv)
     std::filesystem::create_directories(dir);
   MPI_Barrier(comm);
   const auto out_start = std::chrono::steady_clock::now();
-  solver->write_vtu(dir, "benchmark", 0);
+  Solver::write_vtu(*solver, dir, "benchmark", 0);
   const double output =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - out_start).count();
 

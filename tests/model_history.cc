@@ -24,6 +24,7 @@
 #include <ice_impact/application.h>
 #include <ice_impact/collision/collision_run.h>
 #include <ice_impact/material/elastic_material.h>
+#include <ice_impact/solver/vtu_output.h>
 
 #include <cmath>
 #include <fstream>
@@ -199,7 +200,7 @@ main(int argc, char **argv)
         "peak von Mises E eps = " + fmt(E * eps / 1e6, 4) + " MPa within 1 % at every point");
   check(depth_kept, "depth history set by initialize_point() equals the point's depth");
 
-  const std::string record = contents(solver->write_vtu(".", "model_history", 0));
+  const std::string record = contents(Solver::write_vtu(*solver, ".", "model_history", 0));
   bool              named  = record.find("Name=\"von_mises\"") != std::string::npos;
   for (const std::string &name : HistoryProbe().history_names())
     named = named && record.find("Name=\"" + name + "\"") != std::string::npos;

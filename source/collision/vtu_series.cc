@@ -3,6 +3,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <ice_impact/collision/vtu_series.h>
+#include <ice_impact/solver/vtu_output.h>
 #include <ice_impact/utilities/input_error.h>
 
 #include <algorithm>
@@ -76,7 +77,7 @@ namespace IceImpact
     VtuSeries::write(const Solver::ExplicitSolver &solver, const std::string &directory,
                      const std::string &basename, State &state) const
     {
-      const std::string file = solver.write_vtu(directory, basename, state.counter++, selection);
+      const std::string file = Solver::write_vtu(solver, directory, basename, state.counter++, selection);
       state.snapshots.emplace_back(solver.get_time(), file);
       if (Utilities::MPI::this_mpi_process(solver.get_communicator()) == 0)
         write_record(directory, state);

@@ -20,7 +20,6 @@
 #include <ice_impact/solver/selective_mass_scaling.h>
 #include <ice_impact/solver/solver_reports.h>
 #include <ice_impact/solver/time_settings.h>
-#include <ice_impact/solver/vtu_selection.h>
 #include <ice_impact/temperature/temperature_profile.h>
 
 #include <array>
@@ -240,14 +239,6 @@ namespace IceImpact
       double
       eroded_mass() const;
 
-      /**
-       * Write the current state as VTU/PVTU (collective), the fields and
-       * bodies of @p selection; returns the .pvtu name.
-       */
-      std::string
-      write_vtu(const std::string &directory, const std::string &basename, const unsigned int counter,
-                const VtuSelection &selection = VtuSelection()) const;
-
       // Access for tests and postprocessing.
       const dealii::DoFHandler<3> &
       get_dof_handler() const
@@ -276,6 +267,11 @@ namespace IceImpact
       }
       ElementArrays &
       get_elements()
+      {
+        return elements;
+      }
+      const ElementArrays &
+      get_elements() const
       {
         return elements;
       }
@@ -322,15 +318,6 @@ namespace IceImpact
       restore_rank_shares(const std::vector<double> &             local,
                           const std::vector<std::vector<double>> &interface_global,
                           const std::vector<double> &             interface_local_sizes);
-      /**
-       * The cell fields of write_vtu() by active cell index: @p names (every
-       * model's first, @p n_common of them, then the models' history
-       * fields) and which cells @p selection shows.
-       */
-      std::vector<dealii::Vector<float>>
-      vtu_cell_data(const VtuSelection &selection, std::vector<std::string> &names, unsigned int &n_common,
-                    std::vector<bool> &shown) const;
-
       // The stages of advance(), in their order.
       /** u^{n+1} = u^n + Δt v^{n+½}. */
       void
