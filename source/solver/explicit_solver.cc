@@ -9,6 +9,8 @@
 
 #include <ice_impact/geometry/surface_distance.h>
 #include <ice_impact/solver/body_overlap.h>
+#include <ice_impact/solver/crack_band_check.h>
+#include <ice_impact/solver/element_builder.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/solver/fragments.h>
 #include <ice_impact/utilities/input_error.h>
@@ -95,7 +97,7 @@ namespace IceImpact
           cell->set_active_fe_index(mesh.eroded_fe);
       distribute_and_build();
       build_elements(nullptr, {});
-      report_crack_band_snap_back();
+      warn_of_crack_band_snap_back(bodies, element_sets, elements, communicator);
       build_nodal_data();
       const std::vector<ProbeMotion> probes = probe_motions();
       for (unsigned int p = 0; p < probes.size(); ++p)
@@ -170,6 +172,23 @@ namespace IceImpact
             for (unsigned int k = 0; k < dofs.size(); ++k)
               nodal.reference_position(dofs[k]) = cell->vertex(k / 3)[k % 3];
           }
+    }
+
+
+    void
+    ExplicitSolver::build_elements(const ElementArrays *previous, const std::vector<int> &previous_index)
+    {
+      const ElementBuilder builder(mesh, bodies, parts, *nodal.displacement.get_partitioner());
+      std::vector<ElementBuilder::CellIterator> cells = builder.cells_in_sets(element_sets);
+      elements      = builder.build(cells, previous, previous_index);
+      element_cells = std::move(cells);
+
+      std::vector<NonlocalAverage::Range> averaged;
+      for (const ElementSet &set : element_sets)
+        if (set.technology->regularises_failure())
+          averaged.push_back({set.begin, set.end, set.body, set.material->nonlocal_failure_length(),
+                              set.material->nonlocal_failure_strain()});
+      nonlocal_average.reinit(averaged, elements, nodal.displacement, communicator);
     }
 
 

@@ -105,18 +105,20 @@ namespace IceImpact
       std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
       for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (!cell->is_artificial() && mesh.has_element[cell->active_cell_index()] &&
-            technology_of(cell).has_thickness_modes() && !bodies[parts[cell->material_id()].body].is_rigid())
+            bodies[parts[cell->material_id()].body].technology->has_thickness_modes() &&
+            !bodies[parts[cell->material_id()].body].is_rigid())
           {
+            const Body &body = bodies[parts[cell->material_id()].body];
             double X[8][3], Xl[8][3];
             for (unsigned int I = 0; I < 8; ++I)
               for (unsigned int c = 0; c < 3; ++c)
                 X[I][c] = cell->vertex(I)[c];
-            const auto order = technology_of(cell).vertex_order(X);
+            const auto order = body.technology->vertex_order(X);
             for (unsigned int I = 0; I < 8; ++I)
               for (unsigned int c = 0; c < 3; ++c)
                 Xl[I][c] = X[order[I]][c];
             const std::array<double, 3> beta =
-              technology_of(cell).pair_mass(Xl, bodies[parts[cell->material_id()].body].material->density());
+              body.technology->pair_mass(Xl, body.material->density());
             cell->get_dof_indices(dofs);
             const auto node = [&](const unsigned int I) { return dofs[3 * order[I]]; };
             auto &     pairs = cell->is_locally_owned() ? owned_pairs : ghost_pairs;

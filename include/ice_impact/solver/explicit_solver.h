@@ -367,39 +367,12 @@ namespace IceImpact
       void
       distribute_and_build();
       /**
-       * (Re)build the element list from the owned active cells; data of
-       * cells that were elements before come from @p previous, found through
-       * @p previous_index (active cell index -> old element, or -1).
+       * (Re)build the elements, their sets and the non-local averaging from
+       * the owned cells with elements (ElementBuilder::build() for
+       * @p previous and @p previous_index).
        */
       void
       build_elements(const ElementArrays *previous, const std::vector<int> &previous_index);
-      /** The owned cells with elements, sorted into the element sets (which it builds). */
-      std::vector<typename dealii::DoFHandler<3>::active_cell_iterator>
-      cells_in_sets();
-      /** The element technology of the cell's body. */
-      const ElementTechnology &
-      technology_of(const typename dealii::DoFHandler<3>::active_cell_iterator &cell) const;
-      /** The local vector offsets of the cell's nodes, in the element's vertex @p order. */
-      std::array<unsigned int, 8>
-      element_nodes(const typename dealii::DoFHandler<3>::active_cell_iterator &cell,
-                    const std::array<unsigned int, 8> &                         order,
-                    std::vector<dealii::types::global_dof_index> &              dofs) const;
-      /** A new element's reference volume, density, thickness points and pair mass. */
-      void
-      initialize_element(ElementArrays &next, const unsigned int e,
-                         const typename dealii::DoFHandler<3>::active_cell_iterator &cell, const double (&X)[8][3],
-                         const std::array<unsigned int, 8> &order) const;
-      /** The step factor of its held directions and the size-dependent failure scales of element @p e. */
-      void
-      set_element_scales(ElementArrays &next, const unsigned int e,
-                         const typename dealii::DoFHandler<3>::active_cell_iterator &cell) const;
-      /**
-       * Warns of the elements of crack-band materials too large to soften
-       * without snap-back (h_e ≥ 2 G_f K / σ_t², doc/ice_model.md, "Crack
-       * band"): how many, of how many, and the limit. Collective.
-       */
-      void
-      report_crack_band_snap_back() const;
       /**
        * Everything the nodes take from the current elements: the lumped
        * mass, the node sets (owned, prescribed, exterior surface) and the

@@ -1,10 +1,6 @@
-// Building the element arrays from the owned cells (ExplicitSolver::build_elements):
-// the element sets, the nodes in each element's vertex order, a new
-// element's reference data and the size-dependent scales of every element.
-
 #include <deal.II/base/mpi.h>
 
-#include <ice_impact/solver/explicit_solver.h>
+#include <ice_impact/solver/element_builder.h>
 #include <ice_impact/solver/hexahedron.h>
 #include <ice_impact/solver/stable_step_factor.h>
 
@@ -18,11 +14,19 @@ namespace IceImpact
   {
     using namespace dealii;
 
-    void
-    ExplicitSolver::build_elements(const ElementArrays *     previous,
-                                   const std::vector<int> &previous_index)
+    ElementBuilder::ElementBuilder(const DistributedMesh &mesh, const std::vector<Body> &bodies,
+                                   const std::vector<Part> &parts, const Utilities::MPI::Partitioner &partitioner)
+      : mesh(mesh)
+      , bodies(bodies)
+      , parts(parts)
+      , partitioner(partitioner)
+    {}
+
+
+    ElementArrays
+    ElementBuilder::build(const std::vector<CellIterator> &cells, const ElementArrays *previous,
+                          const std::vector<int> &previous_index) const
     {
-      std::vector<typename DoFHandler<3>::active_cell_iterator> cells = cells_in_sets();
       ElementArrays next;
       // One stride for all: the longest history of the run's materials.
       next.history_stride = 0;
@@ -50,47 +54,35 @@ namespace IceImpact
           next.cell_index[e] = cells[e]->active_cell_index();
           set_element_scales(next, e, cells[e]);
         }
-      elements      = std::move(next);
-      element_cells = std::move(cells);
-
-      std::vector<NonlocalAverage::Range> averaged;
-      for (const ElementSet &set : element_sets)
-        if (set.technology->regularises_failure())
-          averaged.push_back({set.begin, set.end, set.body,
-                              set.material->nonlocal_failure_length(),
-                              set.material->nonlocal_failure_strain()});
-      nonlocal_average.reinit(averaged, elements, nodal.displacement, communicator);
+      return next;
     }
 
 
     const ElementTechnology &
-    ExplicitSolver::technology_of(const typename DoFHandler<3>::active_cell_iterator &cell) const
+    ElementBuilder::technology_of(const CellIterator &cell) const
     {
       return *bodies[parts[cell->material_id()].body].technology;
     }
 
 
-    std::vector<typename DoFHandler<3>::active_cell_iterator>
-    ExplicitSolver::cells_in_sets()
+    std::vector<ElementBuilder::CellIterator>
+    ElementBuilder::cells_in_sets(ElementSets &sets) const
     {
-      std::vector<typename DoFHandler<3>::active_cell_iterator> cells;
+      std::vector<CellIterator> cells;
       for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && mesh.has_element[cell->active_cell_index()])
           cells.push_back(cell);
-      // Each part (so each material) one contiguous range for the kernel,
-      // its boundary elements first: they add forces to ghost entries,
-      // which go to their owners while the interior elements are computed
-      // (advance()).
+      // Each part (so each material) one contiguous range for the kernel.
       const auto key = [&](const auto &cell) {
         return std::make_pair(!mesh.boundary_cell[cell->active_cell_index()], cell->material_id());
       };
       std::stable_sort(cells.begin(), cells.end(), [&](const auto &a, const auto &b) { return key(a) < key(b); });
-      element_sets.clear();
+      sets.clear();
       for (unsigned int e = 0; e < cells.size(); ++e)
         {
           const unsigned int part = cells[e]->material_id();
           const Body &       body = bodies[parts[part].body];
-          element_sets.append(e, part, parts[part].body, *body.technology, *body.material,
+          sets.append(e, part, parts[part].body, *body.technology, *body.material,
                               mesh.boundary_cell[cells[e]->active_cell_index()]);
         }
       return cells;
@@ -98,12 +90,10 @@ namespace IceImpact
 
 
     std::array<unsigned int, 8>
-    ExplicitSolver::element_nodes(const typename DoFHandler<3>::active_cell_iterator &cell,
-                                  const std::array<unsigned int, 8> &                 order,
-                                  std::vector<types::global_dof_index> &              dofs) const
+    ElementBuilder::element_nodes(const CellIterator &cell, const std::array<unsigned int, 8> &order,
+                                  std::vector<types::global_dof_index> &dofs) const
     {
       cell->get_dof_indices(dofs);
-      const auto &                partitioner = *nodal.displacement.get_partitioner();
       std::array<unsigned int, 8> nodes;
       for (unsigned int I = 0; I < 8; ++I)
         {
@@ -119,8 +109,7 @@ namespace IceImpact
 
 
     void
-    ExplicitSolver::initialize_element(ElementArrays &next, const unsigned int e,
-                                       const typename DoFHandler<3>::active_cell_iterator &cell,
+    ElementBuilder::initialize_element(ElementArrays &next, const unsigned int e, const CellIterator &cell,
                                        const double (&X)[8][3], const std::array<unsigned int, 8> &order) const
     {
       double a[8][3], g[8][3];
@@ -147,8 +136,7 @@ namespace IceImpact
 
 
     void
-    ExplicitSolver::set_element_scales(ElementArrays &next, const unsigned int e,
-                                       const typename DoFHandler<3>::active_cell_iterator &cell) const
+    ElementBuilder::set_element_scales(ElementArrays &next, const unsigned int e, const CellIterator &cell) const
     {
       // Held directions from the current neighbours (they change with
       // erosion, so for old elements too; doc/formulation.md, "Stable

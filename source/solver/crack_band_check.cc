@@ -1,7 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <ice_impact/material/crack_band.h>
-#include <ice_impact/solver/explicit_solver.h>
+#include <ice_impact/solver/crack_band_check.h>
 #include <ice_impact/utilities/warnings.h>
 
 #include <cmath>
@@ -13,7 +13,8 @@ namespace IceImpact
   namespace Solver
   {
     void
-    ExplicitSolver::report_crack_band_snap_back() const
+    warn_of_crack_band_snap_back(const std::vector<Body> &bodies, const ElementSets &sets,
+                                 const ElementArrays &elements, const MPI_Comm communicator)
     {
       for (unsigned int b = 0; b < bodies.size(); ++b)
         {
@@ -24,7 +25,7 @@ namespace IceImpact
             continue;
           const Material::CrackBand band(material);
           double          counts[2] = {0, 0}; // snapping back, all
-          for (const ElementSet &set : element_sets)
+          for (const ElementSet &set : sets)
             if (set.body == b && set.technology->regularises_failure())
               for (unsigned int e = set.begin; e < set.end; ++e)
                 {
