@@ -7,12 +7,12 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/grid_tools.h>
 
-#include <ice_impact/geometry/surface_distance.h>
 #include <ice_impact/solver/body_overlap.h>
 #include <ice_impact/solver/crack_band_check.h>
 #include <ice_impact/solver/element_builder.h>
 #include <ice_impact/solver/explicit_solver.h>
 #include <ice_impact/solver/fragments.h>
+#include <ice_impact/solver/initial_temperatures.h>
 #include <ice_impact/utilities/input_error.h>
 
 #include <malloc.h>
@@ -104,7 +104,7 @@ namespace IceImpact
         if (probes[p].nodes == 0)
           throw InputError("Output/Probes", "probe '" + probes[p].name + "' selects no node of body '" +
                                               bodies[node_sets.probes[p].body].name + "'");
-      set_temperatures();
+      set_initial_temperatures(bodies, parts, element_cells, elements);
       release_body_meshes();
       for (const auto &interface : interfaces)
         interface->setup(contact_view(), true);
@@ -231,35 +231,6 @@ namespace IceImpact
       // Building the meshes leaves freed pages in the allocator's arenas;
       // hand them back so that the resident memory is what the run holds.
       malloc_trim(0);
-    }
-
-
-    void
-    ExplicitSolver::set_temperatures()
-    {
-      // Depth below each body's own exposed surface (doc/temperature_profiles.md).
-      std::vector<std::unique_ptr<Geometry::SurfaceDistance>> distances;
-      for (const Body &b : bodies)
-        distances.push_back(std::make_unique<Geometry::SurfaceDistance>(*b.mesh, b.held_boundary_ids));
-      for (unsigned int e = 0; e < elements.size(); ++e)
-        {
-          const unsigned int    b      = parts[element_cells[e]->material_id()].body;
-          Material::PointState &state  = elements.states[e];
-          const Point<3>        center = element_cells[e]->center();
-          state.depth = distances[b]->n_exposed_faces() > 0 ? (*distances[b])(center) : 0.;
-          state.temperature = bodies[b].temperature_profile ?
-                                bodies[b].temperature_profile->temperature(state.depth) :
-                                0.;
-          bodies[b].material->initialize_point(state, elements.history_row(e));
-          for (unsigned int k = 0; k < elements.n_points[e]; ++k)
-            {
-              const unsigned int point     = elements.first_point[e] + k;
-              elements.points[point].depth       = state.depth;
-              elements.points[point].temperature = state.temperature;
-              bodies[b].material->initialize_point(elements.points[point],
-                                                   elements.point_history_row(point));
-            }
-        }
     }
 
 

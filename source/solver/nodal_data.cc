@@ -20,24 +20,9 @@ namespace IceImpact
     void
     ExplicitSolver::build_nodal_data()
     {
-      compute_mass();
+      nodal.lump_mass(elements);
       build_node_sets();
       setup_mass_scaling();
-    }
-
-
-    void
-    ExplicitSolver::compute_mass()
-    {
-      nodal.mass = 0;
-      for (unsigned int e = 0; e < elements.size(); ++e)
-        {
-          const double m = elements.density[e] * elements.reference_volume[e] / 8.;
-          for (unsigned int I = 0; I < 8; ++I)
-            for (unsigned int c = 0; c < 3; ++c)
-              nodal.mass.local_element(elements.nodes[e][I] + c) += m;
-        }
-      nodal.mass.compress(VectorOperation::add);
     }
 
 
@@ -46,53 +31,13 @@ namespace IceImpact
     {
       node_sets.build(mesh, bodies, parts, nodal, loads);
       loads.set_mass_damping(bodies, node_sets.owned, node_sets.owned_body, nodal.displacement.locally_owned_size());
-      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
-      build_pressure_faces(dofs);
+      loads.find_pressure_faces(mesh, bodies, parts, *nodal.displacement.get_partitioner());
 
       std::vector<unsigned int> body_of_part;
       for (const Part &part : parts)
         body_of_part.push_back(part.body);
       surface = Contact::extract_exterior_surface(mesh.dof_handler, mesh.has_element, mesh.face_neighbors,
                                                   *nodal.displacement.get_partitioner(), body_of_part);
-    }
-
-
-    void
-    ExplicitSolver::build_pressure_faces(std::vector<types::global_dof_index> &dofs)
-    {
-      // Faces under pressure, of owned cells (each face once), with their
-      // last forces carried over by cell and face.
-      const auto &partitioner = *nodal.displacement.get_partitioner();
-      loads.start_pressure_faces();
-      // deal.II numbers a face's vertices lexicographically; 0, 1, 3, 2 is cyclic.
-      constexpr unsigned int cyclic[4] = {0, 1, 3, 2};
-      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
-        {
-          if (!cell->is_locally_owned() || !mesh.has_element[cell->active_cell_index()])
-            continue;
-          const unsigned int b  = parts[cell->material_id()].body;
-          const auto &       bc = bodies[b].boundary_conditions;
-          if (!bc.pressure)
-            continue;
-          cell->get_dof_indices(dofs);
-          for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() && bc.pressure_boundaries.count(cell->face(f)->boundary_id()))
-              {
-                NodalLoads::PressureFace face;
-                face.body   = b;
-                face.center = cell->face(f)->center();
-                for (unsigned int a = 0; a < 4; ++a)
-                  face.nodes[a] = partitioner.global_to_local(
-                    dofs[3 * GeometryInfo<3>::face_to_cell_vertices(f, cyclic[a])]);
-                // Outward: the area vector (diagonals' cross product) points
-                // away from the cell's centre.
-                const Point<3> x0 = cell->face(f)->vertex(cyclic[0]), x1 = cell->face(f)->vertex(cyclic[1]),
-                               x2 = cell->face(f)->vertex(cyclic[2]), x3 = cell->face(f)->vertex(cyclic[3]);
-                if (cross_product_3d(x2 - x0, x3 - x1) * (face.center - cell->center()) < 0)
-                  std::swap(face.nodes[1], face.nodes[3]);
-                loads.add_pressure_face(face, cell->id(), f);
-              }
-        }
     }
 
 

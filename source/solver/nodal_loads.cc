@@ -71,24 +71,49 @@ namespace IceImpact
 
 
     void
-    NodalLoads::start_pressure_faces()
+    NodalLoads::find_pressure_faces(const DistributedMesh &mesh, const std::vector<Body> &bodies,
+                                    const std::vector<Part> &parts, const Utilities::MPI::Partitioner &partitioner)
     {
-      previous_face_forces.clear();
+      // The faces' last forces are carried over by cell and face.
+      std::map<std::pair<CellId, unsigned int>, Tensor<1, 3>> previous_forces;
       for (unsigned int f = 0; f < pressure_faces.size(); ++f)
-        previous_face_forces[pressure_face_keys[f]] = pressure_faces[f].force;
+        previous_forces[pressure_face_keys[f]] = pressure_faces[f].force;
       pressure_faces.clear();
       pressure_face_keys.clear();
-    }
-
-
-    void
-    NodalLoads::add_pressure_face(PressureFace face, const CellId &cell, const unsigned int face_number)
-    {
-      const auto key = std::make_pair(cell, face_number);
-      const auto old = previous_face_forces.find(key);
-      face.force     = old != previous_face_forces.end() ? old->second : Tensor<1, 3>();
-      pressure_faces.push_back(face);
-      pressure_face_keys.push_back(key);
+      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
+      // deal.II numbers a face's vertices lexicographically; 0, 1, 3, 2 is cyclic.
+      constexpr unsigned int cyclic[4] = {0, 1, 3, 2};
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        {
+          if (!cell->is_locally_owned() || !mesh.has_element[cell->active_cell_index()])
+            continue;
+          const unsigned int b  = parts[cell->material_id()].body;
+          const auto &       bc = bodies[b].boundary_conditions;
+          if (!bc.pressure)
+            continue;
+          cell->get_dof_indices(dofs);
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() && bc.pressure_boundaries.count(cell->face(f)->boundary_id()))
+              {
+                PressureFace face;
+                face.body   = b;
+                face.center = cell->face(f)->center();
+                for (unsigned int a = 0; a < 4; ++a)
+                  face.nodes[a] = partitioner.global_to_local(
+                    dofs[3 * GeometryInfo<3>::face_to_cell_vertices(f, cyclic[a])]);
+                // Outward: the area vector (diagonals' cross product) points
+                // away from the cell's centre.
+                const Point<3> x0 = cell->face(f)->vertex(cyclic[0]), x1 = cell->face(f)->vertex(cyclic[1]),
+                               x2 = cell->face(f)->vertex(cyclic[2]), x3 = cell->face(f)->vertex(cyclic[3]);
+                if (cross_product_3d(x2 - x0, x3 - x1) * (face.center - cell->center()) < 0)
+                  std::swap(face.nodes[1], face.nodes[3]);
+                const auto key = std::make_pair(cell->id(), f);
+                const auto old = previous_forces.find(key);
+                face.force     = old != previous_forces.end() ? old->second : Tensor<1, 3>();
+                pressure_faces.push_back(face);
+                pressure_face_keys.push_back(key);
+              }
+        }
     }
 
 

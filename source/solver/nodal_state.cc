@@ -34,6 +34,21 @@ namespace IceImpact
 
 
     void
+    NodalState::lump_mass(const ElementArrays &elements)
+    {
+      mass = 0;
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        {
+          const double m = elements.density[e] * elements.reference_volume[e] / 8.;
+          for (unsigned int I = 0; I < 8; ++I)
+            for (unsigned int c = 0; c < 3; ++c)
+              mass.local_element(elements.nodes[e][I] + c) += m;
+        }
+      mass.compress(dealii::VectorOperation::add);
+    }
+
+
+    void
     NodalState::update_displacements(const double time_step)
     {
       const auto    n = n_local_entries(displacement);

@@ -386,13 +386,6 @@ namespace IceImpact
       /** The owned nodes, their bodies, prescribed motions and probes; mass damping; pressure faces; the surface. */
       void
       build_node_sets();
-      /** Part of build_node_sets(): the owned boundary faces under pressure (to loads), their last forces kept. */
-      void
-      build_pressure_faces(std::vector<dealii::types::global_dof_index> &dofs);
-      void
-      compute_mass();
-      void
-      set_temperatures();
       double
       estimate_stable_time_step() const;
       /** The thickness fibres of the solid-shell cells this rank sees. */

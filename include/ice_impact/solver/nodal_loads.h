@@ -1,10 +1,12 @@
 #pragma once
 
+#include <deal.II/base/partitioner.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/grid/cell_id.h>
 
 #include <ice_impact/solver/body.h>
+#include <ice_impact/solver/distributed_mesh.h>
 #include <ice_impact/solver/energy_account.h>
 #include <ice_impact/solver/nodal_state.h>
 
@@ -39,7 +41,7 @@ namespace IceImpact
         dealii::Tensor<1, 3>        force;  ///< on each node, last step
       };
 
-      // Building the loads from the node sets (ExplicitSolver::build_node_sets()).
+      // Building the loads from the mesh and the node sets (NodeSets::build()).
       /** No prescribed entries. */
       void
       clear_prescribed();
@@ -59,12 +61,14 @@ namespace IceImpact
       void
       set_mass_damping(const std::vector<Body> &bodies, const std::vector<unsigned int> &nodes,
                        const std::vector<unsigned int> &node_bodies, const unsigned int n_owned_entries);
-      /** A new list of pressure faces begins; faces added again by the same key keep their last force. */
+      /**
+       * The faces under pressure: the boundary faces of owned cells with
+       * elements whose ids are in their body's pressure boundaries, each
+       * once; a face that carried pressure before keeps its last force.
+       */
       void
-      start_pressure_faces();
-      /** Face @p face_number of cell @p cell carries pressure. */
-      void
-      add_pressure_face(PressureFace face, const dealii::CellId &cell, const unsigned int face_number);
+      find_pressure_faces(const DistributedMesh &mesh, const std::vector<Body> &bodies,
+                          const std::vector<Part> &parts, const dealii::Utilities::MPI::Partitioner &partitioner);
 
       /** Owned DoF indices (local) with a prescribed velocity, and its value. */
       const std::vector<std::pair<unsigned int, double>> &
@@ -120,8 +124,6 @@ namespace IceImpact
       std::vector<PressureFace> pressure_faces;
       /** Cell and face of each of pressure_faces, to carry its force through rebuilds. */
       std::vector<std::pair<dealii::CellId, unsigned int>> pressure_face_keys;
-      /** The last forces of the faces before start_pressure_faces(), by key. */
-      std::map<std::pair<dealii::CellId, unsigned int>, dealii::Tensor<1, 3>> previous_face_forces;
     };
   } // namespace Solver
 } // namespace IceImpact

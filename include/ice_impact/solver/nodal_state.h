@@ -3,6 +3,7 @@
 #include <deal.II/base/index_set.h>
 #include <deal.II/lac/la_parallel_vector.h>
 
+#include <ice_impact/solver/element_arrays.h>
 #include <ice_impact/solver/element_kernel.h>
 
 #include <mpi.h>
@@ -41,6 +42,10 @@ namespace IceImpact
       void
       reinit(const dealii::IndexSet &owned, const dealii::IndexSet &relevant, const MPI_Comm communicator,
              const std::vector<VectorType *> &more);
+
+      /** The lumped mass: each element's ρ V / 8 on each of its nodes, summed over the ranks (owned entries). */
+      void
+      lump_mass(const ElementArrays &elements);
 
       /** u^{n+1} = u^n + Δt v^{n+½} on owned and ghost entries (the ghost velocities are current: no exchange). */
       void
