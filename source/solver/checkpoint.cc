@@ -12,7 +12,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <ice_impact/solver/checkpoint.h>
-#include <ice_impact/solver/cell_record.h>
+#include <ice_impact/solver/cell_transfer.h>
 #include <ice_impact/utilities/input_error.h>
 #include <ice_impact/utilities/warnings.h>
 
@@ -201,17 +201,83 @@ namespace IceImpact
     }
 
 
-    std::size_t
-    ExplicitSolver::cell_record_size(const unsigned int history_stride, const unsigned int max_points)
+    namespace
     {
-      return CellRecord(history_stride, max_points, 3 * nodal_fields().size()).size();
-    }
+      /**
+       * This rank's cell records into DIR/cells.data (collective): each cell's
+       * kind, element and the values of @p nodal_fields at its vertices, at
+       * its position in the partition; returns how many.
+       */
+      unsigned int
+      write_cell_records(const std::string &directory, const DistributedMesh &mesh, const ElementArrays &elements,
+                         const std::vector<DistributedMesh::CellIterator> &element_cells,
+                         const std::vector<VectorType *> &                 nodal_fields)
+      {
+        // Nodal values with current ghosts, without touching the solver's own
+        // vectors (whose ghost entries the run does not use).
+        std::vector<VectorType> fields;
+        for (VectorType *field : nodal_fields)
+          fields.emplace_back(*field); // copies the owned entries only
+        for (VectorType &field : fields)
+          field.update_ghost_values();
+        const unsigned int n_values = 3 * fields.size();
+        const CellRecord   layout(elements.history_stride, elements.max_points, n_values);
+        const std::size_t  size = layout.size();
+        std::vector<int>   element_of(mesh.triangulation.n_active_cells(), -1);
+        for (unsigned int e = 0; e < elements.size(); ++e)
+          element_of[element_cells[e]->active_cell_index()] = e;
+
+        // This rank's cells are positions [first, first + n) of the partition.
+        const auto position = [&](const auto &cell) { return mesh.cell_position[cell->id().get_coarse_cell_id()]; };
+        unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
+        for (const auto &cell : mesh.triangulation.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              first = std::min<unsigned int>(first, position(cell));
+              ++owned_cells;
+            }
+        std::vector<char>                    bytes(owned_cells * size, 0);
+        std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
+        for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              const int e = element_of[cell->active_cell_index()];
+              AssertThrow(position(cell) - first < owned_cells, ExcInternalError());
+              char *record = &bytes[(position(cell) - first) * size];
+              // A departed cell keeps its DoFs until compaction. Its nodal
+              // values are written too: a node may be owned by this rank
+              // through departed cells only, while another rank's element
+              // uses it as a ghost, and on resume the owner's value is the
+              // one every rank gets.
+              if (e < 0)
+                {
+                  layout.write(record, cell->active_fe_index() == mesh.active_fe ? CellRecord::departed : CellRecord::empty);
+                  if (CellRecord::kind(record) == CellRecord::empty)
+                    continue;
+                }
+              else
+                {
+                  const ElementArrays::Record element = elements.record(e);
+                  layout.write(record, CellRecord::element, &element);
+                }
+              cell->get_dof_indices(dofs);
+              double *values = layout.nodal_values(record);
+              for (unsigned int v = 0; v < 8; ++v)
+                for (unsigned int k = 0; k < fields.size(); ++k)
+                  for (unsigned int c = 0; c < 3; ++c)
+                    values[v * n_values + 3 * k + c] = fields[k](dofs[3 * v + c]);
+            }
+        transfer_records(mesh.communicator, directory + "/cells.data", MPI_MODE_CREATE | MPI_MODE_WRONLY, first,
+                         owned_cells, size, bytes.data());
+        return owned_cells;
+      }
+    } // namespace
 
 
     void
     ExplicitSolver::save_checkpoint(const std::string &directory, const std::string &caller_state)
     {
-      const unsigned int owned_cells = write_cell_records(directory);
+      const unsigned int owned_cells = write_cell_records(directory, mesh, elements, element_cells, nodal_fields());
       std::vector<std::vector<double>> interface_global;
       std::vector<double>              interface_local_sizes;
       const auto all_local = Utilities::MPI::gather(communicator, rank_shares(interface_global, interface_local_sizes), 0);
@@ -225,7 +291,7 @@ namespace IceImpact
       write_row(out, "ranks", {double(all_local.size())});
       std::vector<double> cells(all_cells.begin(), all_cells.end());
       write_row(out, "cells_per_rank", cells);
-      write_row(out, "record_size", {double(cell_record_size(elements.history_stride, elements.max_points))});
+      write_row(out, "record_size", {double(CellRecord(elements.history_stride, elements.max_points, 3 * nodal_fields().size()).size())});
       write_row(out, "history_stride", {double(elements.history_stride)});
       write_row(out, "max_points", {double(elements.max_points)});
       write_row(out, "nodal_fields", {double(nodal_fields().size())});
@@ -246,69 +312,6 @@ namespace IceImpact
       out << "caller\n" << caller_state;
       out.close();
       AssertThrow(out, ExcMessage("cannot write '" + directory + "/solver.txt'"));
-    }
-
-
-    unsigned int
-    ExplicitSolver::write_cell_records(const std::string &directory)
-    {
-      // Nodal values with current ghosts, without touching the solver's own
-      // vectors (whose ghost entries the run does not use).
-      std::vector<VectorType> fields;
-      for (VectorType *field : nodal_fields())
-        fields.emplace_back(*field); // copies the owned entries only
-      for (VectorType &field : fields)
-        field.update_ghost_values();
-      const unsigned int n_values = 3 * fields.size();
-      const CellRecord   layout(elements.history_stride, elements.max_points, n_values);
-      const std::size_t  size = layout.size();
-      std::vector<int>   element_of(mesh.triangulation.n_active_cells(), -1);
-      for (unsigned int e = 0; e < elements.size(); ++e)
-        element_of[element_cells[e]->active_cell_index()] = e;
-
-      // This rank's cells are positions [first, first + n) of the partition.
-      const auto position = [&](const auto &cell) { return mesh.cell_position[cell->id().get_coarse_cell_id()]; };
-      unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
-      for (const auto &cell : mesh.triangulation.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            first = std::min<unsigned int>(first, position(cell));
-            ++owned_cells;
-          }
-      std::vector<char>                    bytes(owned_cells * size, 0);
-      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
-      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            const int e = element_of[cell->active_cell_index()];
-            AssertThrow(position(cell) - first < owned_cells, ExcInternalError());
-            char *record = &bytes[(position(cell) - first) * size];
-            // A departed cell keeps its DoFs until compaction. Its nodal
-            // values are written too: a node may be owned by this rank
-            // through departed cells only, while another rank's element
-            // uses it as a ghost, and on resume the owner's value is the
-            // one every rank gets.
-            if (e < 0)
-              {
-                layout.write(record, cell->active_fe_index() == mesh.active_fe ? CellRecord::departed : CellRecord::empty);
-                if (CellRecord::kind(record) == CellRecord::empty)
-                  continue;
-              }
-            else
-              {
-                const ElementArrays::Record element = elements.record(e);
-                layout.write(record, CellRecord::element, &element);
-              }
-            cell->get_dof_indices(dofs);
-            double *values = layout.nodal_values(record);
-            for (unsigned int v = 0; v < 8; ++v)
-              for (unsigned int k = 0; k < fields.size(); ++k)
-                for (unsigned int c = 0; c < 3; ++c)
-                  values[v * n_values + 3 * k + c] = fields[k](dofs[3 * v + c]);
-          }
-      transfer_records(communicator, directory + "/cells.data", MPI_MODE_CREATE | MPI_MODE_WRONLY, first,
-                       owned_cells, size, bytes.data());
-      return owned_cells;
     }
 
 
@@ -374,7 +377,7 @@ namespace IceImpact
       AssertThrow(file.value("nodal_fields") == nodal_fields().size(), mismatch("the nodal fields"));
       const unsigned int stride = file.value("history_stride");
       const unsigned int points = file.value("max_points");
-      AssertThrow(file.value("record_size") == cell_record_size(stride, points),
+      AssertThrow(file.value("record_size") == CellRecord(stride, points, 3 * nodal_fields().size()).size(),
                   mismatch("the size of the element history"));
 
       // On the same number of ranks each rank gets back the cells it had
@@ -456,11 +459,6 @@ namespace IceImpact
           cell->set_active_fe_index(CellRecord::kind(record_of(cell)) != CellRecord::empty ? mesh.active_fe : mesh.eroded_fe);
       distribute_and_build();
 
-      ElementArrays previous;
-      previous.history_stride = stride;
-      previous.max_points     = points;
-      std::vector<int>                     previous_index(mesh.triangulation.n_active_cells(), -1);
-      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
       // Departed cells keep their DoFs, as in the run that wrote the
       // checkpoint, so that the next compaction comes at the same step.
       unsigned int departed = 0;
@@ -472,27 +470,11 @@ namespace IceImpact
           }
       mesh.exchange_element_flags();
       erosion.set_departed_cells(Utilities::MPI::sum(departed, communicator));
-      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && CellRecord::kind(record_of(cell)) != CellRecord::empty)
-          {
-            const char *  record = record_of(cell);
-            const double *values = layout.nodal_values(record);
-            cell->get_dof_indices(dofs);
-            for (unsigned int v = 0; v < 8; ++v)
-              for (unsigned int k = 0; k < fields.size(); ++k)
-                for (unsigned int c = 0; c < 3; ++c)
-                  (*fields[k])(dofs[3 * v + c]) = values[v * n_values + 3 * k + c];
-            if (CellRecord::kind(record) != CellRecord::element)
-              continue;
-            const unsigned int e = previous.size();
-            previous.resize(e + 1);
-            previous.assign(e, layout.element_record(record));
-            previous_index[cell->active_cell_index()] = e;
-          }
-      // Entries of ghost nodes were written from this rank's cells; the
-      // owners' values are the ones that count.
-      for (VectorType *field : fields)
-        field->update_ghost_values();
+      ElementArrays previous;
+      previous.history_stride = stride;
+      previous.max_points     = points;
+      std::vector<int> previous_index(mesh.triangulation.n_active_cells(), -1);
+      CellTransfer::restore_from_records(mesh, layout, record_of, fields, previous, previous_index);
       build_elements(&previous, previous_index);
       build_nodal_data();
     }

@@ -3,25 +3,58 @@
 
 #include <deal.II/base/mpi.h>
 
-#include <ice_impact/solver/cell_record.h>
+#include <ice_impact/solver/cell_transfer.h>
 #include <ice_impact/solver/explicit_solver.h>
-#include <deal.II/dofs/dof_tools.h>
-#include <deal.II/fe/fe_nothing.h>
-#include <deal.II/grid/grid_tools.h>
-
 #include <ice_impact/solver/fragments.h>
 
-#include <malloc.h>
-
 #include <algorithm>
-#include <map>
-#include <numeric>
 
 namespace IceImpact
 {
   namespace Solver
   {
     using namespace dealii;
+
+    namespace
+    {
+      /**
+       * This rank's share of the kinetic energy that the failed elements'
+       * lumped mass takes with it, @p velocity_before_update the owned
+       * entries of v^{n+½} (collective).
+       */
+      double
+      eroding_kinetic_energy(const NodalState &nodal, const ElementArrays &elements,
+                             const std::vector<double> &velocity_before_update)
+      {
+        // The kinetic energy the eroding mass Δm takes (doc/formulation.md,
+        // "Erosion"). A node that keeps mass m' = m − Δm runs the next update
+        // with m', and the scheme's energy then changes by −½ Δm |v^{n+3/2}|²
+        // plus the trapezoidal work of its forces, which its remaining
+        // elements and contacts book. A node that loses all its mass takes its
+        // whole kinetic term ½ m v^{n+½}·v^{n+3/2}: the second half of the
+        // work of its last forces (contact, pressure) would be booked next
+        // step, and it has none. The mass-scaled pair masses keep the
+        // half-step measure.
+        VectorType eroding_mass(nodal.mass);
+        eroding_mass = 0;
+        for (unsigned int e = 0; e < elements.size(); ++e)
+          if (elements.states[e].failed)
+            for (unsigned int I = 0; I < 8; ++I)
+              for (unsigned int c = 0; c < 3; ++c)
+                eroding_mass.local_element(elements.nodes[e][I] + c) +=
+                  elements.density[e] * elements.reference_volume[e] / 8.;
+        eroding_mass.compress(VectorOperation::add);
+        double lumped_loss = 0;
+        for (unsigned int i = 0; i < nodal.velocity.locally_owned_size(); ++i)
+          {
+            const double dm = eroding_mass.local_element(i), v = nodal.velocity.local_element(i);
+            const bool   gone = dm >= (1. - 1e-12) * nodal.mass.local_element(i);
+            lumped_loss += 0.5 * dm * v * (gone ? velocity_before_update[i] : v);
+          }
+        return lumped_loss;
+      }
+    } // namespace
+
 
     void
     ExplicitSolver::fail_small_fragments()
@@ -67,43 +100,11 @@ namespace IceImpact
     }
 
 
-    double
-    ExplicitSolver::eroding_kinetic_energy() const
-    {
-      // The kinetic energy the eroding mass Δm takes (doc/formulation.md,
-      // "Erosion"). A node that keeps mass m' = m − Δm runs the next update
-      // with m', and the scheme's energy then changes by −½ Δm |v^{n+3/2}|²
-      // plus the trapezoidal work of its forces, which its remaining
-      // elements and contacts book. A node that loses all its mass takes its
-      // whole kinetic term ½ m v^{n+½}·v^{n+3/2}: the second half of the
-      // work of its last forces (contact, pressure) would be booked next
-      // step, and it has none. The mass-scaled pair masses keep the
-      // half-step measure.
-      VectorType eroding_mass(nodal.mass);
-      eroding_mass = 0;
-      for (unsigned int e = 0; e < elements.size(); ++e)
-        if (elements.states[e].failed)
-          for (unsigned int I = 0; I < 8; ++I)
-            for (unsigned int c = 0; c < 3; ++c)
-              eroding_mass.local_element(elements.nodes[e][I] + c) +=
-                elements.density[e] * elements.reference_volume[e] / 8.;
-      eroding_mass.compress(VectorOperation::add);
-      double lumped_loss = 0;
-      for (unsigned int i = 0; i < nodal.velocity.locally_owned_size(); ++i)
-        {
-          const double dm = eroding_mass.local_element(i), v = nodal.velocity.local_element(i);
-          const bool   gone = dm >= (1. - 1e-12) * nodal.mass.local_element(i);
-          lumped_loss += 0.5 * dm * v * (gone ? velocity_before_update[i] : v);
-        }
-      return lumped_loss;
-    }
-
-
     void
     ExplicitSolver::remove_failed_elements()
     {
       fail_small_fragments();
-      const double lumped_loss            = eroding_kinetic_energy();
+      const double lumped_loss            = eroding_kinetic_energy(nodal, elements, velocity_before_update);
       const double scaled_before = Utilities::MPI::sum(mass_scaling.kinetic_energy(nodal.velocity), communicator);
       const double kinetic_product_before = energy.global_kinetic(communicator);
 
@@ -158,127 +159,31 @@ namespace IceImpact
     }
 
 
-    template <typename Action>
     void
-    ExplicitSolver::for_each_nodal_value(const typename DoFHandler<3>::active_cell_iterator &cell,
-                                         const std::vector<VectorType *> &                   fields,
-                                         std::vector<types::global_dof_index> &              dofs,
-                                         const Action &                                      action)
-    {
-      cell->get_dof_indices(dofs);
-      for (const unsigned int v : cell->vertex_indices())
-        for (unsigned int k = 0; k < fields.size(); ++k)
-          for (unsigned int c = 0; c < 3; ++c)
-            action(v, 3 * k + c, (*fields[k])(dofs[3 * v + c]));
-    }
-
-
-    void
-    ExplicitSolver::compact_departed_cells(const bool       rebalance,
-                                           ElementArrays    previous,
+    ExplicitSolver::compact_departed_cells(const bool rebalance, ElementArrays previous,
                                            std::vector<int> previous_index)
     {
-      // Nodal values by vertex, for every node this rank stores.
-      const std::vector<VectorType *>      fields   = nodal_fields();
-      const unsigned int                   n_values = 3 * fields.size();
-      std::vector<double>                  saved(mesh.triangulation.n_vertices() * n_values);
-      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
-      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
-        if (!cell->is_artificial() && cell->active_fe_index() == mesh.active_fe)
-          for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, double &value) {
-            saved[cell->vertex_index(v) * n_values + j] = value;
-          });
-      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && cell->active_fe_index() == mesh.active_fe &&
-            !mesh.has_element[cell->active_cell_index()])
-          cell->set_active_fe_index(mesh.eroded_fe);
+      const std::vector<VectorType *> fields = nodal_fields();
+      const std::vector<double>       saved  = CellTransfer::values_by_vertex(mesh, fields);
+      CellTransfer::drop_departed_cells(mesh);
       if (rebalance)
-        migrate_cells(previous, previous_index, saved);
+        {
+          const CellRecord layout(previous.history_stride, previous.max_points, 3 * fields.size());
+          const std::vector<std::vector<char>> records = CellTransfer::migrate(
+            mesh, layout, previous, previous_index, saved, [this](const unsigned int part) { return part_weight(part); });
+          distribute_and_build();
+          previous.resize(0);
+          previous_index.assign(mesh.triangulation.n_active_cells(), -1);
+          CellTransfer::restore_from_records(
+            mesh, layout, [&](const DistributedMesh::CellIterator &cell) { return records[cell->active_cell_index()].data(); },
+            fields, previous, previous_index);
+        }
       else
         {
           distribute_and_build();
-          for (const auto &cell : mesh.dof_handler.active_cell_iterators())
-            if (!cell->is_artificial() && cell->active_fe_index() == mesh.active_fe)
-              for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, double &value) {
-                value = saved[cell->vertex_index(v) * n_values + j];
-              });
+          CellTransfer::restore_by_vertex(mesh, fields, saved);
         }
       build_elements(&previous, previous_index);
-    }
-
-
-    void
-    ExplicitSolver::migrate_cells(ElementArrays &previous, std::vector<int> &previous_index,
-                                  const std::vector<double> &saved)
-    {
-      // Rebalance: cells with elements weigh 1000 times their part's
-      // weight, eroded ones 1, cut along the order of the partition.
-      // Each cell carries one record: a flag, its element's entries and
-      // its nodes' values.
-      const std::vector<VectorType *>      fields     = nodal_fields();
-      const unsigned int                   n_values   = 3 * fields.size();
-      std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
-      const auto                           is_element = [&](const unsigned int c) { return mesh.has_element[c] != 0; };
-      const CellRecord   layout(previous.history_stride, previous.max_points, n_values);
-      std::vector<std::tuple<unsigned int, unsigned int, double>> owned; // position, active cell index, weight
-      for (const auto &cell : mesh.triangulation.active_cell_iterators())
-        if (cell->is_locally_owned())
-          owned.emplace_back(mesh.cell_position[cell->id().get_coarse_cell_id()], cell->active_cell_index(),
-                             is_element(cell->active_cell_index()) ? 1000 * part_weight(cell->material_id()) : 1.);
-      std::sort(owned.begin(), owned.end());
-      std::vector<double> weights;
-      for (const auto &[position, c, weight] : owned)
-        weights.push_back(weight);
-      const std::vector<unsigned int> owner_in_order = CellPartition::weighted_owners(weights, communicator);
-      std::vector<unsigned int>       new_owner(mesh.triangulation.n_active_cells());
-      for (unsigned int k = 0; k < owned.size(); ++k)
-        new_owner[std::get<1>(owned[k])] = owner_in_order[k];
-
-      std::vector<std::vector<char>> records;
-      CellPartition::migrate(
-        mesh.triangulation, new_owner,
-        [&](const Triangulation<3>::active_cell_iterator &cell) {
-          std::vector<char>  bytes(layout.size(), 0);
-          const unsigned int c = cell->active_cell_index();
-          if (is_element(c))
-            {
-              const ElementArrays::Record element = previous.record(previous_index[c]);
-              layout.write(bytes.data(), CellRecord::element, &element);
-              for (unsigned int v = 0; v < 8; ++v)
-                std::memcpy(layout.nodal_values(bytes.data()) + v * n_values, &saved[cell->vertex_index(v) * n_values],
-                            n_values * sizeof(double));
-            }
-          return bytes;
-        },
-        [&](const Triangulation<3>::active_cell_iterator &cell, std::vector<char> &&bytes) {
-          if (records.empty())
-            records.resize(mesh.triangulation.n_active_cells());
-          records[cell->active_cell_index()] = std::move(bytes);
-        });
-      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned())
-          cell->set_active_fe_index(CellRecord::kind(records[cell->active_cell_index()].data()) == CellRecord::element ?
-                                      mesh.active_fe :
-                                      mesh.eroded_fe);
-      distribute_and_build();
-      previous.resize(0);
-      previous_index.assign(mesh.triangulation.n_active_cells(), -1);
-      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
-        if (cell->is_locally_owned() && cell->active_fe_index() == mesh.active_fe)
-          {
-            const std::vector<char> &bytes = records[cell->active_cell_index()];
-            const double *           nodal = layout.nodal_values(bytes.data());
-            for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, double &value) {
-              value = nodal[v * n_values + j];
-            });
-            const unsigned int e = previous.size();
-            previous.resize(e + 1);
-            previous.assign(e, layout.element_record(bytes.data()));
-            previous_index[cell->active_cell_index()] = e;
-          }
-      // Ghost nodes of ghost cells come from their owners.
-      for (VectorType *field : nodal_fields())
-        field->update_ghost_values();
     }
   } // namespace Solver
 } // namespace IceImpact

@@ -49,6 +49,13 @@ namespace IceImpact
         return 1 + element_size + 8 * n_values * sizeof(double);
       }
 
+      /** Nodal values per vertex. */
+      unsigned int
+      values_per_vertex() const
+      {
+        return n_values;
+      }
+
       static Kind
       kind(const char *bytes)
       {

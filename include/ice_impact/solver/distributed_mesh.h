@@ -33,6 +33,8 @@ namespace IceImpact
       /** The finite elements of the collection: FE_Q(1)^3 and FE_Nothing^3. */
       static constexpr unsigned int active_fe = 0, eroded_fe = 1;
 
+      using CellIterator = typename dealii::DoFHandler<3>::active_cell_iterator;
+
       explicit DistributedMesh(const MPI_Comm communicator);
       ~DistributedMesh();
 

@@ -301,12 +301,6 @@ namespace IceImpact
 
     private:
       // The parts of a checkpoint (checkpoint.cc).
-      /** Bytes of a cell's record in cells.data: a flag, the element record, the nodal values. */
-      std::size_t
-      cell_record_size(const unsigned int history_stride, const unsigned int max_points);
-      /** This rank's cell records into DIR/cells.data (collective); returns how many. */
-      unsigned int
-      write_cell_records(const std::string &directory);
       /** The mesh, elements and nodal values from DIR/cells.data, on the coarse mesh just created. */
       void
       read_cell_records(const std::string &directory, const unsigned int stride, const unsigned int points);
@@ -408,40 +402,20 @@ namespace IceImpact
       void
       remove_failed_elements();
       /**
-       * This rank's share of the kinetic energy that the failed elements'
-       * lumped mass takes with it (doc/formulation.md, "Erosion"; collective).
-       */
-      double
-      eroding_kinetic_energy() const;
-      /**
        * Fragments of at most 'Erosion/Fragment size limit' elements fail
        * with their energy moved to the eroded terms, as a failing element's
        * (doc/formulation.md, "Small spinning fragments").
        */
       void
       fail_small_fragments();
-      /** Switch departed cells to FE_Nothing, redistribute DoFs, maybe repartition. */
+      /**
+       * Switch departed cells to FE_Nothing and redistribute the DoFs; if
+       * @p rebalance, the cells first move to new owners with their
+       * CellRecord (solver/cell_transfer.h).
+       */
       void
       compact_departed_cells(const bool rebalance, ElementArrays previous,
                              std::vector<int> previous_index);
-      /**
-       * Rebalance while compacting: the cells move to their new owners with
-       * their CellRecord (element and the nodal values @p saved by vertex);
-       * @p previous and @p previous_index become those of the cells this
-       * rank then owns.
-       */
-      void
-      migrate_cells(ElementArrays &previous, std::vector<int> &previous_index, const std::vector<double> &saved);
-      /**
-       * @p action(vertex, value index, value) on every value of @p fields
-       * (nodal_fields()) at the vertices of @p cell; @p dofs is scratch.
-       */
-      template <typename Action>
-      void
-      for_each_nodal_value(const typename dealii::DoFHandler<3>::active_cell_iterator &cell,
-                           const std::vector<VectorType *> &                          fields,
-                           std::vector<dealii::types::global_dof_index> &             dofs,
-                           const Action &                                             action);
       /** ½ Σ m v² over the owned DoFs. */
       double
       local_kinetic_energy() const;
