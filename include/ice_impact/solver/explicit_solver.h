@@ -369,22 +369,17 @@ namespace IceImpact
       build_elements(const ElementArrays *previous, const std::vector<int> &previous_index);
       /**
        * Everything the nodes take from the current elements: the lumped
-       * mass, the node sets (owned, prescribed, exterior surface) and the
-       * mass-scaling groups of the thickness fibres. Setup, erosion and
+       * mass, the node sets, the prescribed and pressure loads, the mass
+       * damping, the exterior surface and the thickness fibres of mass
+       * scaling. Setup, erosion and
        * resume all call this one function, so none of them can leave a part
        * out (a resume that skipped the mass scaling ran the hull unscaled at
        * the scaled time step).
        */
       void
       build_nodal_data();
-      /** The owned nodes, their bodies, prescribed motions and probes; mass damping; pressure faces; the surface. */
-      void
-      build_node_sets();
       double
       estimate_stable_time_step() const;
-      /** The thickness fibres of the solid-shell cells this rank sees. */
-      void
-      setup_mass_scaling();
       /**
        * "body 'b', component 'c', reference position (x)" of element @p e
        * of the rank that passes e >= 0 (the lowest such rank), or empty if
