@@ -296,7 +296,7 @@ namespace IceImpact
       write_row(out, "max_points", {double(elements.max_points)});
       write_row(out, "nodal_fields", {double(nodal_fields().size())});
       write_row(out, "parts", {double(parts.size())});
-      write_row(out, "interfaces", {double(interfaces.size())});
+      write_row(out, "interfaces", {double(contacts.size())});
       write_row(out, "time", {current_time});
       write_row(out, "time_step", {dt});
       write_row(out, "safety_factor", {time.safety_factor});
@@ -304,7 +304,7 @@ namespace IceImpact
       write_row(out, "steps_since_dt_update", {double(steps_since_dt_update)});
       for (const auto &[name, value] : erosion.scalars())
         write_row(out, name, {value});
-      for (unsigned int k = 0; k < interfaces.size(); ++k)
+      for (unsigned int k = 0; k < contacts.size(); ++k)
         write_row(out, "interface_" + std::to_string(k), interface_global[k]);
       write_row(out, "interface_local_sizes", interface_local_sizes);
       for (unsigned int r = 0; r < all_local.size(); ++r)
@@ -324,15 +324,7 @@ namespace IceImpact
       for (const double *x : energy.terms())
         local.push_back(*x);
       erosion.save_shares(local);
-      interface_global.assign(interfaces.size(), {});
-      interface_local_sizes.clear();
-      for (unsigned int k = 0; k < interfaces.size(); ++k)
-        {
-          std::vector<double> interface_local;
-          interfaces[k]->save_state(interface_global[k], interface_local);
-          interface_local_sizes.push_back(interface_local.size());
-          local.insert(local.end(), interface_local.begin(), interface_local.end());
-        }
+      contacts.save_states(interface_global, local, interface_local_sizes);
       return local;
     }
 
@@ -346,14 +338,7 @@ namespace IceImpact
       for (double *x : energy.terms())
         *x = local.at(i++);
       erosion.restore_shares(local, i);
-      for (unsigned int k = 0; k < interfaces.size(); ++k)
-        {
-          const unsigned int        n = interface_local_sizes.at(k);
-          const std::vector<double> interface_local(local.begin() + i, local.begin() + i + n);
-          i += n;
-          interfaces[k]->setup(contact_view(), false);
-          interfaces[k]->load_state(interface_global[k], interface_local);
-        }
+      contacts.load_states(contact_view(), interface_global, local, i, interface_local_sizes);
     }
 
 
@@ -372,8 +357,7 @@ namespace IceImpact
                           "that wrote it (its parameters.prm)");
       };
       AssertThrow(file.value("parts") == parts.size(), mismatch("the number of body components"));
-      AssertThrow(file.value("interfaces") == interfaces.size(), mismatch("the list of contact interfaces"));
-      interface_histories.resize(interfaces.size()); // the vectors are set up with the mesh
+      AssertThrow(file.value("interfaces") == contacts.size(), mismatch("the list of contact interfaces"));
       AssertThrow(file.value("nodal_fields") == nodal_fields().size(), mismatch("the nodal fields"));
       const unsigned int stride = file.value("history_stride");
       const unsigned int points = file.value("max_points");
@@ -412,7 +396,7 @@ namespace IceImpact
             std::fill(local.begin(), local.end(), 0.);
         }
       std::vector<std::vector<double>> interface_global;
-      for (unsigned int k = 0; k < interfaces.size(); ++k)
+      for (unsigned int k = 0; k < contacts.size(); ++k)
         interface_global.push_back(file["interface_" + std::to_string(k)]);
       restore_rank_shares(local, interface_global, file["interface_local_sizes"]);
 

@@ -143,8 +143,7 @@ namespace IceImpact
           build_elements(&previous, previous_index);
         }
       build_nodal_data();
-      for (const auto &interface : interfaces)
-        interface->setup(contact_view(), false);
+      contacts.setup(contact_view(), false);
 
       // Nodes left without elements are gone, and nodes keep their velocity
       // but lose the mass of their eroded neighbours: that mass's kinetic

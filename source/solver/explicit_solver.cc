@@ -52,10 +52,10 @@ namespace IceImpact
                                    const TimeSettings &                             time_settings)
       : communicator(communicator)
       , bodies(std::move(bodies_))
-      , interfaces(std::move(contact_interfaces))
       , element_settings(element_settings)
       , time(time_settings)
       , mesh(communicator)
+      , contacts(std::move(contact_interfaces))
       , erosion(time_settings)
     {
       AssertThrow(!bodies.empty(), ExcMessage("a run needs at least one body"));
@@ -65,7 +65,7 @@ namespace IceImpact
                            bodies[b].component_names.size() == 1 ?
                              bodies[b].name :
                              bodies[b].name + "/" + bodies[b].component_names[c]});
-      energy.reset(parts.size(), interfaces.size());
+      energy.reset(parts.size(), contacts.size());
     }
 
 
@@ -106,8 +106,7 @@ namespace IceImpact
                                               bodies[node_sets.probes[p].body].name + "'");
       set_initial_temperatures(bodies, parts, element_cells, elements);
       release_body_meshes();
-      for (const auto &interface : interfaces)
-        interface->setup(contact_view(), true);
+      contacts.setup(contact_view(), true);
 
       // Initial velocity (doc/formulation.md); v^{1/2} = v^0: the first
       // half step is taken without forces (f^0 = 0, gravity included).
@@ -155,14 +154,8 @@ namespace IceImpact
     {
       mesh.distribute_dofs();
       erosion.set_departed_cells(0);
-      interface_histories.resize(interfaces.size());
-      std::vector<VectorType *> interface_vectors;
-      for (auto &h : interface_histories)
-        {
-          interface_vectors.push_back(&h.force);
-          interface_vectors.push_back(&h.state);
-        }
-      nodal.reinit(mesh.dof_handler.locally_owned_dofs(), mesh.locally_relevant, communicator, interface_vectors);
+      nodal.reinit(mesh.dof_handler.locally_owned_dofs(), mesh.locally_relevant, communicator,
+                   contacts.nodal_vectors());
 
       std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
       for (const auto &cell : mesh.dof_handler.active_cell_iterators())
@@ -238,11 +231,8 @@ namespace IceImpact
     ExplicitSolver::nodal_fields()
     {
       std::vector<VectorType *> fields = nodal.carried_by_cells();
-      for (auto &h : interface_histories)
-        {
-          fields.push_back(&h.force);
-          fields.push_back(&h.state);
-        }
+      for (VectorType *v : contacts.nodal_vectors())
+        fields.push_back(v);
       return fields;
     }
 

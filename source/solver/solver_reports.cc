@@ -95,17 +95,14 @@ namespace IceImpact
     ContactReport
     ExplicitSolver::interface_report(const unsigned int k, const bool with_areas) const
     {
-      return interfaces[k]->report(current_time, interface_histories[k], with_areas);
+      return contacts.report(k, current_time, with_areas);
     }
 
 
     ContactReport
     ExplicitSolver::contact_report(const bool with_areas) const
     {
-      for (unsigned int k = 0; k < interfaces.size(); ++k)
-        if (interfaces[k]->reports_load())
-          return interface_report(k, with_areas);
-      return {};
+      return contacts.load_report(current_time, with_areas);
     }
 
 

@@ -186,12 +186,7 @@ namespace IceImpact
       // Penalty contact forces at u^{n+1}, interface by interface.
       const AddElapsed timer(timings.contact);
       double           rigid_partner_work = 0;
-      for (unsigned int k = 0; k < interfaces.size(); ++k)
-        {
-          const auto totals = interfaces[k]->compute_forces(step, interface_histories[k], nodal.force);
-          energy.book_interface_work(k, totals.contact_work);
-          rigid_partner_work += totals.plate_work;
-        }
+      contacts.add_forces(step, nodal.force, energy, rigid_partner_work);
       return rigid_partner_work;
     }
 
@@ -227,15 +222,7 @@ namespace IceImpact
       {
         // Constraint contact acts on the updated velocities.
         const AddElapsed timer(timings.contact);
-        for (unsigned int k = 0; k < interfaces.size(); ++k)
-          {
-            double     correction = 0;
-            const auto totals     = interfaces[k]->correct_velocities(step, dt_new, dt_mean, nodal.force, nodal.velocity,
-                                                                  interface_histories[k], correction);
-            kinetic += correction;
-            energy.book_interface_work(k, totals.contact_work);
-            rigid_partner_work += totals.plate_work;
-          }
+        contacts.correct_velocities(step, dt_new, dt_mean, nodal, energy, kinetic, rigid_partner_work);
       }
       double reaction_work = 0;
       {

@@ -8,6 +8,7 @@
 #include <ice_impact/solver/body.h>
 #include <ice_impact/solver/distributed_mesh.h>
 #include <ice_impact/solver/cell_partition.h>
+#include <ice_impact/solver/contact_interfaces.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/element_sets.h>
 #include <ice_impact/solver/energy_account.h>
@@ -180,7 +181,7 @@ namespace IceImpact
       const std::vector<std::shared_ptr<Contact::Interface>> &
       get_contact_interfaces() const
       {
-        return interfaces;
+        return contacts.list();
       }
 
       /** Energy stored and dissipated in each interface so far (collective). */
@@ -191,7 +192,7 @@ namespace IceImpact
       const VectorType &
       get_interface_force(const unsigned int k) const
       {
-        return interface_histories[k].force;
+        return contacts.force(k);
       }
 
       /** Report of interface @p k (collective). */
@@ -424,12 +425,13 @@ namespace IceImpact
       MPI_Comm                                    communicator;
       std::vector<Body>                           bodies;
       std::vector<Part>                           parts;
-      std::vector<std::shared_ptr<Contact::Interface>> interfaces;
       ElementSettings                             element_settings;
       TimeSettings                                time;
 
       /** The mesh of all bodies, its DoFs and which cells carry elements. */
       DistributedMesh mesh;
+      /** The contact interfaces with their nodal histories. */
+      ContactInterfaces contacts;
 
       /** X, u, v, f, the lumped mass, reactions and damping forces, with the scheme's updates. */
       NodalState nodal;
@@ -442,8 +444,6 @@ namespace IceImpact
        * the steps that may remove elements, valid within advance() only.
        */
       std::vector<double> velocity_before_update;
-      /** Each interface's nodal forces of the last step and own nodal state. */
-      std::vector<Contact::NodalHistory> interface_histories;
 
       ElementArrays                                                      elements;
       /** The averaged measures of a non-local failure criterion (elements.nonlocal_pressure, _strain). */
