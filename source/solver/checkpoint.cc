@@ -271,6 +271,39 @@ namespace IceImpact
                          owned_cells, size, bytes.data());
         return owned_cells;
       }
+
+      /**
+       * This rank's shares of the summed accumulators (the energy terms, the
+       * erosion ledger's), then each interface's local state; each
+       * interface's global state to @p interface_global.
+       */
+      std::vector<double>
+      rank_shares(EnergyAccount &energy, const ErosionLedger &erosion, const ContactInterfaces &contacts,
+                  std::vector<std::vector<double>> &interface_global, std::vector<double> &interface_local_sizes)
+      {
+        // restore_rank_shares() reads them in this order.
+        std::vector<double> local;
+        for (const double *x : energy.terms())
+          local.push_back(*x);
+        erosion.save_shares(local);
+        contacts.save_states(interface_global, local, interface_local_sizes);
+        return local;
+      }
+
+
+      /** The inverse of rank_shares(); the interfaces set up on @p view first. */
+      void
+      restore_rank_shares(EnergyAccount &energy, ErosionLedger &erosion, ContactInterfaces &contacts,
+                          const Contact::SolverView &view, const std::vector<double> &local,
+                          const std::vector<std::vector<double>> &interface_global,
+                          const std::vector<double> &             interface_local_sizes)
+      {
+        unsigned int i = 0;
+        for (double *x : energy.terms())
+          *x = local.at(i++);
+        erosion.restore_shares(local, i);
+        contacts.load_states(view, interface_global, local, i, interface_local_sizes);
+      }
     } // namespace
 
 
@@ -280,7 +313,8 @@ namespace IceImpact
       const unsigned int owned_cells = write_cell_records(directory, mesh, elements, element_cells, nodal_fields());
       std::vector<std::vector<double>> interface_global;
       std::vector<double>              interface_local_sizes;
-      const auto all_local = Utilities::MPI::gather(communicator, rank_shares(interface_global, interface_local_sizes), 0);
+      const auto all_local = Utilities::MPI::gather(
+        communicator, rank_shares(energy, erosion, contacts, interface_global, interface_local_sizes), 0);
       const auto all_cells = Utilities::MPI::gather(communicator, owned_cells, 0);
       if (Utilities::MPI::this_mpi_process(communicator) != 0)
         return;
@@ -312,33 +346,6 @@ namespace IceImpact
       out << "caller\n" << caller_state;
       out.close();
       AssertThrow(out, ExcMessage("cannot write '" + directory + "/solver.txt'"));
-    }
-
-
-    std::vector<double>
-    ExplicitSolver::rank_shares(std::vector<std::vector<double>> &interface_global,
-                                std::vector<double> &             interface_local_sizes)
-    {
-      // restore_rank_shares() reads them in this order.
-      std::vector<double> local;
-      for (const double *x : energy.terms())
-        local.push_back(*x);
-      erosion.save_shares(local);
-      contacts.save_states(interface_global, local, interface_local_sizes);
-      return local;
-    }
-
-
-    void
-    ExplicitSolver::restore_rank_shares(const std::vector<double> &             local,
-                                        const std::vector<std::vector<double>> &interface_global,
-                                        const std::vector<double> &             interface_local_sizes)
-    {
-      unsigned int i = 0;
-      for (double *x : energy.terms())
-        *x = local.at(i++);
-      erosion.restore_shares(local, i);
-      contacts.load_states(contact_view(), interface_global, local, i, interface_local_sizes);
     }
 
 
@@ -398,7 +405,8 @@ namespace IceImpact
       std::vector<std::vector<double>> interface_global;
       for (unsigned int k = 0; k < contacts.size(); ++k)
         interface_global.push_back(file["interface_" + std::to_string(k)]);
-      restore_rank_shares(local, interface_global, file["interface_local_sizes"]);
+      restore_rank_shares(energy, erosion, contacts, contact_view(), local, interface_global,
+                          file["interface_local_sizes"]);
 
       current_time          = file.value("time");
       dt                    = file.value("time_step");

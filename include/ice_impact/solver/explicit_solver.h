@@ -6,9 +6,8 @@
 #include <ice_impact/contact/exterior_surface.h>
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/body.h>
-#include <ice_impact/solver/distributed_mesh.h>
-#include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/contact_interfaces.h>
+#include <ice_impact/solver/distributed_mesh.h>
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/element_sets.h>
 #include <ice_impact/solver/energy_account.h>
@@ -305,14 +304,6 @@ namespace IceImpact
       /** The mesh, elements and nodal values from DIR/cells.data, on the coarse mesh just created. */
       void
       read_cell_records(const std::string &directory, const unsigned int stride, const unsigned int points);
-      /** This rank's shares of the summed accumulators, then each interface's local state. */
-      std::vector<double>
-      rank_shares(std::vector<std::vector<double>> &interface_global, std::vector<double> &interface_local_sizes);
-      /** The inverse of rank_shares(). */
-      void
-      restore_rank_shares(const std::vector<double> &             local,
-                          const std::vector<std::vector<double>> &interface_global,
-                          const std::vector<double> &             interface_local_sizes);
       // The stages of advance(), in their order.
       /** u^{n+1} = u^n + Δt v^{n+½}. */
       void
