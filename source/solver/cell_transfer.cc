@@ -84,7 +84,7 @@ namespace IceImpact
         std::vector<std::tuple<unsigned int, unsigned int, double>> owned; // position, active cell index, weight
         for (const auto &cell : mesh.triangulation.active_cell_iterators())
           if (cell->is_locally_owned())
-            owned.emplace_back(mesh.cell_position[cell->id().get_coarse_cell_id()], cell->active_cell_index(),
+            owned.emplace_back(mesh.position(cell), cell->active_cell_index(),
                                is_element(cell->active_cell_index()) ? 1000 * weight(cell->material_id()) : 1.);
         std::sort(owned.begin(), owned.end());
         std::vector<double> weights;

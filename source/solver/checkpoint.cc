@@ -227,23 +227,16 @@ namespace IceImpact
         for (unsigned int e = 0; e < elements.size(); ++e)
           element_of[element_cells[e]->active_cell_index()] = e;
 
-        // This rank's cells are positions [first, first + n) of the partition.
-        const auto position = [&](const auto &cell) { return mesh.cell_position[cell->id().get_coarse_cell_id()]; };
-        unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
-        for (const auto &cell : mesh.triangulation.active_cell_iterators())
-          if (cell->is_locally_owned())
-            {
-              first = std::min<unsigned int>(first, position(cell));
-              ++owned_cells;
-            }
+        const auto         range = mesh.owned_positions();
+        const unsigned int first = range.first, owned_cells = range.second;
         std::vector<char>                    bytes(owned_cells * size, 0);
         std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
         for (const auto &cell : mesh.dof_handler.active_cell_iterators())
           if (cell->is_locally_owned())
             {
               const int e = element_of[cell->active_cell_index()];
-              AssertThrow(position(cell) - first < owned_cells, ExcInternalError());
-              char *record = &bytes[(position(cell) - first) * size];
+              AssertThrow(mesh.position(cell) - first < owned_cells, ExcInternalError());
+              char *record = &bytes[(mesh.position(cell) - first) * size];
               // A departed cell keeps its DoFs until compaction. Its nodal
               // values are written too: a node may be owned by this rank
               // through departed cells only, while another rank's element
@@ -434,18 +427,12 @@ namespace IceImpact
       const unsigned int              n_values = 3 * fields.size();
       const CellRecord                layout(stride, points, n_values);
       const std::size_t               size = layout.size();
-      const auto position = [&](const auto &cell) { return mesh.cell_position[cell->id().get_coarse_cell_id()]; };
-      unsigned int first = std::numeric_limits<unsigned int>::max(), owned_cells = 0;
-      for (const auto &cell : mesh.triangulation.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            first = std::min<unsigned int>(first, position(cell));
-            ++owned_cells;
-          }
+      const auto         range = mesh.owned_positions();
+      const unsigned int first = range.first, owned_cells = range.second;
       std::vector<char> bytes(owned_cells * size);
       transfer_records(communicator, directory + "/cells.data", MPI_MODE_RDONLY, first, owned_cells, size,
                        bytes.data());
-      const auto record_of = [&](const auto &cell) { return &bytes[(position(cell) - first) * size]; };
+      const auto record_of = [&](const auto &cell) { return &bytes[(mesh.position(cell) - first) * size]; };
       for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           cell->set_active_fe_index(CellRecord::kind(record_of(cell)) != CellRecord::empty ? mesh.active_fe : mesh.eroded_fe);

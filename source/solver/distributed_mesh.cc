@@ -9,6 +9,8 @@
 #include <ice_impact/solver/cell_partition.h>
 #include <ice_impact/solver/distributed_mesh.h>
 
+#include <algorithm>
+#include <limits>
 #include <numeric>
 
 namespace IceImpact
@@ -101,6 +103,20 @@ namespace IceImpact
           counts = CellPartition::weighted_counts(weights, Utilities::MPI::n_mpi_processes(communicator));
         }
       CellPartition::create_distributed(mesh, cell_position, counts, triangulation);
+    }
+
+
+    std::pair<unsigned int, unsigned int>
+    DistributedMesh::owned_positions() const
+    {
+      unsigned int first = std::numeric_limits<unsigned int>::max(), n = 0;
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            first = std::min(first, position(cell));
+            ++n;
+          }
+      return {first, n};
     }
 
 

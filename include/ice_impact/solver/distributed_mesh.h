@@ -12,6 +12,7 @@
 
 #include <functional>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace IceImpact
@@ -64,6 +65,18 @@ namespace IceImpact
       /** Send the owners' has_element of each cell to the ranks that see it as a ghost (collective). */
       void
       exchange_element_flags();
+
+      /** The position of @p cell (of the triangulation or the DoFHandler) in the order of the partition. */
+      template <typename CellIteratorType>
+      unsigned int
+      position(const CellIteratorType &cell) const
+      {
+        return cell_position[cell->id().get_coarse_cell_id()];
+      }
+
+      /** This rank's cells are the positions [first, first + n) of the partition's order: {first, n}. */
+      std::pair<unsigned int, unsigned int>
+      owned_positions() const;
 
       MPI_Comm                                             communicator;
       dealii::parallel::fullydistributed::Triangulation<3> triangulation;
