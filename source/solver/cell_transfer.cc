@@ -64,6 +64,17 @@ namespace IceImpact
 
 
       void
+      write_nodal_values(const DistributedMesh::CellIterator &cell, const std::vector<VectorType *> &fields,
+                         std::vector<types::global_dof_index> &dofs, double *values)
+      {
+        const unsigned int n_values = 3 * fields.size();
+        for_each_nodal_value(cell, fields, dofs, [&](const unsigned int v, const unsigned int j, const double value) {
+          values[v * n_values + j] = value;
+        });
+      }
+
+
+      void
       drop_departed_cells(DistributedMesh &mesh)
       {
         for (const auto &cell : mesh.dof_handler.active_cell_iterators())

@@ -215,11 +215,15 @@ namespace IceImpact
       {
         // Nodal values with current ghosts, without touching the solver's own
         // vectors (whose ghost entries the run does not use).
-        std::vector<VectorType> fields;
+        std::vector<VectorType>   fields;
+        std::vector<VectorType *> ghosted;
         for (VectorType *field : nodal_fields)
           fields.emplace_back(*field); // copies the owned entries only
         for (VectorType &field : fields)
-          field.update_ghost_values();
+          {
+            field.update_ghost_values();
+            ghosted.push_back(&field);
+          }
         const unsigned int n_values = 3 * fields.size();
         const CellRecord   layout(elements.history_stride, elements.max_points, n_values);
         const std::size_t  size = layout.size();
@@ -253,12 +257,7 @@ namespace IceImpact
                   const ElementArrays::Record element = elements.record(e);
                   layout.write(record, CellRecord::element, &element);
                 }
-              cell->get_dof_indices(dofs);
-              double *values = layout.nodal_values(record);
-              for (unsigned int v = 0; v < 8; ++v)
-                for (unsigned int k = 0; k < fields.size(); ++k)
-                  for (unsigned int c = 0; c < 3; ++c)
-                    values[v * n_values + 3 * k + c] = fields[k](dofs[3 * v + c]);
+              CellTransfer::write_nodal_values(cell, ghosted, dofs, layout.nodal_values(record));
             }
         transfer_records(mesh.communicator, directory + "/cells.data", MPI_MODE_CREATE | MPI_MODE_WRONLY, first,
                          owned_cells, size, bytes.data());

@@ -1,31 +1,15 @@
 #include <deal.II/base/bounding_box.h>
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/timer.h>
-#include <deal.II/dofs/dof_tools.h>
-#include <deal.II/fe/fe_nothing.h>
-#include <deal.II/fe/fe_q.h>
-#include <deal.II/fe/fe_system.h>
-#include <deal.II/grid/grid_tools.h>
 
 #include <ice_impact/solver/body_overlap.h>
 #include <ice_impact/solver/crack_band_check.h>
 #include <ice_impact/solver/element_builder.h>
 #include <ice_impact/solver/explicit_solver.h>
-#include <ice_impact/solver/fragments.h>
 #include <ice_impact/solver/initial_temperatures.h>
 #include <ice_impact/utilities/input_error.h>
 
 #include <malloc.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <cstring>
-#include <limits>
-#include <map>
-#include <numeric>
 #include <sstream>
-#include <tuple>
 
 namespace IceImpact
 {

@@ -49,6 +49,14 @@ namespace IceImpact
               const std::function<double(unsigned int part)> &weight);
 
       /**
+       * The values of @p fields at the vertices of @p cell into @p values,
+       * in the order of CellRecord::nodal_values() (@p dofs is scratch).
+       */
+      void
+      write_nodal_values(const DistributedMesh::CellIterator &cell, const std::vector<VectorType *> &fields,
+                         std::vector<dealii::types::global_dof_index> &dofs, double *values);
+
+      /**
        * After the DoFs are distributed: the nodal values of every owned cell
        * whose record @p record_of gives is not empty, into @p fields (then
        * their ghosts from the owners), and the elements of those that have
