@@ -8,7 +8,7 @@
 //
 // The entries an element does not carry are rebuilt from the mesh and the
 // material (nodes, cell index, points' place, step factor, crack speed
-// rate, softening strain, failure strain scale: element_setup.cc). The last
+// rate, softening strain, failure strain scale: element_builder.cc). The last
 // check counts ElementArrays' members: a new array fails it until it is
 // added to the Record (record(), assign()) or to the rebuilt ones, and to
 // this test.
