@@ -34,9 +34,27 @@ namespace IceImpact
       } // namespace
 
 
-      std::vector<double>
-      values_by_vertex(const DistributedMesh &mesh, const std::vector<VectorType *> &fields)
+      std::vector<VectorType>
+      with_owners_ghosts(const std::vector<VectorType *> &fields)
       {
+        std::vector<VectorType> copies;
+        copies.reserve(fields.size());
+        for (const VectorType *field : fields)
+          {
+            copies.emplace_back(*field); // copies the owned entries only
+            copies.back().update_ghost_values();
+          }
+        return copies;
+      }
+
+
+      std::vector<double>
+      values_by_vertex(const DistributedMesh &mesh, const std::vector<VectorType *> &solver_fields)
+      {
+        std::vector<VectorType>   copies = with_owners_ghosts(solver_fields);
+        std::vector<VectorType *> fields;
+        for (VectorType &copy : copies)
+          fields.push_back(&copy);
         const unsigned int                   n_values = 3 * fields.size();
         std::vector<double>                  saved(mesh.triangulation.n_vertices() * n_values);
         std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());

@@ -213,17 +213,10 @@ namespace IceImpact
                          const std::vector<DistributedMesh::CellIterator> &element_cells,
                          const std::vector<VectorType *> &                 nodal_fields)
       {
-        // Nodal values with current ghosts, without touching the solver's own
-        // vectors (whose ghost entries the run does not use).
-        std::vector<VectorType>   fields;
+        std::vector<VectorType>   fields = CellTransfer::with_owners_ghosts(nodal_fields);
         std::vector<VectorType *> ghosted;
-        for (VectorType *field : nodal_fields)
-          fields.emplace_back(*field); // copies the owned entries only
         for (VectorType &field : fields)
-          {
-            field.update_ghost_values();
-            ghosted.push_back(&field);
-          }
+          ghosted.push_back(&field);
         const unsigned int n_values = 3 * fields.size();
         const CellRecord   layout(elements.history_stride, elements.max_points, n_values);
         const std::size_t  size = layout.size();

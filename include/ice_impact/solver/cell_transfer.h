@@ -22,7 +22,21 @@ namespace IceImpact
      */
     namespace CellTransfer
     {
-      /** The values of @p fields at the vertices of every cell with DoFs this rank sees, by vertex. */
+      /**
+       * Copies of @p fields whose ghost entries hold the owners' values
+       * (collective). Only the owned entries of the solver's vectors are
+       * current: ghost entries hold whatever the last exchange, assembly or
+       * restore left there, so a transfer that read them would carry a
+       * value that depends on the run's history, not its state (a contact
+       * force of the resume's time, say, where the uninterrupted run has 0).
+       */
+      std::vector<VectorType>
+      with_owners_ghosts(const std::vector<VectorType *> &fields);
+
+      /**
+       * The values of @p fields at the vertices of every cell with DoFs this
+       * rank sees, by vertex: the owners' values (collective).
+       */
       std::vector<double>
       values_by_vertex(const DistributedMesh &mesh, const std::vector<VectorType *> &fields);
 
