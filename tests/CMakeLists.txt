@@ -32,19 +32,17 @@ add_test(NAME restart_after_sigkill
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart_after_sigkill.sh $<TARGET_FILE:ice-impact>)
 set_tests_properties(restart_after_sigkill PROPERTIES TIMEOUT 300)
 
-# A run stopped by SIGTERM at an arbitrary step and resumed, on 1 and 2
-# ranks, with self-contact, two-surface contact and a pressure load. On 2
-# ranks a stop before about step 3 000 still diverges later (at t = 0.06 s,
-# in the single-surface contact; doc/running.md, "Checkpoint and restart"):
-# that variant is labelled 'known_divergence' and left out of the default
-# suite until the state that a checkpoint misses there is found.
+# A run stopped by SIGTERM at an arbitrary step and resumed, and a run
+# resumed from a checkpoint at a chosen step before removals that move
+# nodes to new owners, on 1 and 2 ranks, with self-contact, two-surface
+# contact and a pressure load: each resumed time history must equal the
+# uninterrupted one bit for bit (doc/running.md, "Checkpoint and restart").
 foreach(_n 1 2)
   add_test(NAME restart_after_sigterm.mpirun=${_n}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/restart_after_sigterm.sh $<TARGET_FILE:ice-impact>
                    mpirun ${DEAL_II_MPIEXEC_PREFLAGS} -n ${_n})
   set_tests_properties(restart_after_sigterm.mpirun=${_n} PROPERTIES TIMEOUT 300)
 endforeach()
-set_tests_properties(restart_after_sigterm.mpirun=2 PROPERTIES LABELS "long;known_divergence")
 
 # The sanitizer build's own tests ('ctest -L sanitize'), only there.
 if(ICE_IMPACT_SANITIZE)

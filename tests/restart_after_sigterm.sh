@@ -10,9 +10,11 @@
 # work), a second VTU series (its schedule and snapshot list), and the
 # default non-local failure criterion updated every third step (the
 # averaged values of the last update are part of the state). The signal
-# comes once 100 elements have eroded, while erosion goes on. On 2 ranks a node may belong to a rank only through cells whose
-# elements have eroded; a resume that dropped their nodal values gave the
-# other rank's element a stale node and turned it inside out.
+# comes once 100 elements have eroded, while erosion goes on. On 2 ranks a
+# node may belong to a rank only through cells whose elements have eroded;
+# a resume that dropped their nodal values gave the other rank's element a
+# stale node and turned it inside out. A second part resumes the scenario
+# with the paper's local criterion from a checkpoint at step 2000 (below).
 # Usage: restart_after_sigterm.sh ICE-IMPACT [MPIEXEC ARGS...]
 set -u
 exe=$1
@@ -134,4 +136,32 @@ for series in solution plate; do
   cmp -s uninterrupted.list stopped.list || fail "$series.pvd lists other snapshots after the resume"
 done
 echo "OK    solution.pvd and plate.pvd list the same snapshots, at the same times"
+
+# A resume from a chosen step, before a removal that moves nodes to new
+# owners: the scenario with the paper's local criterion, whose removals
+# begin soon after the step of the checkpoint. The removals carry each
+# node's contact history (last forces, spring states) to its new DoF and
+# owner; a removal that read this rank's ghost entries instead of the
+# owners' values carried what the resume had put there (the owners'
+# values at the checkpoint) where the uninterrupted run had what its own
+# history left, and on 2 ranks the resumed run booked 30 J of contact
+# work at t = 0.060 s that the uninterrupted one did not.
+local_prm() {
+  write_prm "$1"
+  sed -i -e 's/^\( *\)set Initial failure strain = 0.005/&\n\1set Nonlocal length = 0/' \
+    -e '/set Nonlocal interval = 3/d' "$1.prm"
+}
+local_prm local_uninterrupted
+local_prm local_stopped
+sed -i -e 's/set Interval = 0/set Interval = 2000 steps/' -e 's/set End time = 0.07/set End time = 0.028/' local_stopped.prm
+grep -q "Nonlocal length = 0" local_uninterrupted.prm || fail "the local scenario has no 'Nonlocal length = 0'"
+"$@" "$exe" local_uninterrupted.prm > local_uninterrupted.log 2>&1 || fail "local uninterrupted run (see local_uninterrupted.log)"
+"$@" "$exe" local_stopped.prm > local_stopped.log 2>&1 || fail "local run to the checkpoint (see local_stopped.log)"
+grep -q "checkpoint at .*(step 2000)" local_stopped.log || fail "no checkpoint at step 2000 (see local_stopped.log)"
+sed -i 's/\(set End time *=\) *[0-9.e+-]*/\1 0.07/' local_stopped/parameters.prm
+"$@" "$exe" --resume local_stopped > local_resumed.log 2>&1 || fail "resume from step 2000 (see local_resumed.log)"
+cmp -s local_uninterrupted/time_history.csv local_stopped/time_history.csv ||
+  { diff local_uninterrupted/time_history.csv local_stopped/time_history.csv | head -3 | cut -c1-200
+    fail "local criterion: time histories differ after a resume from step 2000"; }
+echo "OK    local criterion, resumed from step 2000: time_history.csv identical ($(wc -l < local_uninterrupted/time_history.csv) rows)"
 cd .. && rm -rf "$work"
