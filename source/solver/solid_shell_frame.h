@@ -2,9 +2,11 @@
 
 // The corotational frame, Jacobian and hourglass measures of a solid-shell
 // element (doc/formulation.md, "Solid-shell element"), shared by its kernel
-// and its geometry.
+// and its geometry. Each function is a template of the number type: double,
+// or SimdLanes for one element per SIMD lane (the kernel's vectorised form).
 
 #include <ice_impact/solver/hexahedron.h>
+#include <ice_impact/utilities/simd_lanes.h>
 
 #include <cmath>
 
@@ -17,10 +19,21 @@ namespace IceImpact
       /** Stored hourglass measures (doc/formulation.md, "Solid-shell element"). */
       constexpr unsigned int n_hourglass = 7;
 
-      inline double
-      norm(const double (&v)[3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline Number
+      norm(const Number (&v)[3])
       {
-        return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        return lane_sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      }
+
+      /** out += s (u x v). */
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline void
+      cross(const Number (&u)[3], const Number (&v)[3], const double s, Number (&out)[3])
+      {
+        out[0] += s * (u[1] * v[2] - u[2] * v[1]);
+        out[1] += s * (u[2] * v[0] - u[0] * v[2]);
+        out[2] += s * (u[0] * v[1] - u[1] * v[0]);
       }
 
       /**
@@ -30,27 +43,28 @@ namespace IceImpact
        * in-plane axis is first and follows the element's mean in-plane
        * rotation (rows of @p Q are e1, e2, e3).
        */
-      inline void
-      local_frame(const double (&a)[8][3], double (&Q)[3][3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline void
+      local_frame(const Number (&a)[8][3], Number (&Q)[3][3])
       {
-        double n[3] = {0, 0, 0};
-        Hexahedron::cross(a[1], a[2], 1., n);
-        const double nn = norm(n);
-        double       c[3];
-        const double l1 = norm(a[1]), l2 = norm(a[2]);
+        Number n[3] = {0., 0., 0.};
+        cross(a[1], a[2], 1., n);
+        const Number nn = norm(n);
+        Number       c[3];
+        const Number l1 = norm(a[1]), l2 = norm(a[2]);
         for (unsigned int i = 0; i < 3; ++i)
           {
             n[i] /= nn;
             c[i] = a[1][i] / l1 + a[2][i] / l2;
           }
-        const double cn = c[0] * n[0] + c[1] * n[1] + c[2] * n[2];
+        const Number cn = c[0] * n[0] + c[1] * n[1] + c[2] * n[2];
         for (unsigned int i = 0; i < 3; ++i)
           c[i] -= cn * n[i];
-        const double lc = norm(c);
+        const Number lc = norm(c);
         for (unsigned int i = 0; i < 3; ++i)
           c[i] /= lc;
-        double d[3] = {0, 0, 0};
-        Hexahedron::cross(n, c, 1., d);
+        Number d[3] = {0., 0., 0.};
+        cross(n, c, 1., d);
         for (unsigned int i = 0; i < 3; ++i)
           {
             Q[0][i] = (c[i] - d[i]) * M_SQRT1_2;
@@ -60,8 +74,9 @@ namespace IceImpact
       }
 
       /** out_p = Q in_p for each mode (global to local components). */
-      inline void
-      to_local(const double (&Q)[3][3], const double (&in)[8][3], double (&out)[8][3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline void
+      to_local(const Number (&Q)[3][3], const Number (&in)[8][3], Number (&out)[8][3])
       {
         for (unsigned int p = 0; p < 8; ++p)
           for (unsigned int i = 0; i < 3; ++i)
@@ -72,20 +87,21 @@ namespace IceImpact
        * Jacobian J_ij = ∂x_i/∂ξ_j at (0, 0, ζ) of the local modes @p a:
        * columns a1 + ζ a5, a2 + ζ a6, a4. Returns det J and J⁻¹.
        */
-      inline double
-      jacobian_inverse(const double (&a)[8][3], const double zeta, double (&Ji)[3][3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline Number
+      jacobian_inverse(const Number (&a)[8][3], const double zeta, Number (&Ji)[3][3])
       {
-        double J[3][3];
+        Number J[3][3];
         for (unsigned int i = 0; i < 3; ++i)
           {
             J[i][0] = a[1][i] + zeta * a[5][i];
             J[i][1] = a[2][i] + zeta * a[6][i];
             J[i][2] = a[4][i];
           }
-        const double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
+        const Number det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
                            J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
                            J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
-        const double r = 1. / det;
+        const Number r = 1. / det;
         Ji[0][0]       = r * (J[1][1] * J[2][2] - J[1][2] * J[2][1]);
         Ji[0][1]       = r * (J[0][2] * J[2][1] - J[0][1] * J[2][2]);
         Ji[0][2]       = r * (J[0][1] * J[1][2] - J[0][2] * J[1][1]);
@@ -106,16 +122,17 @@ namespace IceImpact
        * q_p = ũ_p - L0 a_p for p = 3, 5, 6, 7 (L0 the gradient at the
        * centre), as in Flanagan & Belytschko (1981); q[0..3] = q3, q5, q6, q7.
        */
-      inline void
-      orthogonal_modes(const double (&du)[8][3], const double (&a)[8][3], const double (&J0i)[3][3],
-                       double (&q)[4][3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline void
+      orthogonal_modes(const Number (&du)[8][3], const Number (&a)[8][3], const Number (&J0i)[3][3],
+                       Number (&q)[4][3])
       {
         constexpr unsigned int modes[4] = {3, 5, 6, 7};
         for (unsigned int m = 0; m < 4; ++m)
           {
             const unsigned int p = modes[m];
             // (J0⁻¹ a_p)_c: how much of mode p the linear field of column c explains.
-            double s[3];
+            Number s[3];
             for (unsigned int c = 0; c < 3; ++c)
               s[c] = J0i[c][0] * a[p][0] + J0i[c][1] * a[p][1] + J0i[c][2] * a[p][2];
             for (unsigned int i = 0; i < 3; ++i)
@@ -131,9 +148,10 @@ namespace IceImpact
        * which vanishes for a twisted plate (w = xy with its normal
        * rotations) and so does not stiffen twist; and the ξηζ mode of u3.
        */
-      inline void
-      hourglass_measures(const double (&q)[4][3], const double A, const double B, const double H,
-                         double (&h)[n_hourglass])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline void
+      hourglass_measures(const Number (&q)[4][3], const Number &A, const Number &B, const Number &H,
+                         Number (&h)[n_hourglass])
       {
         h[0] = q[0][0];
         h[1] = q[0][1];

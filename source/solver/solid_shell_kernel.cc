@@ -1,6 +1,13 @@
+// GCC 12 reports the AVX-512 square root's undefined pass-through operand
+// (_mm512_undefined_pd, inlined from <experimental/simd>) as uninitialised
+// here; it is unused by construction (all lanes are computed).
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 #include <ice_impact/material/elastic_constants.h>
 #include <ice_impact/solver/hexahedron.h>
 #include <ice_impact/solver/solid_shell_kernel.h>
+#include <ice_impact/utilities/simd_lanes.h>
 
 #include "solid_shell_frame.h"
 
@@ -33,30 +40,41 @@ namespace IceImpact
         double volumetric_increment;
       };
 
-      /** σ : ε with both in local components. */
-      double
-      contract(const SymmetricTensor<2, 3> &a, const SymmetricTensor<2, 3> &b)
+
+      /** Lane @p l of a comparison's result. */
+      DEAL_II_ALWAYS_INLINE inline bool
+      lane_set(const bool mask, const unsigned int)
       {
-        return a * b;
+        return mask;
       }
-    } // namespace
+
+      DEAL_II_ALWAYS_INLINE inline bool
+      lane_set(const SimdLanes::mask_type &mask, const unsigned int l)
+      {
+        return mask[l];
+      }
 
 
-
-
-    namespace
-    {
       /**
        * The kernel of compute_solid_shell_forces() for one range, in
        * batches of elements whose thickness points are contiguous: the
        * kinematics of each element in its corotational frame, one material
        * update for the batch's points (with the secant iterations that make
        * the thickness stress uniform), and each element's failure,
-       * energies and nodal forces.
+       * energies and nodal forces. The geometric stages (kinematics, stress
+       * and hourglass resultants) run one element per lane of @p Number
+       * (SimdLanes, or double: the scalar reference with the same
+       * arithmetic); the material update and the thickness means run per
+       * point and per element.
        */
+      template <typename Number>
       class ShellKernel
       {
       public:
+        using Lane                      = Lanes<Number>;
+        static constexpr unsigned int W = Lane::size;
+        static_assert(batch_size % W == 0, "a batch holds whole lane groups");
+
         ShellKernel(const Material::Interface &model,
                     const ElementSettings &    settings,
                     const SolidShellSettings & shell,
@@ -88,17 +106,46 @@ namespace IceImpact
             {
               const unsigned int n = std::min(batch_size, end - first);
               save_batch(first, n);
-              for (unsigned int b = 0; b < n; ++b)
-                kinematics(first + b, scratch[b]);
+              for (unsigned int b0 = 0; b0 < n; b0 += W)
+                if (start_group(groups[b0 / W], first, b0, n))
+                  kinematics(groups[b0 / W]);
               update_materials(first, n);
-              for (unsigned int b = 0; b < n; ++b)
-                if (scratch[b].active)
-                  finish(first + b, scratch[b]);
+              for (unsigned int b0 = 0; b0 < n; b0 += W)
+                {
+                  Group &g = groups[b0 / W];
+                  bool   forces = false;
+                  for (unsigned int l = 0; l < W; ++l)
+                    if (g.present[l] && scratch[g.b0 + l].active)
+                      forces |= finish(g.element[l], scratch[g.b0 + l], ending[g.b0 + l]);
+                    else if (g.present[l])
+                      ending[g.b0 + l].forces = false;
+                  if (forces)
+                    forces_and_state(g);
+                }
             }
           return totals;
         }
 
       private:
+        /** The lanes of one group: batch slot b0 + l holds element element[l]. */
+        struct Group
+        {
+          unsigned int b0;
+          unsigned int element[W];
+          unsigned int p0[W]; ///< first point, relative to the batch's
+          bool         present[W];
+        };
+
+        /** What the last stage takes from an element's per-element part. */
+        struct Ending
+        {
+          bool                  forces;
+          double                Qh[n_hourglass];
+          double                q_new;
+          SymmetricTensor<2, 3> stress, plastic_strain;
+          double                equivalent_plastic_strain;
+        };
+
         static const Material::ElasticConstants &
         elastic_constants(const Material::Interface &model)
         {
@@ -123,51 +170,98 @@ namespace IceImpact
                     saved_history.begin());
         }
 
-        /** Stage 1: kinematics of element @p e on the mid-step configuration, local frame. */
-        void
-        kinematics(const unsigned int e, Scratch &s)
+        /**
+         * Lanes b0, b0 + 1, ... of the batch at @p first: their elements
+         * (a lane past the batch's end repeats its first element and is not
+         * present), zero increments, activity.
+         */
+        bool
+        start_group(Group &g, const unsigned int first, const unsigned int b0, const unsigned int n)
         {
-          const unsigned int p0 = elements.first_point[e] - P0;
-          s.active              = !elements.states[e].failed;
-          for (unsigned int k = 0; k < shell.thickness_points; ++k)
-            increments[p0 + k] = SymmetricTensor<2, 3>();
-          if (!s.active)
-            return;
+          g.b0            = b0;
+          bool any_active = false;
+          for (unsigned int l = 0; l < W; ++l)
+            {
+              g.present[l] = b0 + l < n;
+              g.element[l] = first + b0 + (g.present[l] ? l : 0);
+              g.p0[l]      = elements.first_point[g.element[l]] - P0;
+              if (!g.present[l])
+                continue;
+              Scratch &s = scratch[b0 + l];
+              s.active   = !elements.states[g.element[l]].failed;
+              any_active = any_active || s.active;
+              for (unsigned int k = 0; k < shell.thickness_points; ++k)
+                increments[g.p0[l] + k] = SymmetricTensor<2, 3>();
+            }
+          return any_active;
+        }
 
-          double X[8][3], du[8][3], x_mid[8][3];
-          gather(nodal.reference_position, elements.nodes[e], X);
-          gather(nodal.velocity, elements.nodes[e], du);
-          double u[8][3] = {};
-          if (finite)
-            gather(nodal.displacement, elements.nodes[e], u);
+        /** Whether lane @p l computes: present, and its element active. */
+        bool
+        computes(const Group &g, const unsigned int l) const
+        {
+          return g.present[l] && scratch[g.b0 + l].active;
+        }
+
+        /** An element of the group turned inside out: it drops out, and the run reports the first one. */
+        void
+        drop_inverted(const Group &g, const unsigned int l)
+        {
+          if (totals.inverted_element < 0)
+            totals.inverted_element = g.element[l];
+          scratch[g.b0 + l].active = false;
+          for (unsigned int k = 0; k < shell.thickness_points; ++k)
+            increments[g.p0[l] + k] = SymmetricTensor<2, 3>();
+        }
+
+        /** The lanes' values of @p value(l) as one Number. */
+        template <typename Value>
+        Number
+        from_lanes(const Value &value) const
+        {
+          double lanes[W];
+          for (unsigned int l = 0; l < W; ++l)
+            lanes[l] = value(l);
+          return Lane::load(lanes);
+        }
+
+        /** Stage 1: kinematics of the group's elements on the mid-step configuration, local frame. */
+        void
+        kinematics(Group &g)
+        {
+          unsigned int node[8][W];
+          for (unsigned int I = 0; I < 8; ++I)
+            for (unsigned int l = 0; l < W; ++l)
+              node[I][l] = elements.nodes[g.element[l]][I];
+          Number X[8][3], du[8][3], x_mid[8][3];
           for (unsigned int I = 0; I < 8; ++I)
             for (unsigned int c = 0; c < 3; ++c)
               {
+                X[I][c]  = Lane::gather(nodal.reference_position + c, node[I]);
+                du[I][c] = Lane::gather(nodal.velocity + c, node[I]);
                 du[I][c] *= dt;
-                x_mid[I][c] = finite ? X[I][c] + u[I][c] - 0.5 * du[I][c] : X[I][c];
+                x_mid[I][c] = finite ? X[I][c] + Lane::gather(nodal.displacement + c, node[I]) - 0.5 * du[I][c] : X[I][c];
               }
-          double a_mid[8][3], du_modes[8][3];
+          Number a_mid[8][3], du_modes[8][3];
           Hexahedron::to_modes(x_mid, a_mid);
           Hexahedron::to_modes(du, du_modes);
           for (unsigned int p = 0; p < 8; ++p)
             for (unsigned int c = 0; c < 3; ++c)
-              s.end_modes[p][c] = finite ? a_mid[p][c] + 0.5 * du_modes[p][c] : a_mid[p][c];
+              {
+                const Number end = finite ? Number(a_mid[p][c] + 0.5 * du_modes[p][c]) : a_mid[p][c];
+                for (unsigned int l = 0; l < W; ++l)
+                  if (g.present[l])
+                    scratch[g.b0 + l].end_modes[p][c] = Lane::get(end, l);
+              }
 
-          double Q[3][3], a[8][3], v[8][3];
+          Number Q[3][3], a[8][3], v[8][3];
           local_frame(a_mid, Q);
           to_local(Q, a_mid, a);
           to_local(Q, du_modes, v);
-          if (!point_strains(s, a, v, p0))
-            {
-              if (totals.inverted_element < 0)
-                totals.inverted_element = e;
-              s.active = false;
-              for (unsigned int k = 0; k < shell.thickness_points; ++k)
-                increments[p0 + k] = SymmetricTensor<2, 3>();
-              return;
-            }
-          hourglass_setup(s, a, v);
-          s.bulk_viscosity = bulk_viscosity(e, s, norm(a[4]));
+          Number volume, volumetric_increment;
+          point_strains(g, a, v, volume, volumetric_increment);
+          hourglass_setup(g, a, v, volume);
+          bulk_viscosity(g, volume, volumetric_increment, norm(a[4]));
         }
 
         /**
@@ -176,83 +270,113 @@ namespace IceImpact
          * enhanced thickness strain Δε33 += d_k with Σ dV_k d_k = 0, chosen
          * so that the thickness stress is uniform through the thickness (its
          * mean is set by the element's thickness stretch): exact for an
-         * elastic step, d_k = (σ̄33 - σ33_k)/M. False if the element has
-         * turned inside out.
+         * elastic step, d_k = (σ̄33 - σ33_k)/M. An element that has turned
+         * inside out drops out.
          */
-        bool
-        point_strains(Scratch &s, const double (&a)[8][3], const double (&v)[8][3], const unsigned int p0)
+        void
+        point_strains(Group &g, const Number (&a)[8][3], const Number (&v)[8][3], Number &volume,
+                      Number &volumetric_increment)
         {
-          s.mid_volume           = 0;
-          s.volumetric_increment = 0;
-          double sigma33_sum     = 0;
-          bool   inverted        = false;
+          volume                 = 0.;
+          volumetric_increment   = 0.;
+          Number sigma33_sum     = 0.;
+          auto   inverted        = Number(0.) > Number(0.);
+          Number point_volume[max_thickness_points], de[max_thickness_points][6], saved33[max_thickness_points];
           for (unsigned int k = 0; k < shell.thickness_points; ++k)
             {
-              double       Ji[3][3];
-              const double det = jacobian_inverse(a, zeta[k], Ji);
-              if (!(det > 0))
-                inverted = true;
-              const double dV   = 4 * weight[k] * det;
-              s.point_volume[k] = dV;
-              s.mid_volume += dV;
-              double L[3][3];
+              Number       Ji[3][3];
+              const Number det = jacobian_inverse(a, zeta[k], Ji);
+              inverted         = inverted || !(det > 0.);
+              const Number dV  = 4 * weight[k] * det;
+              point_volume[k]  = dV;
+              volume += dV;
+              Number L[3][3];
               for (unsigned int i = 0; i < 3; ++i)
                 {
-                  const double col[3] = {v[1][i] + zeta[k] * v[5][i], v[2][i] + zeta[k] * v[6][i], v[4][i]};
+                  const Number col[3] = {v[1][i] + zeta[k] * v[5][i], v[2][i] + zeta[k] * v[6][i], v[4][i]};
                   for (unsigned int j = 0; j < 3; ++j)
                     L[i][j] = col[0] * Ji[0][j] + col[1] * Ji[1][j] + col[2] * Ji[2][j];
                 }
-              SymmetricTensor<2, 3> &de = increments[p0 + k];
-              for (unsigned int i = 0; i < 3; ++i)
-                for (unsigned int j = i; j < 3; ++j)
-                  de[i][j] = 0.5 * (L[i][j] + L[j][i]);
-              s.volumetric_increment += dV * dealii::trace(de);
+              for (unsigned int q = 0; q < 6; ++q)
+                de[k][q] = 0.5 * (L[row[q]][column[q]] + L[column[q]][row[q]]);
+              const Number trace = de[k][0] + de[k][1] + de[k][2];
+              volumetric_increment += dV * trace;
               // Elastic trial thickness stress, for the enhanced strain below.
-              sigma33_sum += dV * (saved[p0 + k].stress[2][2] + lambda * dealii::trace(de) + 2 * G * de[2][2]);
+              saved33[k] = from_lanes([&](const unsigned int l) { return saved[g.p0[l] + k].stress[2][2]; });
+              sigma33_sum += dV * (saved33[k] + lambda * trace + 2 * G * de[k][2]);
             }
-          if (inverted || !(s.mid_volume > 0))
-            return false;
-          s.volumetric_increment /= s.mid_volume;
-          const double mean33 = sigma33_sum / s.mid_volume;
+          inverted = inverted || !(volume > 0.);
+          for (unsigned int l = 0; l < W; ++l)
+            if (computes(g, l) && lane_set(inverted, l))
+              drop_inverted(g, l);
+          volumetric_increment /= volume;
+          const Number mean33 = sigma33_sum / volume;
           for (unsigned int k = 0; k < shell.thickness_points; ++k)
             {
-              SymmetricTensor<2, 3> &de    = increments[p0 + k];
-              const double           trial = saved[p0 + k].stress[2][2] + lambda * dealii::trace(de) + 2 * G * de[2][2];
-              de[2][2] += (mean33 - trial) / M;
+              const Number trial = saved33[k] + lambda * (de[k][0] + de[k][1] + de[k][2]) + 2 * G * de[k][2];
+              de[k][2] += (mean33 - trial) / M;
             }
-          return true;
+          for (unsigned int l = 0; l < W; ++l)
+            if (computes(g, l))
+              {
+                Scratch &s             = scratch[g.b0 + l];
+                s.mid_volume           = Lane::get(volume, l);
+                s.volumetric_increment = Lane::get(volumetric_increment, l);
+                for (unsigned int k = 0; k < shell.thickness_points; ++k)
+                  {
+                    s.point_volume[k]          = Lane::get(point_volume[k], l);
+                    SymmetricTensor<2, 3> &out = increments[g.p0[l] + k];
+                    for (unsigned int q = 0; q < 6; ++q)
+                      out.access_raw_entry(q) = Lane::get(de[k][q], l);
+                  }
+              }
         }
 
         /** Hourglass increments and stiffnesses (physical, rectangle). */
         void
-        hourglass_setup(Scratch &s, const double (&a)[8][3], const double (&v)[8][3]) const
+        hourglass_setup(Group &g, const Number (&a)[8][3], const Number (&v)[8][3], const Number &volume)
         {
-          double J0i[3][3], q[4][3];
+          Number J0i[3][3], q[4][3], h[n_hourglass];
           jacobian_inverse(a, 0., J0i);
           orthogonal_modes(v, a, J0i, q);
-          const double A = norm(a[1]), B = norm(a[2]), H = norm(a[4]);
-          hourglass_measures(q, A, B, H, s.hourglass_increment);
-          const double V           = shell.hourglass_scale * s.mid_volume;
-          s.hourglass_stiffness[0] = V * E_plane / (3 * A * A);
-          s.hourglass_stiffness[1] = V * E_plane / (3 * B * B);
-          s.hourglass_stiffness[2] = V * E_plane / (9 * A * A);
-          s.hourglass_stiffness[3] = V * E_plane / (9 * B * B);
-          s.hourglass_stiffness[4] = V * G / 3;
-          s.hourglass_stiffness[5] = V * G / 3;
-          s.hourglass_stiffness[6] = V * M / (9 * H * H);
+          const Number A = norm(a[1]), B = norm(a[2]), H = norm(a[4]);
+          hourglass_measures(q, A, B, H, h);
+          const Number V = shell.hourglass_scale * volume;
+          const Number k[n_hourglass] = {V * E_plane / (3 * A * A), V * E_plane / (3 * B * B),
+                                         V * E_plane / (9 * A * A), V * E_plane / (9 * B * B),
+                                         V * G / 3,                 V * G / 3,
+                                         V * M / (9 * H * H)};
+          for (unsigned int l = 0; l < W; ++l)
+            if (computes(g, l))
+              for (unsigned int m = 0; m < n_hourglass; ++m)
+                {
+                  scratch[g.b0 + l].hourglass_increment[m] = Lane::get(h[m], l);
+                  scratch[g.b0 + l].hourglass_stiffness[m] = Lane::get(k[m], l);
+                }
         }
 
         /** Bulk viscosity from the mean volumetric rate, with the thickness 2 @p H as length (as the hexahedron). */
-        double
-        bulk_viscosity(const unsigned int e, const Scratch &s, const double H) const
+        void
+        bulk_viscosity(Group &g, const Number &volume, const Number &volumetric_increment, const Number &H)
         {
-          const double rate = s.volumetric_increment / dt;
-          if (!settings.bulk_viscosity || !(rate < 0))
-            return 0;
-          const double rho = elements.density[e] * elements.reference_volume[e] / s.mid_volume;
-          const double l   = 2 * H;
-          const double c   = std::sqrt(M / rho);
-          return rho * l * (settings.bulk_viscosity_quadratic * l * rate * rate - settings.bulk_viscosity_linear * c * rate);
+          const Number rate = volumetric_increment / dt;
+          Number       q    = 0.;
+          if (settings.bulk_viscosity)
+            {
+              const Number rho =
+                from_lanes([&](const unsigned int l) {
+                  return elements.density[g.element[l]] * elements.reference_volume[g.element[l]];
+                }) /
+                volume;
+              const Number l_q = 2 * H;
+              const Number c   = lane_sqrt(M / rho);
+              q = lane_select(rate < 0., rho * l_q * (settings.bulk_viscosity_quadratic * l_q * rate * rate -
+                                                      settings.bulk_viscosity_linear * c * rate),
+                              Number(0.));
+            }
+          for (unsigned int l = 0; l < W; ++l)
+            if (computes(g, l))
+              scratch[g.b0 + l].bulk_viscosity = Lane::get(q, l);
         }
 
         /** Stage 2: the material update at every thickness point of the batch, one call. */
@@ -323,9 +447,10 @@ namespace IceImpact
         Means
         thickness_means(const Scratch &s, const Material::PointState *points) const
         {
-          Means  means;
-          double mean_measure = 0;
-          bool   point_fails  = false;
+          Means      means;
+          double     mean_measure = 0;
+          bool       point_fails  = false;
+          const bool at_mean      = model.evaluates_failure_at_mean();
           for (unsigned int k = 0; k < shell.thickness_points; ++k)
             {
               const double w = s.point_volume[k] / s.mid_volume;
@@ -334,19 +459,23 @@ namespace IceImpact
               means.equivalent_plastic_strain += w * points[k].equivalent_plastic_strain;
               const double measure = model.failure_strain_measure(points[k]);
               mean_measure += w * measure;
-              if (!model.evaluates_failure_at_mean())
+              if (!at_mean)
                 point_fails |=
                   model.failure_mode(Material::pressure(points[k].stress), measure) != Material::FailureMode::none;
             }
-          means.failure = model.evaluates_failure_at_mean() ?
+          means.failure = at_mean ?
                             model.failure_mode(Material::pressure(means.stress), mean_measure) :
                             (point_fails ? Material::FailureMode::plastic_strain : Material::FailureMode::none);
           return means;
         }
 
-        /** Stage 3: element @p e's failure, energies, hourglass resultants and nodal forces. */
-        void
-        finish(const unsigned int e, const Scratch &s)
+        /**
+         * Stage 3, per element: @p e's failure, energies and hourglass
+         * resultants; what the forces need goes to @p ending. Whether the
+         * element still carries forces.
+         */
+        bool
+        finish(const unsigned int e, const Scratch &s, Ending &ending)
         {
           const unsigned int    p0     = elements.first_point[e] - P0;
           Material::PointState *points = &elements.points[P0 + p0];
@@ -357,10 +486,10 @@ namespace IceImpact
           for (unsigned int k = 0; k < shell.thickness_points; ++k)
             {
               stress_work += s.point_volume[k] * 0.5 *
-                             contract(saved[p0 + k].stress + (fails ? SymmetricTensor<2, 3>() : points[k].stress),
-                                      increments[p0 + k]);
+                             ((saved[p0 + k].stress + (fails ? SymmetricTensor<2, 3>() : points[k].stress)) *
+                              increments[p0 + k]);
               plastic_work +=
-                s.point_volume[k] * contract(points[k].stress, points[k].plastic_strain - saved[p0 + k].plastic_strain);
+                s.point_volume[k] * (points[k].stress * (points[k].plastic_strain - saved[p0 + k].plastic_strain));
             }
           elements.internal_energy[e] += stress_work;
           elements.plastic_energy[e] += plastic_work;
@@ -368,25 +497,30 @@ namespace IceImpact
           // Hourglass measures' resultants, kept in the corotational frame.
           auto & stored         = elements.hourglass[e];
           double hourglass_work = 0;
-          double Qh[n_hourglass];
           for (unsigned int m = 0; m < n_hourglass; ++m)
             {
-              Qh[m] = fails ? 0. : stored[m] + s.hourglass_stiffness[m] * s.hourglass_increment[m];
-              hourglass_work += 0.5 * (stored[m] + Qh[m]) * s.hourglass_increment[m];
-              stored[m] = Qh[m];
+              ending.Qh[m] = fails ? 0. : stored[m] + s.hourglass_stiffness[m] * s.hourglass_increment[m];
+              hourglass_work += 0.5 * (stored[m] + ending.Qh[m]) * s.hourglass_increment[m];
+              stored[m] = ending.Qh[m];
             }
-          const double q_new = fails ? 0. : s.bulk_viscosity;
+          ending.q_new = fails ? 0. : s.bulk_viscosity;
           const double bulk_work =
-            -0.5 * (elements.bulk_viscosity[e] + q_new) * s.volumetric_increment * s.mid_volume;
-          elements.bulk_viscosity[e] = q_new;
+            -0.5 * (elements.bulk_viscosity[e] + ending.q_new) * s.volumetric_increment * s.mid_volume;
+          elements.bulk_viscosity[e] = ending.q_new;
           elements.hourglass_energy[e] += hourglass_work;
           totals.hourglass_work += hourglass_work;
           totals.bulk_viscosity_work += bulk_work;
 
+          ending.forces = !fails;
           if (fails)
             fail(e, means.failure, points);
           else
-            forces_and_state(e, s, points, Qh, q_new, means);
+            {
+              ending.stress                    = means.stress;
+              ending.plastic_strain            = means.plastic_strain;
+              ending.equivalent_plastic_strain = means.equivalent_plastic_strain;
+            }
+          return ending.forces;
         }
 
         /** The element and its points carry no stress from now on; its energy leaves the active balance. */
@@ -401,74 +535,116 @@ namespace IceImpact
           fail_element(elements, e, failure, totals);
         }
 
+        /** Whether lane @p l takes the last stage. */
+        bool
+        ends_with_forces(const Group &g, const unsigned int l) const
+        {
+          return computes(g, l) && ending[g.b0 + l].forces;
+        }
+
         /**
-         * Nodal forces on the end-of-step geometry and frame, and the
-         * element's state: thickness means in global components.
+         * Stage 3, per group: nodal forces on the end-of-step geometry and
+         * frame, and each element's state (thickness means in global
+         * components).
          */
         void
-        forces_and_state(const unsigned int e, const Scratch &s, const Material::PointState *points,
-                         const double (&Qh)[n_hourglass], const double q_new, const Means &means)
+        forces_and_state(Group &g)
         {
-          double Q[3][3], a[8][3];
-          local_frame(s.end_modes, Q);
-          to_local(Q, s.end_modes, a);
-          double F[8][3] = {};
-          if (!stress_resultants(a, points, q_new, F))
-            {
-              if (totals.inverted_element < 0)
-                totals.inverted_element = e;
-              return;
-            }
-          hourglass_resultants(a, Qh, F);
+          Number end_modes[8][3];
+          for (unsigned int p = 0; p < 8; ++p)
+            for (unsigned int c = 0; c < 3; ++c)
+              end_modes[p][c] = from_lanes([&](const unsigned int l) { return scratch[g.b0 + l].end_modes[p][c]; });
+          Number Q[3][3], a[8][3];
+          local_frame(end_modes, Q);
+          to_local(Q, end_modes, a);
+          Number F[8][3];
+          for (unsigned int p = 0; p < 8; ++p)
+            for (unsigned int c = 0; c < 3; ++c)
+              F[p][c] = 0.;
+          const auto inverted = stress_resultants(g, a, F);
+          hourglass_resultants(g, a, F);
           // Back to global components, then to the nodes.
-          double Fg[8][3], f[8][3];
+          Number Fg[8][3], f[8][3];
           for (unsigned int p = 0; p < 8; ++p)
             for (unsigned int c = 0; c < 3; ++c)
               Fg[p][c] = Q[0][c] * F[p][0] + Q[1][c] * F[p][1] + Q[2][c] * F[p][2];
           Hexahedron::from_modes(Fg, f);
-          for (unsigned int I = 0; I < 8; ++I)
-            for (unsigned int c = 0; c < 3; ++c)
-              nodal.force[elements.nodes[e][I] + c] -= f[I][c];
 
-          SymmetricTensor<2, 3> global_stress, global_plastic_strain;
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int j = i; j < 3; ++j)
-              for (unsigned int k = 0; k < 3; ++k)
-                for (unsigned int l = 0; l < 3; ++l)
-                  {
-                    global_stress[i][j] += Q[k][i] * means.stress[k][l] * Q[l][j];
-                    global_plastic_strain[i][j] += Q[k][i] * means.plastic_strain[k][l] * Q[l][j];
-                  }
-          Material::PointState &state     = elements.states[e];
-          state.stress                    = global_stress;
-          state.plastic_strain            = global_plastic_strain;
-          state.equivalent_plastic_strain = means.equivalent_plastic_strain;
+          Number local_stress[3][3], local_plastic[3][3];
+          for (unsigned int q = 0; q < 6; ++q)
+            {
+              const unsigned int i = row[q], j = column[q];
+              local_stress[i][j] = local_stress[j][i] =
+                from_lanes([&](const unsigned int l) { return ending[g.b0 + l].stress.access_raw_entry(q); });
+              local_plastic[i][j] = local_plastic[j][i] =
+                from_lanes([&](const unsigned int l) { return ending[g.b0 + l].plastic_strain.access_raw_entry(q); });
+            }
+          Number stress[6], plastic_strain[6];
+          for (unsigned int q = 0; q < 6; ++q)
+            stress[q] = plastic_strain[q] = 0.;
+          for (unsigned int q = 0; q < 6; ++q)
+            for (unsigned int k = 0; k < 3; ++k)
+              for (unsigned int m = 0; m < 3; ++m)
+                {
+                  stress[q] += Q[k][row[q]] * local_stress[k][m] * Q[m][column[q]];
+                  plastic_strain[q] += Q[k][row[q]] * local_plastic[k][m] * Q[m][column[q]];
+                }
+
+          for (unsigned int l = 0; l < W; ++l)
+            {
+              if (!ends_with_forces(g, l))
+                continue;
+              const unsigned int e = g.element[l];
+              if (lane_set(inverted, l))
+                {
+                  if (totals.inverted_element < 0)
+                    totals.inverted_element = e;
+                  continue;
+                }
+              for (unsigned int I = 0; I < 8; ++I)
+                for (unsigned int c = 0; c < 3; ++c)
+                  nodal.force[elements.nodes[e][I] + c] -= Lane::get(f[I][c], l);
+              Material::PointState &state = elements.states[e];
+              for (unsigned int q = 0; q < 6; ++q)
+                {
+                  state.stress.access_raw_entry(q)         = Lane::get(stress[q], l);
+                  state.plastic_strain.access_raw_entry(q) = Lane::get(plastic_strain[q], l);
+                }
+              state.equivalent_plastic_strain = ending[g.b0 + l].equivalent_plastic_strain;
+            }
         }
 
         /**
          * F_p = Σ_k dV (σ - q I) J⁻ᵀ ∂φ_p/∂ξ on the modes, local frame: rows
-         * of J⁻¹ (ζ-weighted for ξζ, ηζ). False if the element has turned
+         * of J⁻¹ (ζ-weighted for ξζ, ηζ). Which lanes' elements have turned
          * inside out.
          */
-        bool
-        stress_resultants(const double (&a)[8][3], const Material::PointState *points, const double q_new,
-                          double (&F)[8][3]) const
+        auto
+        stress_resultants(const Group &g, const Number (&a)[8][3], Number (&F)[8][3]) const
         {
-          bool inverted = false;
+          const Number q_new    = from_lanes([&](const unsigned int l) { return ending[g.b0 + l].q_new; });
+          auto         inverted = Number(0.) > Number(0.);
           for (unsigned int k = 0; k < shell.thickness_points; ++k)
             {
-              double       Ji[3][3];
-              const double det = jacobian_inverse(a, zeta[k], Ji);
-              inverted |= !(det > 0);
-              const double dV = 4 * weight[k] * det;
-              double       S[3][3];
-              for (unsigned int i = 0; i < 3; ++i)
-                for (unsigned int j = 0; j < 3; ++j)
-                  S[i][j] = dV * (points[k].stress[i][j] - (i == j ? q_new : 0.));
+              Number       Ji[3][3];
+              const Number det = jacobian_inverse(a, zeta[k], Ji);
+              inverted         = inverted || !(det > 0.);
+              const Number dV  = 4 * weight[k] * det;
+              // The points' stresses, component by component (deal.II's
+              // storage order: 11, 22, 33, 12, 13, 23).
+              const double *stress[W];
+              for (unsigned int l = 0; l < W; ++l)
+                stress[l] = &elements.points[P0 + g.p0[l] + k].stress.access_raw_entry(0);
+              Number S[3][3];
+              for (unsigned int q = 0; q < 6; ++q)
+                {
+                  const Number sigma   = from_lanes([&](const unsigned int l) { return stress[l][q]; });
+                  S[row[q]][column[q]] = S[column[q]][row[q]] = dV * (q < 3 ? Number(sigma - q_new) : sigma);
+                }
               for (unsigned int i = 0; i < 3; ++i)
                 for (unsigned int c = 0; c < 3; ++c)
                   {
-                    const double r = S[i][0] * Ji[c][0] + S[i][1] * Ji[c][1] + S[i][2] * Ji[c][2];
+                    const Number r = S[i][0] * Ji[c][0] + S[i][1] * Ji[c][1] + S[i][2] * Ji[c][2];
                     F[linear_mode[c]][i] += r;
                     if (c == 0)
                       F[5][i] += zeta[k] * r;
@@ -476,7 +652,7 @@ namespace IceImpact
                       F[6][i] += zeta[k] * r;
                   }
             }
-          return !inverted;
+          return inverted;
         }
 
         /**
@@ -484,19 +660,24 @@ namespace IceImpact
          * (conjugates of the measures) and, through q_p = ũ_p - L0 a_p, on
          * the linear modes.
          */
-        static void
-        hourglass_resultants(const double (&a)[8][3], const double (&Qh)[n_hourglass], double (&F)[8][3])
+        void
+        hourglass_resultants(const Group &g, const Number (&a)[8][3], Number (&F)[8][3]) const
         {
-          double J0i[3][3];
+          Number Qh[n_hourglass];
+          for (unsigned int m = 0; m < n_hourglass; ++m)
+            Qh[m] = from_lanes([&](const unsigned int l) { return ending[g.b0 + l].Qh[m]; });
+          Number J0i[3][3];
           jacobian_inverse(a, 0., J0i);
-          const double A = norm(a[1]), B = norm(a[2]), H = norm(a[4]);
-          const double Gq[4][3] = {
-            {Qh[0], Qh[1], Qh[4] / A + Qh[5] / B}, {0, Qh[5] / H, 0}, {Qh[4] / H, 0, 0}, {Qh[2], Qh[3], Qh[6]}};
+          const Number A = norm(a[1]), B = norm(a[2]), H = norm(a[4]);
+          const Number Gq[4][3] = {{Qh[0], Qh[1], Qh[4] / A + Qh[5] / B},
+                                   {Number(0.), Qh[5] / H, Number(0.)},
+                                   {Qh[4] / H, Number(0.), Number(0.)},
+                                   {Qh[2], Qh[3], Qh[6]}};
           constexpr unsigned int modes[4] = {3, 5, 6, 7};
           for (unsigned int m = 0; m < 4; ++m)
             {
               const unsigned int p = modes[m];
-              double             sc[3];
+              Number             sc[3];
               for (unsigned int c = 0; c < 3; ++c)
                 sc[c] = J0i[c][0] * a[p][0] + J0i[c][1] * a[p][1] + J0i[c][2] * a[p][2];
               for (unsigned int i = 0; i < 3; ++i)
@@ -509,6 +690,9 @@ namespace IceImpact
         }
 
         static constexpr unsigned int max_batch_points = batch_size * max_thickness_points;
+        /** A symmetric tensor's six components (i <= j), in deal.II's storage order (access_raw_entry). */
+        static constexpr unsigned int row[6]    = {0, 1, 2, 0, 0, 1};
+        static constexpr unsigned int column[6] = {0, 1, 2, 1, 2, 2};
 
         const Material::Interface &       model;
         const ElementSettings &           settings;
@@ -524,14 +708,17 @@ namespace IceImpact
 
         /** The batch's first point and number of points. */
         unsigned int                            P0 = 0, n_pts = 0;
+        Group                                   groups[batch_size / W];
         Scratch                                 scratch[batch_size];
+        Ending                                  ending[batch_size];
         SymmetricTensor<2, 3>                   increments[max_batch_points];
         Material::PointState                    saved[max_batch_points];
         static thread_local std::vector<double> saved_history;
         KernelTotals                            totals;
       };
 
-      thread_local std::vector<double> ShellKernel::saved_history;
+      template <typename Number>
+      thread_local std::vector<double> ShellKernel<Number>::saved_history;
     } // namespace
 
 
@@ -545,9 +732,8 @@ namespace IceImpact
                                const unsigned int         begin,
                                const unsigned int         end)
     {
-      return ShellKernel(model, settings, shell, dt, nodal, elements).run(begin, end);
+      return settings.vectorized ? ShellKernel<SimdLanes>(model, settings, shell, dt, nodal, elements).run(begin, end) :
+                                   ShellKernel<double>(model, settings, shell, dt, nodal, elements).run(begin, end);
     }
-
-
   } // namespace Solver
 } // namespace IceImpact
