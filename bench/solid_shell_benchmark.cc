@@ -2,10 +2,12 @@
 // on the same plate mesh (225 x 225 x 20 mm cells, hull steel): ns per
 // element-cycle of compute_solid_shell_forces and compute_internal_forces
 // alone (kinematics, material update, hourglass, nodal forces), elastic
-// (small velocities) and plastic (every step yields).
+// (small velocities) and plastic (every step yields). 'scalar' computes
+// both one element at a time (Element/Vectorized kernel = false), the
+// reference of the kernels that compute one element per SIMD lane.
 //
 //   cmake --build build --target solid-shell-benchmark
-//   build/bench/solid-shell-benchmark [cells per side] [steps]
+//   build/bench/solid-shell-benchmark [cells per side] [steps] [scalar]
 
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
@@ -19,6 +21,7 @@
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <string>
 #include <vector>
 
 using namespace IceImpact;
@@ -55,9 +58,10 @@ namespace
 
   double
   ns_per_element_cycle(const bool shell, const double speed, const dealii::Triangulation<3> &mesh,
-                       const Material::Interface &model, const unsigned int steps)
+                       const Material::Interface &model, const unsigned int steps, const bool vectorized)
   {
-    Solver::ElementSettings    settings;
+    Solver::ElementSettings settings;
+    settings.vectorized = vectorized;
     Solver::SolidShellSettings shell_settings;
     Solver::ElementArrays      el = elements_of(mesh, model, shell, shell_settings.thickness_points);
     const unsigned int      n  = 3 * mesh.n_vertices();
@@ -91,17 +95,19 @@ main(int argc, char **argv)
 {
   const unsigned int cells = argc > 1 ? std::atoi(argv[1]) : 64;
   const unsigned int steps = argc > 2 ? std::atoi(argv[2]) : 200;
+  const bool         vectorized = !(argc > 3 && std::string(argv[3]) == "scalar");
   dealii::Triangulation<3> mesh;
   dealii::GridGenerator::subdivided_hyper_rectangle(mesh, {cells, cells, 1}, dealii::Point<3>(0, 0, 0),
                                                     dealii::Point<3>(0.225 * cells, 0.225 * cells, 0.02));
   dealii::ParameterHandler prm;
   Material::declare_parameters(prm);
   const auto steel = Material::create("j2 steel", prm);
-  std::cout << cells * cells << " elements, " << steps << " steps; ns per element-cycle\n"
+  std::cout << cells * cells << " elements, " << steps << " steps, "
+            << (vectorized ? "one element per SIMD lane" : "one element at a time") << "; ns per element-cycle\n"
             << std::setw(12) << "case" << std::setw(14) << "hexahedron" << std::setw(14)
             << "solid shell" << '\n';
   for (const auto &[name, speed] : {std::pair<const char *, double>{"elastic", 1e-3}, {"plastic", 2.}})
     std::cout << std::setw(12) << name << std::setw(14) << std::setprecision(4)
-              << ns_per_element_cycle(false, speed, mesh, *steel, steps) << std::setw(14)
-              << ns_per_element_cycle(true, speed, mesh, *steel, steps) << '\n';
+              << ns_per_element_cycle(false, speed, mesh, *steel, steps, vectorized) << std::setw(14)
+              << ns_per_element_cycle(true, speed, mesh, *steel, steps, vectorized) << '\n';
 }

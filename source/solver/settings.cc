@@ -49,11 +49,12 @@ namespace IceImpact
                         "'Hourglass modulus = tangent': perfectly plastic flow would leave the "
                         "modes without any resistance while it lasts.");
       prm.declare_entry("Vectorized kernel", "true", dealii::Patterns::Bool(),
-                        "true: the one-point hexahedra are computed as many at a time as "
-                        "the CPU has SIMD lanes for doubles (8 with AVX-512, 4 with AVX2), "
-                        "one element per lane. false: one at a time with the same "
-                        "arithmetic, the reference the vectorised kernel is tested against; "
-                        "results agree to round-off.");
+                        "true: the one-point hexahedra and the solid shells are computed as "
+                        "many at a time as the CPU has SIMD lanes for doubles (8 with "
+                        "AVX-512, 4 with AVX2), one element per lane (the solid shell's "
+                        "kinematics and resultants; its material update stays per point). "
+                        "false: one at a time with the same arithmetic, the reference the "
+                        "vectorised kernels are tested against; results agree to round-off.");
       prm.declare_entry("Bulk viscosity", "true", dealii::Patterns::Bool(),
                         "Linear + quadratic bulk viscosity to damp shock noise; its work is "
                         "reported as an energy term.");
