@@ -26,16 +26,6 @@ namespace IceImpact
         return lane_sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       }
 
-      /** out += s (u x v). */
-      template <typename Number>
-      DEAL_II_ALWAYS_INLINE inline void
-      cross(const Number (&u)[3], const Number (&v)[3], const double s, Number (&out)[3])
-      {
-        out[0] += s * (u[1] * v[2] - u[2] * v[1]);
-        out[1] += s * (u[2] * v[0] - u[0] * v[2]);
-        out[2] += s * (u[0] * v[1] - u[1] * v[0]);
-      }
-
       /**
        * The corotational frame of the element with modal coordinates @p a:
        * e3 normal to the mid-surface (a1 x a2), e1 and e2 at ±45° to the
@@ -48,7 +38,7 @@ namespace IceImpact
       local_frame(const Number (&a)[8][3], Number (&Q)[3][3])
       {
         Number n[3] = {0., 0., 0.};
-        cross(a[1], a[2], 1., n);
+        Hexahedron::cross(a[1], a[2], 1., n);
         const Number nn = norm(n);
         Number       c[3];
         const Number l1 = norm(a[1]), l2 = norm(a[2]);
@@ -64,7 +54,7 @@ namespace IceImpact
         for (unsigned int i = 0; i < 3; ++i)
           c[i] /= lc;
         Number d[3] = {0., 0., 0.};
-        cross(n, c, 1., d);
+        Hexahedron::cross(n, c, 1., d);
         for (unsigned int i = 0; i < 3; ++i)
           {
             Q[0][i] = (c[i] - d[i]) * M_SQRT1_2;

@@ -91,8 +91,9 @@ namespace IceImpact
           }
       }
 
-      inline void
-      cross(const double (&u)[3], const double (&v)[3], const double s, double (&out)[3])
+      template <typename Number>
+      DEAL_II_ALWAYS_INLINE inline void
+      cross(const Number (&u)[3], const Number (&v)[3], const double s, Number (&out)[3])
       {
         out[0] += s * (u[1] * v[2] - u[2] * v[1]);
         out[1] += s * (u[2] * v[0] - u[0] * v[2]);
