@@ -1,7 +1,9 @@
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
 
 #include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/utilities/input_error.h>
+#include <ice_impact/utilities/warnings.h>
 
 #include <algorithm>
 #include <sstream>
@@ -131,6 +133,44 @@ namespace IceImpact
     }
 
 
+    namespace
+    {
+      /**
+       * A 'single surface' interface pairs every two bodies it lists, so
+       * when it lists both bodies of a 'two surface' interface the two
+       * push on the same node-face pairs and their penalty forces add:
+       * twice the stiffness either would give. Allowed, as in LS-DYNA, but
+       * rarely meant; @p names are the interfaces of subsection "Contact".
+       */
+      void
+      warn_of_double_contact(dealii::ParameterHandler &prm, const std::vector<std::string> &names)
+      {
+        const auto listed = [&](const std::string &name) {
+          return std::find(names.begin(), names.end(), name) != names.end();
+        };
+        if (!listed("single surface") || !listed("two surface"))
+          return;
+        const auto bodies_of = [&](const std::string &interface) {
+          const ScopedSubsection scope(prm, interface);
+          return dealii::Utilities::split_string_list(prm.get("Bodies"));
+        };
+        const std::vector<std::string> self = bodies_of("single surface"), pair = bodies_of("two surface");
+        const auto in_self = [&](const std::string &body) {
+          return self == std::vector<std::string>{"all"} || std::find(self.begin(), self.end(), body) != self.end();
+        };
+        if (pair.size() != 2 || !in_self(pair[0]) || !in_self(pair[1]))
+          return;
+        std::string listed_bodies;
+        for (const std::string &body : self)
+          listed_bodies += (listed_bodies.empty() ? "" : ", ") + body;
+        warn("Contact: 'single surface' (Bodies = " + listed_bodies + ") and 'two surface' (Bodies = " +
+             pair[0] + ", " + pair[1] + ") both act between '" + pair[0] + "' and '" + pair[1] +
+             "': their penalty forces add. To leave that pair to 'two surface', list only the self-contacting bodies "
+             "in 'Contact/single surface/Bodies' (doc/running.md, 'Contact, cuts and initial velocities').");
+      }
+    } // namespace
+
+
     std::vector<std::unique_ptr<Interface>>
     create_interfaces(dealii::ParameterHandler &prm)
     {
@@ -154,6 +194,7 @@ namespace IceImpact
                   "'" + name + "' is listed twice");
           names.push_back(name);
         }
+      warn_of_double_contact(prm, names);
 
       std::vector<std::unique_ptr<Interface>> interfaces;
       for (const auto &n : names)
