@@ -709,8 +709,10 @@ namespace IceImpact
         /** The batch's first point and number of points. */
         unsigned int                            P0 = 0, n_pts = 0;
         Group                                   groups[batch_size / W];
-        Scratch                                 scratch[batch_size];
-        Ending                                  ending[batch_size];
+        // Zeroed: a lane past the end of a range reads, and discards, the
+        // slots of elements it does not hold.
+        Scratch                                 scratch[batch_size] = {};
+        Ending                                  ending[batch_size]  = {};
         SymmetricTensor<2, 3>                   increments[max_batch_points];
         Material::PointState                    saved[max_batch_points];
         static thread_local std::vector<double> saved_history;
