@@ -44,34 +44,46 @@ namespace IceImpact
     }
 
 
-    double
-    HardeningCurve::yield_stress(const double e) const
+    template <typename Number>
+    Number
+    HardeningCurve::yield_stress(const Number &e) const
     {
-      unsigned int k = 0;
-      while (k + 2 < strains.size() && e > strains[k + 1])
-        ++k;
-      return stresses[k] + slope(k) * (e - strains[k]);
+      // Segment k holds e from strains[k] on (beyond the last point the
+      // last segment continues): lane by lane the last k with e past it.
+      Number sigma = stresses[0] + slope(0) * (e - strains[0]);
+      for (unsigned int k = 1; k + 1 < strains.size(); ++k)
+        sigma = lane_select(e > strains[k], Number(stresses[k] + slope(k) * (e - strains[k])), sigma);
+      return sigma;
     }
 
 
-    double
-    HardeningCurve::plastic_increment(const double q_trial,
-                                      const double e_n,
-                                      const double G) const
+    template <typename Number>
+    Number
+    HardeningCurve::plastic_increment(const Number &q_trial, const Number &e_n, const double G) const
     {
-      unsigned int k = 0;
-      while (k + 2 < strains.size() && e_n >= strains[k + 1])
-        ++k;
-      // Walk forward while the solution lies beyond the current segment.
-      for (;; ++k)
+      // From the segment of e_n on, the first segment k whose root
+      // e of q_trial - 3G (e - e_n) = σ_k + H_k (e - e_k) lies on it (the
+      // last takes any root). Each lane takes its own segment.
+      using Mask           = typename Lanes<Number>::Mask;
+      const unsigned int last = strains.size() - 2;
+      Mask               done(false);
+      Number             increment(0.);
+      for (unsigned int k = 0; k <= last; ++k)
         {
           const double H = slope(k);
-          // On segment k: q_trial - 3G (e - e_n) = σ_k + H (e - e_k).
-          const double e = (q_trial + 3. * G * e_n - stresses[k] + H * strains[k]) / (3. * G + H);
-          const bool last = (k + 2 >= strains.size());
-          if (last || e <= strains[k + 1])
-            return e - e_n;
+          const Number e = (q_trial + 3. * G * e_n - stresses[k] + H * strains[k]) / (3. * G + H);
+          const Mask   here =
+            k == last ? Mask(!done) : Mask(!done && e_n < strains[k + 1] && e <= strains[k + 1]);
+          increment = lane_select(here, Number(e - e_n), increment);
+          done      = done || here;
         }
+      return increment;
     }
+
+
+    template double HardeningCurve::yield_stress(const double &) const;
+    template SimdLanes HardeningCurve::yield_stress(const SimdLanes &) const;
+    template double HardeningCurve::plastic_increment(const double &, const double &, double) const;
+    template SimdLanes HardeningCurve::plastic_increment(const SimdLanes &, const SimdLanes &, double) const;
   } // namespace Material
 } // namespace IceImpact

@@ -1,5 +1,7 @@
 #include <ice_impact/material/j2_steel.h>
 #include <ice_impact/utilities/input_error.h>
+#include <ice_impact/utilities/simd_lanes.h>
+#include <ice_impact/utilities/symmetric_lanes.h>
 
 #include <cmath>
 
@@ -55,37 +57,94 @@ namespace IceImpact
     }
 
 
+    namespace
+    {
+      /**
+       * The radial return of Lanes<Number>::size points at once, one per
+       * lane (Number = SimdLanes), or of one point (double) with the same
+       * arithmetic: the elastic trial σ_tr = σ + C : Δε, and where its von
+       * Mises stress q_tr exceeds σ_y(ε_eq) the deviator shrinks along its
+       * own direction, σ = σ_tr - 3 G Δγ s_tr / q_tr, Δεp = Δγ (3/2)
+       * s_tr / q_tr (doc/steel_model.md). A failed point carries no stress.
+       */
+      template <typename Number>
+      void
+      radial_return(const ElasticConstants &elastic, const HardeningCurve &curve,
+                    const SymmetricTensor<2, 3> *increments, PointState *states)
+      {
+        using L                   = Lanes<Number>;
+        constexpr unsigned int W  = L::size;
+        const auto             in = [](const auto &value) {
+          double v[W];
+          for (unsigned int l = 0; l < W; ++l)
+            v[l] = value(l);
+          return L::load(v);
+        };
+        const double G = elastic.shear_modulus, two_G = 2. * G;
+        Number       trial[6], s[6];
+        Number       volumetric = 0.;
+        for (unsigned int d = 0; d < 3; ++d)
+          volumetric += in([&](const unsigned int l) { return increments[l].access_raw_entry(d); });
+        volumetric = elastic.lame_lambda * volumetric;
+        for (unsigned int k = 0; k < 6; ++k)
+          {
+            trial[k] = in([&](const unsigned int l) { return states[l].stress.access_raw_entry(k); }) +
+                       two_G * in([&](const unsigned int l) { return increments[l].access_raw_entry(k); });
+            if (k < 3)
+              trial[k] += volumetric;
+          }
+        const Number mean = (trial[0] + trial[1] + trial[2]) / 3.;
+        for (unsigned int k = 0; k < 6; ++k)
+          s[k] = k < 3 ? Number(trial[k] - mean) : trial[k];
+        const Number q_trial = lane_sqrt(1.5 * SymmetricLanes::contract(s, s));
+        const Number e_n     = in([&](const unsigned int l) { return states[l].equivalent_plastic_strain; });
+        const auto   elastic_step = q_trial <= curve.yield_stress(e_n);
+
+        Number dgamma(0.), shrink(1.), flow(0.);
+        if (!all_lanes(elastic_step))
+          {
+            // Elastic lanes compute numbers they do not keep.
+            dgamma = curve.plastic_increment(q_trial, e_n, G);
+            shrink = 1. - 3. * G * dgamma / q_trial;
+            flow   = 1.5 * dgamma / q_trial;
+          }
+        for (unsigned int l = 0; l < W; ++l)
+          {
+            PointState &state = states[l];
+            if (state.failed)
+              state.stress = SymmetricTensor<2, 3>();
+            else if (lane_set(elastic_step, l))
+              for (unsigned int k = 0; k < 6; ++k)
+                state.stress.access_raw_entry(k) = L::get(trial[k], l);
+            else
+              {
+                const double s_l = L::get(shrink, l), flow_l = L::get(flow, l);
+                for (unsigned int k = 0; k < 6; ++k)
+                  {
+                    const double deviator = L::get(s[k], l);
+                    state.stress.access_raw_entry(k) = L::get(trial[k], l) - (1. - s_l) * deviator;
+                    state.plastic_strain.access_raw_entry(k) += flow_l * deviator;
+                  }
+                state.equivalent_plastic_strain += L::get(dgamma, l);
+              }
+          }
+      }
+    } // namespace
+
+
     void
     J2Steel::update_stresses(const dealii::ArrayView<const SymmetricTensor<2, 3>> &increments,
                              const dealii::ArrayView<PointState> &states,
                              const HistoryView &) const
     {
       AssertDimension(increments.size(), states.size());
-      const double G = elastic.shear_modulus;
-      for (unsigned int q = 0; q < states.size(); ++q)
-        {
-          PointState &state = states[q];
-          if (state.failed)
-            {
-              state.stress = SymmetricTensor<2, 3>();
-              continue;
-            }
-          const SymmetricTensor<2, 3> trial = elastic.elastic_predictor(state.stress, increments[q]);
-          const SymmetricTensor<2, 3> s     = dealii::deviator(trial);
-          const double                q_tr  = std::sqrt(1.5 * (s * s));
-          if (q_tr <= curve->yield_stress(state.equivalent_plastic_strain))
-            {
-              state.stress = trial;
-              continue;
-            }
-          const double dgamma = curve->plastic_increment(q_tr, state.equivalent_plastic_strain, G);
-          // Radial return: the deviator shrinks along its own direction,
-          // Δεp = Δγ (3/2) s_tr / q_tr.
-          const double shrink = 1. - 3. * G * dgamma / q_tr;
-          state.stress        = trial - (1. - shrink) * s;
-          state.plastic_strain += (1.5 * dgamma / q_tr) * s;
-          state.equivalent_plastic_strain += dgamma;
-        }
+      constexpr unsigned int W = Lanes<SimdLanes>::size;
+      const unsigned int     n = states.size();
+      unsigned int           q = 0;
+      for (; q + W <= n; q += W)
+        radial_return<SimdLanes>(elastic, *curve, &increments[q], &states[q]);
+      for (; q < n; ++q)
+        radial_return<double>(elastic, *curve, &increments[q], &states[q]);
     }
 
 

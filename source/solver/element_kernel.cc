@@ -6,7 +6,7 @@
 #include <ice_impact/solver/hexahedron.h>
 
 #include "hourglass_modulus.h"
-#include "symmetric_lanes.h"
+#include <ice_impact/utilities/symmetric_lanes.h>
 #include "tensile_damage.h"
 
 #include <algorithm>

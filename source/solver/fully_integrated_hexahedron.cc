@@ -13,7 +13,7 @@
 #include <ice_impact/solver/hexahedron.h>
 #include <ice_impact/utilities/input_error.h>
 
-#include "symmetric_lanes.h"
+#include <ice_impact/utilities/symmetric_lanes.h>
 #include "tensile_damage.h"
 
 #include <algorithm>

@@ -6,7 +6,7 @@
 
 #include <ice_impact/utilities/simd_lanes.h>
 
-#include "symmetric_lanes.h"
+#include <ice_impact/utilities/symmetric_lanes.h>
 
 namespace IceImpact
 {

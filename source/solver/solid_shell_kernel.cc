@@ -41,20 +41,6 @@ namespace IceImpact
       };
 
 
-      /** Lane @p l of a comparison's result. */
-      DEAL_II_ALWAYS_INLINE inline bool
-      lane_set(const bool mask, const unsigned int)
-      {
-        return mask;
-      }
-
-      DEAL_II_ALWAYS_INLINE inline bool
-      lane_set(const SimdLanes::mask_type &mask, const unsigned int l)
-      {
-        return mask[l];
-      }
-
-
       /**
        * The kernel of compute_solid_shell_forces() for one range, in
        * batches of elements whose thickness points are contiguous: the
@@ -388,51 +374,78 @@ namespace IceImpact
                                 dealii::make_array_view(&elements.points[P0], &elements.points[P0] + n_pts),
                                 {elements.point_history_row(P0), stride});
           if (shell.thickness_iterations > 0)
-            for (unsigned int b = 0; b < n; ++b)
-              if (scratch[b].active)
-                uniform_thickness_stress(first + b, scratch[b]);
+            uniform_thickness_stress(first, n);
           totals.material_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
 
         /**
          * Plastic points: the thickness stress is no longer linear in d_k;
-         * secant iterations with the elastic modulus make it uniform.
+         * secant iterations with the elastic modulus make it uniform. The
+         * batch's elements that still iterate are updated together, their
+         * points gathered into one call (one point per lane).
          */
         void
-        uniform_thickness_stress(const unsigned int e, const Scratch &s)
+        uniform_thickness_stress(const unsigned int first, const unsigned int n)
         {
-          const unsigned int    p0      = elements.first_point[e] - P0;
-          Material::PointState *points  = &elements.points[P0 + p0];
-          bool                  plastic = false;
-          for (unsigned int k = 0; k < shell.thickness_points; ++k)
-            plastic |= points[k].equivalent_plastic_strain > saved[p0 + k].equivalent_plastic_strain;
-          if (!plastic)
-            return;
-          for (unsigned int it = 0; it < shell.thickness_iterations; ++it)
+          const unsigned int T = shell.thickness_points;
+          unsigned int       iterating[batch_size], n_iterating = 0;
+          for (unsigned int b = 0; b < n; ++b)
+            if (scratch[b].active)
+              {
+                const unsigned int p0      = elements.first_point[first + b] - P0;
+                bool               plastic = false;
+                for (unsigned int k = 0; k < T; ++k)
+                  plastic |= elements.points[P0 + p0 + k].equivalent_plastic_strain >
+                             saved[p0 + k].equivalent_plastic_strain;
+                if (plastic)
+                  iterating[n_iterating++] = b;
+              }
+          gathered_history.resize(static_cast<std::size_t>(max_batch_points) * stride);
+          for (unsigned int it = 0; it < shell.thickness_iterations && n_iterating > 0; ++it)
             {
-              double mean = 0, scale = 0;
-              for (unsigned int k = 0; k < shell.thickness_points; ++k)
+              unsigned int n_next = 0;
+              for (unsigned int j = 0; j < n_iterating; ++j)
                 {
-                  mean += s.point_volume[k] * points[k].stress[2][2];
-                  scale = std::max(scale, points[k].stress.norm());
+                  const unsigned int          b      = iterating[j];
+                  const unsigned int          p0     = elements.first_point[first + b] - P0;
+                  const Material::PointState *points = &elements.points[P0 + p0];
+                  double                      mean = 0, scale = 0;
+                  for (unsigned int k = 0; k < T; ++k)
+                    {
+                      mean += scratch[b].point_volume[k] * points[k].stress[2][2];
+                      scale = std::max(scale, points[k].stress.norm());
+                    }
+                  mean /= scratch[b].mid_volume;
+                  double worst = 0;
+                  for (unsigned int k = 0; k < T; ++k)
+                    worst = std::max(worst, std::abs(points[k].stress[2][2] - mean));
+                  if (worst <= 1e-6 * scale)
+                    continue;
+                  const unsigned int g0 = n_next * T;
+                  for (unsigned int k = 0; k < T; ++k)
+                    {
+                      increments[p0 + k][2][2] -= (points[k].stress[2][2] - mean) / M;
+                      gathered_increments[g0 + k] = increments[p0 + k];
+                      gathered_points[g0 + k]     = saved[p0 + k];
+                    }
+                  std::copy_n(saved_history.begin() + static_cast<std::size_t>(p0) * stride, T * stride,
+                              gathered_history.begin() + static_cast<std::size_t>(g0) * stride);
+                  iterating[n_next++] = b;
                 }
-              mean /= s.mid_volume;
-              double worst = 0;
-              for (unsigned int k = 0; k < shell.thickness_points; ++k)
-                worst = std::max(worst, std::abs(points[k].stress[2][2] - mean));
-              if (worst <= 1e-6 * scale)
+              n_iterating = n_next;
+              if (n_iterating == 0)
                 break;
-              for (unsigned int k = 0; k < shell.thickness_points; ++k)
+              const unsigned int n_gathered = n_iterating * T;
+              model.update_stresses(dealii::make_array_view(gathered_increments, gathered_increments + n_gathered),
+                                    dealii::make_array_view(gathered_points, gathered_points + n_gathered),
+                                    {gathered_history.data(), stride});
+              for (unsigned int j = 0; j < n_iterating; ++j)
                 {
-                  increments[p0 + k][2][2] -= (points[k].stress[2][2] - mean) / M;
-                  points[k] = saved[p0 + k];
+                  const unsigned int p = elements.first_point[first + iterating[j]];
+                  std::copy_n(gathered_points + j * T, T, &elements.points[p]);
+                  std::copy_n(gathered_history.begin() + static_cast<std::size_t>(j * T) * stride, T * stride,
+                              elements.point_history.begin() + static_cast<std::size_t>(p) * stride);
                 }
-              std::copy(saved_history.begin() + static_cast<std::size_t>(p0) * stride,
-                        saved_history.begin() + static_cast<std::size_t>(p0 + shell.thickness_points) * stride,
-                        elements.point_history.begin() + static_cast<std::size_t>(P0 + p0) * stride);
-              model.update_stresses(dealii::make_array_view(increments + p0, increments + p0 + shell.thickness_points),
-                                    dealii::make_array_view(points, points + shell.thickness_points),
-                                    {elements.point_history_row(P0 + p0), stride});
             }
         }
 
@@ -716,11 +729,17 @@ namespace IceImpact
         SymmetricTensor<2, 3>                   increments[max_batch_points];
         Material::PointState                    saved[max_batch_points];
         static thread_local std::vector<double> saved_history;
+        /** The points of the elements that still iterate, gathered for one material update. */
+        SymmetricTensor<2, 3>                   gathered_increments[max_batch_points];
+        Material::PointState                    gathered_points[max_batch_points];
+        static thread_local std::vector<double> gathered_history;
         KernelTotals                            totals;
       };
 
       template <typename Number>
       thread_local std::vector<double> ShellKernel<Number>::saved_history;
+      template <typename Number>
+      thread_local std::vector<double> ShellKernel<Number>::gathered_history;
     } // namespace
 
 

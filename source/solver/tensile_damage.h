@@ -11,7 +11,7 @@
 
 #include <algorithm>
 
-#include "symmetric_lanes.h"
+#include <ice_impact/utilities/symmetric_lanes.h>
 
 namespace IceImpact
 {

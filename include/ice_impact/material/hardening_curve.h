@@ -1,5 +1,7 @@
 #pragma once
 
+#include <ice_impact/utilities/simd_lanes.h>
+
 #include <string>
 #include <vector>
 
@@ -25,17 +27,23 @@ namespace IceImpact
        */
       HardeningCurve(const std::vector<std::vector<double>> &rows, const std::string &entry);
 
-      double
-      yield_stress(const double eq_plastic_strain) const;
+      /**
+       * σ_y(ε_eq), for one point (Number = double) or one per SIMD lane
+       * (SimdLanes), with the same arithmetic.
+       */
+      template <typename Number>
+      Number
+      yield_stress(const Number &eq_plastic_strain) const;
 
       /**
        * Exact radial-return increment Δγ for a trial von Mises stress
        * q_trial > σ_y(ε_n): the root of q_trial - 3 G Δγ = σ_y(ε_n + Δγ),
-       * found segment by segment (the equation is linear on each one).
+       * found segment by segment (the equation is linear on each one);
+       * Number as for yield_stress().
        */
-      double
-      plastic_increment(const double q_trial,
-                        const double eq_plastic_strain,
+      template <typename Number>
+      Number
+      plastic_increment(const Number &q_trial, const Number &eq_plastic_strain,
                         const double shear_modulus) const;
 
     private:

@@ -158,6 +158,32 @@ namespace IceImpact
     return result;
   }
 
+  /** Lane @p l of a comparison's result. */
+  DEAL_II_ALWAYS_INLINE inline bool
+  lane_set(const bool mask, const unsigned int)
+  {
+    return mask;
+  }
+
+  DEAL_II_ALWAYS_INLINE inline bool
+  lane_set(const SimdLanes::mask_type &mask, const unsigned int l)
+  {
+    return mask[l];
+  }
+
+  /** Whether every lane of @p mask is set. */
+  DEAL_II_ALWAYS_INLINE inline bool
+  all_lanes(const bool mask)
+  {
+    return mask;
+  }
+
+  DEAL_II_ALWAYS_INLINE inline bool
+  all_lanes(const SimdLanes::mask_type &mask)
+  {
+    return std::experimental::all_of(mask);
+  }
+
   /** Whether any lane of @p mask is set. */
   DEAL_II_ALWAYS_INLINE inline bool
   any_lane(const bool mask)
