@@ -15,8 +15,10 @@
 // 0.5 %, and the account's error equal to an independent one -- the
 // scheme's kinetic energy from the nodal velocities plus the strain energy
 // of the element stresses -- within 0.1 % of the impact energy; for the
-// penalty method (the default) the same energy checks and no energy created
-// by the contact. On 2 ranks the contact face is the partition boundary;
+// penalty method (the default) the same energy checks, no energy created
+// by the contact and at most 3 % kept by it between the bars; and bars
+// twice as long at ν = 0.3 through the penalty contact: velocities within
+// 10 % of v0 of the theory, the contact time within 10 %. On 2 ranks the contact face is the partition boundary;
 // reference there: the serial run.
 
 #include <deal.II/base/mpi.h>
@@ -52,7 +54,7 @@ namespace
 
   Result
   run(const MPI_Comm communicator, const std::string &interface, const std::string &method,
-      const bool bulk_viscosity)
+      const bool bulk_viscosity, const double nu = 0, const double scale = 1)
   {
     const bool plate = interface == "rigid plate";
     dealii::ParameterHandler prm;
@@ -70,7 +72,7 @@ namespace
         end
         subsection rigid plate
           # Where the long bar's end would be, facing the short bar.
-          set Point = )" + std::to_string(L_s + gap) + R"(, 0, 0
+          set Point = )" + std::to_string(scale * L_s + gap) + R"(, 0, 0
           set Normal = -1, 0, 0
           set Velocity = 0, 0, 0
           set Method = )" + method + R"(
@@ -78,7 +80,7 @@ namespace
       end
     )");
     std::vector<Solver::Body> bodies(plate ? 1 : 2);
-    const double              x0[2] = {0, L_s + gap}, length[2] = {L_s, L_l};
+    const double              x0[2] = {0, scale * L_s + gap}, length[2] = {scale * L_s, scale * L_l};
     for (unsigned int k = 0; k < bodies.size(); ++k)
       {
         bodies[k].name = k == 0 ? "short" : "long";
@@ -87,7 +89,7 @@ namespace
           *mesh, {static_cast<unsigned int>(std::lround(length[k] / h)), 2, 2},
           dealii::Point<3>(x0[k], 0, 0), dealii::Point<3>(x0[k] + length[k], a, a));
         bodies[k].mesh     = mesh;
-        bodies[k].material = testing::linear_elastic(E, 0, rho);
+        bodies[k].material = testing::linear_elastic(E, nu, rho);
       }
     bodies[0].boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({v0, 0., 0.});
     std::vector<std::shared_ptr<Contact::Interface>> interfaces;
@@ -97,7 +99,7 @@ namespace
     element.bulk_viscosity = bulk_viscosity;
     Solver::TimeSettings time;
     const double         c = std::sqrt(E / rho);
-    time.end_time          = gap / v0 + 3 * L_s / c;
+    time.end_time          = gap / v0 + 3 * scale * L_s / c;
     Solver::ExplicitSolver solver(communicator, bodies, interfaces, element, time);
     solver.setup();
 
@@ -114,7 +116,7 @@ namespace
         // On the long bar (or the plate): the opposite of the short bar's.
         double      force = 0;
         for (unsigned int i = 0; i < X.locally_owned_size(); i += 3)
-          if (X.local_element(i) < L_s + gap / 2)
+          if (X.local_element(i) < scale * L_s + gap / 2)
             force -= f.local_element(i);
         force = dealii::Utilities::MPI::sum(force, communicator);
         r.force.push_back(force);
@@ -203,6 +205,17 @@ main(int argc, char **argv)
               check(r.contact_energy >= -1e-3 * r.kinetic0,
                     what + ": the contact creates no energy (its work " +
                       fmt(r.contact_energy / r.kinetic0, 1) + " of the impact energy)");
+              // Frictionless and undamped, the penalty springs return what
+              // they store once the bars part. A node on the edge of the
+              // long bar's end face lies in the plane of its side face; if
+              // that plane's tilts were counted, its contact would drop and
+              // come back as a deep one held by the penetration offset
+              // (doc/formulation.md, "Node-to-surface contact"): with bulk
+              // viscosity the bars then stuck together, 34 % of the impact
+              // energy lost in the contact.
+              if (method == "penalty" && !plate)
+                check(r.contact_energy <= 0.03 * r.kinetic0,
+                      what + ": the frictionless penalty contact keeps at most 3 % of the impact energy");
               if (method == "kinematic")
                 {
                   const double duration = r.contact_end - r.contact_start;
@@ -237,5 +250,24 @@ main(int argc, char **argv)
                     what + ": 1 and " + std::to_string(n_ranks) +
                       " ranks: contact force history within 1e-6 of its peak");
         }
+  // Bars twice as long at ν = 0.3: the end faces bulge, and the nodes on
+  // their edges sit in the planes of the other bar's side faces. The
+  // penalty layer's compliance (doc/formulation.md, "Why: the penalty's
+  // compliance") allows 10 % of v0 and of the contact time here.
+  for (const bool viscosity : {false, true})
+    {
+      const Result      r    = run(MPI_COMM_WORLD, "two surface", "penalty", viscosity, 0.3, 2);
+      const std::string what = std::string("two surface, penalty, nu = 0.3, bars of 1 and 2 m") +
+                               (viscosity ? ", bulk viscosity" : ", no bulk viscosity");
+      if (rank == 0)
+        {
+          check(std::abs(r.v_short) <= 0.1 * v0 && std::abs(r.v_long - v0 * L_s / L_l) <= 0.1 * v0,
+                what + ": short bar " + fmt(r.v_short, 2) + " m/s (theory 0), long bar " + fmt(r.v_long, 2) +
+                  " m/s (theory 0.5, within 10 % of v0)");
+          check(testing::relatively_close(r.contact_end - r.contact_start, 4 * L_s / c, 0.1),
+                what + ": contact lasts " + fmt((r.contact_end - r.contact_start) * 1e6, 3) +
+                  " us at half force, 2 L_s/c = " + fmt(4 * L_s / c * 1e6, 3) + " us (within 10 %)");
+        }
+    }
   return rank == 0 ? testing::finish() : 0;
 }

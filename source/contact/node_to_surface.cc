@@ -106,10 +106,17 @@ namespace IceImpact
       // -d_max < g < 0), the shallowest decides -- unless the node lies in
       // front of a face that is nearer still: then it is outside the other
       // body, e.g. just below its bottom edge but within the projection
-      // tolerance of its side face. Gaps within round-off of zero count
-      // neither way: at an edge of the other body the node also lies in
-      // the plane of the side face, and must be pushed out through the face
-      // it entered.
+      // tolerance of its side face. Gaps within a band about zero count
+      // neither way: at an edge of the other body the node may also lie in
+      // the plane of a side face (bodies of one cross-section meeting end
+      // to end), and must be pushed out through the face it entered. A
+      // deforming side face tilts, so the node is found in front of it or
+      // behind it by more than round-off (6e-11 m at 50 mm faces in test
+      // two_bar_unequal); counted, the side face would be chosen or the
+      // node judged outside, and its contact would drop for a step and come
+      // back as a new, deep one that the penetration offset only holds. So
+      // the band is 1e-6 of the face size, not round-off (doc/formulation.md,
+      // "Node-to-surface penalty contact").
       const double *x      = positions.begin() + slaves[s];
       double        best   = -std::numeric_limits<double>::infinity();
       double        front  = std::numeric_limits<double>::infinity();
@@ -128,11 +135,12 @@ namespace IceImpact
           const Projection p = project(x, xa);
           if (!p.inside)
             continue;
-          if (on_a_face && std::abs(p.gap) <= 1e-9 * size)
+          const double band = 1e-6 * size;
+          if (on_a_face && std::abs(p.gap) <= band)
             *on_a_face = true;
-          if (p.gap > 1e-9 * size)
+          if (p.gap > band)
             front = std::min(front, p.gap);
-          else if (p.gap < -1e-9 * size && p.gap > best && p.gap > -depth)
+          else if (p.gap < -band && p.gap > best && p.gap > -depth)
             {
               best   = p.gap;
               chosen = candidates[c];
