@@ -9,6 +9,7 @@
 #include <ice_impact/solver/solid_shell_kernel.h>
 #include <ice_impact/utilities/simd_lanes.h>
 
+#include "solid_shell_batch_update.h"
 #include "solid_shell_frame.h"
 
 #include <algorithm>
@@ -79,10 +80,9 @@ namespace IceImpact
           , G(elastic.shear_modulus)
           , E_plane(elastic.youngs_modulus / (1 - elastic.poissons_ratio * elastic.poissons_ratio))
           , finite(settings.finite_deformation)
-          , stride(elements.history_stride)
+          , batch(model, elements, shell)
         {
           SolidShell::gauss_rule(shell.thickness_points, zeta, weight);
-          saved_history.resize(static_cast<std::size_t>(max_batch_points) * stride);
         }
 
         KernelTotals
@@ -91,7 +91,8 @@ namespace IceImpact
           for (unsigned int first = begin; first < end; first += batch_size)
             {
               const unsigned int n = std::min(batch_size, end - first);
-              save_batch(first, n);
+              batch.save(first, n);
+              P0 = batch.first_point();
               for (unsigned int b0 = 0; b0 < n; b0 += W)
                 if (start_group(groups[b0 / W], first, b0, n))
                   kinematics(groups[b0 / W]);
@@ -139,21 +140,6 @@ namespace IceImpact
           AssertThrow(elastic != nullptr, dealii::ExcMessage("the solid-shell element needs a material model with "
                                                              "isotropic elasticity"));
           return *elastic;
-        }
-
-        /** The batch's points as they were at the step's start, for the secant iterations. */
-        void
-        save_batch(const unsigned int first, const unsigned int n)
-        {
-          const unsigned int last = first + n - 1;
-          P0                      = elements.first_point[first];
-          const unsigned int P1   = elements.first_point[last] + elements.n_points[last];
-          n_pts                   = P1 - P0;
-          AssertThrow(n_pts == n * shell.thickness_points, dealii::ExcMessage("solid-shell points are not contiguous"));
-          std::copy(elements.points.begin() + P0, elements.points.begin() + P1, saved);
-          std::copy(elements.point_history.begin() + static_cast<std::size_t>(P0) * stride,
-                    elements.point_history.begin() + static_cast<std::size_t>(P1) * stride,
-                    saved_history.begin());
         }
 
         /**
@@ -288,7 +274,7 @@ namespace IceImpact
               const Number trace = de[k][0] + de[k][1] + de[k][2];
               volumetric_increment += dV * trace;
               // Elastic trial thickness stress, for the enhanced strain below.
-              saved33[k] = from_lanes([&](const unsigned int l) { return saved[g.p0[l] + k].stress[2][2]; });
+              saved33[k] = from_lanes([&](const unsigned int l) { return batch.saved(g.p0[l] + k).stress[2][2]; });
               sigma33_sum += dV * (saved33[k] + lambda * trace + 2 * G * de[k][2]);
             }
           inverted = inverted || !(volume > 0.);
@@ -365,88 +351,13 @@ namespace IceImpact
               scratch[g.b0 + l].bulk_viscosity = Lane::get(q, l);
         }
 
-        /** Stage 2: the material update at every thickness point of the batch, one call. */
+        /** Stage 2: the material update at every thickness point of the batch. */
         void
         update_materials(const unsigned int first, const unsigned int n)
         {
           const auto start = std::chrono::steady_clock::now();
-          model.update_stresses(dealii::make_array_view(increments, increments + n_pts),
-                                dealii::make_array_view(&elements.points[P0], &elements.points[P0] + n_pts),
-                                {elements.point_history_row(P0), stride});
-          if (shell.thickness_iterations > 0)
-            uniform_thickness_stress(first, n);
+          batch.update(first, n, increments, scratch);
           totals.material_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        }
-
-        /**
-         * Plastic points: the thickness stress is no longer linear in d_k;
-         * secant iterations with the elastic modulus make it uniform. The
-         * batch's elements that still iterate are updated together, their
-         * points gathered into one call (one point per lane).
-         */
-        void
-        uniform_thickness_stress(const unsigned int first, const unsigned int n)
-        {
-          const unsigned int T = shell.thickness_points;
-          unsigned int       iterating[batch_size], n_iterating = 0;
-          for (unsigned int b = 0; b < n; ++b)
-            if (scratch[b].active)
-              {
-                const unsigned int p0      = elements.first_point[first + b] - P0;
-                bool               plastic = false;
-                for (unsigned int k = 0; k < T; ++k)
-                  plastic |= elements.points[P0 + p0 + k].equivalent_plastic_strain >
-                             saved[p0 + k].equivalent_plastic_strain;
-                if (plastic)
-                  iterating[n_iterating++] = b;
-              }
-          gathered_history.resize(static_cast<std::size_t>(max_batch_points) * stride);
-          for (unsigned int it = 0; it < shell.thickness_iterations && n_iterating > 0; ++it)
-            {
-              unsigned int n_next = 0;
-              for (unsigned int j = 0; j < n_iterating; ++j)
-                {
-                  const unsigned int          b      = iterating[j];
-                  const unsigned int          p0     = elements.first_point[first + b] - P0;
-                  const Material::PointState *points = &elements.points[P0 + p0];
-                  double                      mean = 0, scale = 0;
-                  for (unsigned int k = 0; k < T; ++k)
-                    {
-                      mean += scratch[b].point_volume[k] * points[k].stress[2][2];
-                      scale = std::max(scale, points[k].stress.norm());
-                    }
-                  mean /= scratch[b].mid_volume;
-                  double worst = 0;
-                  for (unsigned int k = 0; k < T; ++k)
-                    worst = std::max(worst, std::abs(points[k].stress[2][2] - mean));
-                  if (worst <= 1e-6 * scale)
-                    continue;
-                  const unsigned int g0 = n_next * T;
-                  for (unsigned int k = 0; k < T; ++k)
-                    {
-                      increments[p0 + k][2][2] -= (points[k].stress[2][2] - mean) / M;
-                      gathered_increments[g0 + k] = increments[p0 + k];
-                      gathered_points[g0 + k]     = saved[p0 + k];
-                    }
-                  std::copy_n(saved_history.begin() + static_cast<std::size_t>(p0) * stride, T * stride,
-                              gathered_history.begin() + static_cast<std::size_t>(g0) * stride);
-                  iterating[n_next++] = b;
-                }
-              n_iterating = n_next;
-              if (n_iterating == 0)
-                break;
-              const unsigned int n_gathered = n_iterating * T;
-              model.update_stresses(dealii::make_array_view(gathered_increments, gathered_increments + n_gathered),
-                                    dealii::make_array_view(gathered_points, gathered_points + n_gathered),
-                                    {gathered_history.data(), stride});
-              for (unsigned int j = 0; j < n_iterating; ++j)
-                {
-                  const unsigned int p = elements.first_point[first + iterating[j]];
-                  std::copy_n(gathered_points + j * T, T, &elements.points[p]);
-                  std::copy_n(gathered_history.begin() + static_cast<std::size_t>(j * T) * stride, T * stride,
-                              elements.point_history.begin() + static_cast<std::size_t>(p) * stride);
-                }
-            }
         }
 
         /** Thickness means (local frame) of an element's points, for failure and output. */
@@ -499,10 +410,10 @@ namespace IceImpact
           for (unsigned int k = 0; k < shell.thickness_points; ++k)
             {
               stress_work += s.point_volume[k] * 0.5 *
-                             ((saved[p0 + k].stress + (fails ? SymmetricTensor<2, 3>() : points[k].stress)) *
+                             ((batch.saved(p0 + k).stress + (fails ? SymmetricTensor<2, 3>() : points[k].stress)) *
                               increments[p0 + k]);
               plastic_work +=
-                s.point_volume[k] * (points[k].stress * (points[k].plastic_strain - saved[p0 + k].plastic_strain));
+                s.point_volume[k] * (points[k].stress * (points[k].plastic_strain - batch.saved(p0 + k).plastic_strain));
             }
           elements.internal_energy[e] += stress_work;
           elements.plastic_energy[e] += plastic_work;
@@ -716,30 +627,19 @@ namespace IceImpact
         const Material::ElasticConstants &elastic;
         const double                      M, lambda, G, E_plane;
         const bool                        finite;
-        const unsigned int                stride;
         double                            zeta[max_thickness_points], weight[max_thickness_points];
 
-        /** The batch's first point and number of points. */
-        unsigned int                            P0 = 0, n_pts = 0;
+        ShellBatchUpdate<batch_size>            batch;
+        /** The batch's first point. */
+        unsigned int                            P0 = 0;
         Group                                   groups[batch_size / W];
         // Zeroed: a lane past the end of a range reads, and discards, the
         // slots of elements it does not hold.
         Scratch                                 scratch[batch_size] = {};
         Ending                                  ending[batch_size]  = {};
         SymmetricTensor<2, 3>                   increments[max_batch_points];
-        Material::PointState                    saved[max_batch_points];
-        static thread_local std::vector<double> saved_history;
-        /** The points of the elements that still iterate, gathered for one material update. */
-        SymmetricTensor<2, 3>                   gathered_increments[max_batch_points];
-        Material::PointState                    gathered_points[max_batch_points];
-        static thread_local std::vector<double> gathered_history;
         KernelTotals                            totals;
       };
-
-      template <typename Number>
-      thread_local std::vector<double> ShellKernel<Number>::saved_history;
-      template <typename Number>
-      thread_local std::vector<double> ShellKernel<Number>::gathered_history;
     } // namespace
 
 
