@@ -184,7 +184,7 @@ namespace IceImpact
       /**
        * The face that slave @p s has entered (-1 if none), and where; if
        * @p on_a_face is given, it is set when the node lies on a face
-       * (gap within round-off of zero).
+       * (gap within 1e-6 of the face size of zero).
        */
       int
       entered_face(const unsigned int s, Projection &point, bool *on_a_face = nullptr) const
