@@ -168,13 +168,16 @@ namespace IceImpact
       const double               M;
       const unsigned int         stride;
       /** The batch's first point and number of points. */
-      unsigned int                         P0 = 0, n_pts = 0;
-      Material::PointState                 saved_points[max_batch_points];
-      static inline thread_local std::vector<double> saved_history;
+      unsigned int P0 = 0, n_pts = 0;
+      // Buffers of the thread, not of the object: the kernel makes one
+      // object per call (per element range and step), and arrays of point
+      // states as members would be constructed, 86 KB, in every call.
+      static inline thread_local Material::PointState          saved_points[max_batch_points];
+      static inline thread_local std::vector<double>           saved_history;
       /** The points of the elements that still iterate, gathered for one material update. */
-      dealii::SymmetricTensor<2, 3>                  gathered_increments[max_batch_points];
-      Material::PointState                           gathered_points[max_batch_points];
-      static inline thread_local std::vector<double> gathered_history;
+      static inline thread_local dealii::SymmetricTensor<2, 3> gathered_increments[max_batch_points];
+      static inline thread_local Material::PointState          gathered_points[max_batch_points];
+      static inline thread_local std::vector<double>           gathered_history;
     };
   } // namespace Solver
 } // namespace IceImpact
