@@ -5,6 +5,8 @@
 // with <name>.output, and exits non-zero if any check against an independent
 // reference failed, so a failing check fails the run even before the diff.
 
+#include <mpi.h>
+
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -14,10 +16,22 @@
 
 namespace testing
 {
+  /**
+   * The log file "output", opened by MPI rank 0 only: every other rank gets a
+   * stream that was never opened and so discards what it is given. (Opening
+   * the file on every rank truncated rank 0's lines whenever another rank
+   * reached finish() later.)
+   */
   inline std::ofstream &
   log()
   {
-    static std::ofstream file("output");
+    static std::ofstream file = [] {
+      int initialised = 0, rank = 0;
+      MPI_Initialized(&initialised);
+      if (initialised)
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+      return rank == 0 ? std::ofstream("output") : std::ofstream();
+    }();
     return file;
   }
 
