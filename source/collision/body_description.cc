@@ -147,7 +147,8 @@ namespace IceImpact
     std::string
     BodyDescription::summary() const
     {
-      return shape_name + ", " + material_name;
+      const std::string mesh = shape->summary();
+      return shape_name + ", " + material_name + (mesh.empty() ? "" : "; " + mesh);
     }
 
 

@@ -1,22 +1,23 @@
-#include <deal.II/grid/grid_in.h>
 #include <deal.II/grid/grid_tools.h>
 
+#include <ice_impact/geometry/imported_mesh.h>
 #include <ice_impact/geometry/shape.h>
 #include <ice_impact/utilities/input_error.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace IceImpact
 {
   namespace Geometry
   {
     /**
-     * A hexahedral mesh read from a Gmsh .msh file (formats 2 and 4, via
-     * deal.II's GridIn). Physical surface tags become boundary ids, physical
-     * volume tags are ignored (the body has one material). Optionally scaled
-     * and shifted.
+     * A hexahedral mesh read from a file: Gmsh (.msh), Abaqus (.inp) or VTK
+     * XML (.vtu). The file's parts (physical volumes, element sets, cell-data
+     * values) are the body's components with their names; its tagged
+     * surfaces are boundary ids (doc/running.md, "Meshes from files").
+     * Optionally scaled and shifted. The file is read when the parameters are
+     * parsed, so that its components are known to the rest of the input and
+     * a bad file is reported before anything runs.
      */
     class MeshFile : public Shape
     {
@@ -25,8 +26,21 @@ namespace IceImpact
       declare_parameters(dealii::ParameterHandler &prm)
       {
         prm.declare_entry("File", "", dealii::Patterns::Anything(),
-                          "Gmsh .msh file with hexahedra only (relative to the working "
-                          "directory).");
+                          "Mesh file of 8-node hexahedra (relative to the working directory): "
+                          "Gmsh ASCII 2.2 or 4.1 (.msh; physical volumes are the components, "
+                          "named from $PhysicalNames; physical surface tags are boundary ids), "
+                          "Abaqus input (.inp; the element sets of *SOLID SECTION, else of "
+                          "*ELEMENT, are the components; *SURFACE sets are boundary ids 1, 2, "
+                          "... in the order of the file), or VTK XML unstructured grid (.vtu; "
+                          "see 'Component data array').");
+        prm.declare_entry("Format", "from extension",
+                          dealii::Patterns::Selection("from extension|gmsh|abaqus|vtu"),
+                          "Format of 'File': 'from extension' (.msh gmsh, .inp abaqus, .vtu "
+                          "vtu) or named.");
+        prm.declare_entry("Component data array", "MaterialID", dealii::Patterns::Anything(),
+                          "For .vtu files: the integer cell-data array whose values are the "
+                          "components of the hexahedra (in ascending order) and the boundary "
+                          "ids of the quadrilaterals; without it the mesh is one component.");
         prm.declare_entry("Scale", "1", dealii::Patterns::Double(),
                           "Factor applied to the coordinates (e.g. 0.001 for mm).");
         prm.declare_entry("Shift", "0, 0, 0",
@@ -37,64 +51,70 @@ namespace IceImpact
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        file       = prm.get("File");
-        file_entry = entry_path("File");
-        scale = get_number(prm, "Scale");
+        const std::string file = prm.get("File");
+        file_entry             = entry_path("File");
+        scale                  = get_number(prm, "Scale");
         require(!file.empty(), "File", "no mesh file given");
-        require(std::filesystem::is_regular_file(file), "File",
-                "cannot open mesh file '" + file + "'");
+        require(std::filesystem::is_regular_file(file), "File", "cannot open mesh file '" + file + "'");
         require(scale > 0, "Scale", "must be positive");
         const auto s = parse_number_list(prm.get("Shift"), "Shift");
         shift        = dealii::Tensor<1, 3>({s[0], s[1], s[2]});
+
+        std::string format = prm.get("Format");
+        if (format == "from extension")
+          {
+            const std::string extension = std::filesystem::path(file).extension().string();
+            format = extension == ".msh" ? "gmsh" : extension == ".inp" ? "abaqus" : extension == ".vtu" ? "vtu" : "";
+            require(!format.empty(), "Format",
+                    "the extension of '" + file + "' is none of .msh, .inp, .vtu: name the format");
+          }
+        try
+          {
+            mesh = format == "gmsh"   ? read_gmsh(file) :
+                   format == "abaqus" ? read_abaqus(file) :
+                                        read_vtu(file, prm.get("Component data array"));
+          }
+        catch (const MeshFileError &error)
+          {
+            input_error("File", error.what());
+          }
       }
 
       void
       create_mesh(dealii::Triangulation<3> &tria) const override
       {
-        dealii::GridIn<3> grid_in;
-        grid_in.attach_triangulation(tria);
-        std::ifstream in(file);
-        // GridIn reports a malformed file by its own line and token only;
-        // the user needs the mesh file and the entry that names it.
         try
           {
-            grid_in.read_msh(in);
+            mesh.create_triangulation(tria);
           }
-        catch (const dealii::ExceptionBase &error)
+        catch (const MeshFileError &error)
           {
-            std::ostringstream reason;
-            error.print_info(reason);
-            throw InputError(file_entry, "cannot read Gmsh file '" + file + "': " +
-                                           trim_message(reason.str()));
+            throw InputError(file_entry, error.what());
           }
-        catch (const std::exception &error)
-          {
-            throw InputError(file_entry,
-                             "cannot read Gmsh file '" + file + "': " + error.what());
-          }
-        if (tria.n_active_cells() == 0 || !tria.all_reference_cells_are_hyper_cube())
-          throw InputError(file_entry, "Gmsh file '" + file +
-                                         "' must hold hexahedra, and hexahedra only");
         dealii::GridTools::scale(scale, tria);
         dealii::GridTools::shift(shift, tria);
-        for (const auto &cell : tria.active_cell_iterators())
-          {
-            cell->set_material_id(0);
-            cell->set_manifold_id(dealii::numbers::flat_manifold_id);
-          }
+      }
+
+      ElementEstimate
+      estimate_elements() const override
+      {
+        return {static_cast<double>(mesh.cells.size()), "File"};
+      }
+
+      std::vector<std::string>
+      default_component_names() const override
+      {
+        return mesh.part_names;
+      }
+
+      std::string
+      summary() const override
+      {
+        return mesh.summary();
       }
 
     private:
-      /** deal.II's message without its surrounding blank lines. */
-      static std::string
-      trim_message(std::string text)
-      {
-        text.erase(0, text.find_first_not_of(" \t\n"));
-        text.erase(text.find_last_not_of(" \t\n") + 1);
-        return text;
-      }
-
-      std::string          file;
+      ImportedMesh         mesh;
       std::string          file_entry; ///< full path of 'File', for errors while meshing
       double               scale = 1;
       dealii::Tensor<1, 3> shift;
@@ -104,4 +124,5 @@ namespace IceImpact
 
 ICE_IMPACT_REGISTER_SHAPE(IceImpact::Geometry::MeshFile,
                           "mesh file",
-                          "hexahedral Gmsh .msh mesh; physical surface tags are boundary ids")
+                          "hexahedral mesh from a Gmsh, Abaqus or VTU file; its parts are the "
+                          "components, its tagged surfaces boundary ids")

@@ -75,6 +75,17 @@ namespace IceImpact
       {
         return {"all"};
       }
+
+      /**
+       * What the run's log says of the mesh beyond the shape's name, e.g.
+       * the components and boundary ids found in an imported file; empty
+       * by default.
+       */
+      virtual std::string
+      summary() const
+      {
+        return "";
+      }
     };
 
     using ShapeRegistry = PluginRegistry<Shape>;
