@@ -2,7 +2,7 @@
 // 1.0 x 0.6 x 0.4 m in 5 x 3 x 2 hexahedra, written by this test in every
 // format the 'mesh file' shape reads (Gmsh 2.2 and 4.1, Abaqus flat and
 // with a part and *SOLID SECTION, VTU in ASCII and in base64 binary with
-// both header encodings). Two parts, x < 0.6 ("hull") and x > 0.6
+// both header encodings, legacy VTK 3.0 and 5.1). Two parts, x < 0.6 ("hull") and x > 0.6
 // ("frame"); the bottom faces tagged "base", the top faces "deck".
 // References:
 //  - each part's volume and each tagged surface's area, exactly (analytic);
@@ -372,6 +372,78 @@ namespace
         << "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
   }
 
+  /** Legacy VTK: version 3.0 with a SCALARS array, or 5.1 with a FIELD array. */
+  void
+  write_vtk_legacy(const std::string &file, const bool v5)
+  {
+    const auto    cells = hexahedra();
+    const auto    base = quadrilaterals(0), deck = quadrilaterals(nz);
+    std::ofstream out(file);
+    out.precision(17);
+    out << "# vtk DataFile Version " << (v5 ? "5.1" : "3.0") << "\nblock\nASCII\nDATASET UNSTRUCTURED_GRID\n";
+    out << "POINTS " << n_nodes << " double\n";
+    for (unsigned int n = 0; n < n_nodes; ++n)
+      out << position(n) << '\n';
+    std::vector<std::vector<unsigned int>> all;
+    std::vector<int>                       types, material;
+    for (const Hex &cell : cells)
+      {
+        all.emplace_back(cell.corners.begin(), cell.corners.end());
+        types.push_back(12);
+        material.push_back(cell.hull ? 3 : 5);
+      }
+    for (const auto &[quads, id] : {std::pair{base, 7}, std::pair{deck, 9}})
+      for (const auto &q : quads)
+        {
+          all.emplace_back(q.begin(), q.end());
+          types.push_back(9);
+          material.push_back(id);
+        }
+    std::size_t size = 0;
+    for (const auto &c : all)
+      size += c.size();
+    if (v5)
+      {
+        out << "CELLS " << all.size() + 1 << ' ' << size << "\nOFFSETS vtktypeint64\n0";
+        std::size_t offset = 0;
+        for (const auto &c : all)
+          out << ' ' << (offset += c.size());
+        out << "\nCONNECTIVITY vtktypeint64\n";
+        for (const auto &c : all)
+          for (const unsigned int v : c)
+            out << v << ' ';
+        out << '\n';
+      }
+    else
+      {
+        out << "CELLS " << all.size() << ' ' << size + all.size() << '\n';
+        for (const auto &c : all)
+          {
+            out << c.size();
+            for (const unsigned int v : c)
+              out << ' ' << v;
+            out << '\n';
+          }
+      }
+    out << "CELL_TYPES " << types.size() << '\n';
+    for (const int t : types)
+      out << t << '\n';
+    out << "CELL_DATA " << types.size() << '\n';
+    // An array that is not the part array comes first, to be skipped.
+    out << "SCALARS quality double\nLOOKUP_TABLE default\n";
+    for (std::size_t c = 0; c < types.size(); ++c)
+      out << "0.5\n";
+    if (v5)
+      out << "FIELD FieldData 1\nMaterialID 1 " << types.size() << " int\n";
+    else
+      out << "SCALARS MaterialID int 1\nLOOKUP_TABLE default\n";
+    for (const int m : material)
+      out << m << ' ';
+    out << "\nPOINT_DATA " << n_nodes << "\nVECTORS velocity double\n";
+    for (unsigned int n = 0; n < n_nodes; ++n)
+      out << "0 0 1\n";
+  }
+
   /** Volume per material id and area per boundary id of a triangulation. */
   std::pair<std::map<unsigned int, double>, std::map<unsigned int, double>>
   measures(const dealii::Triangulation<3> &tria)
@@ -492,13 +564,18 @@ main(int argc, char **argv)
     {"VTU binary, 8-byte header apart", "separate.vtu", "9", {"MaterialID 3", "MaterialID 5"}, gmsh_areas,
      [](auto f) { write_vtu(f, Encoding::binary_separate_uint64); }},
     {"VTU binary, 4-byte header joint", "joint.vtu", "9", {"MaterialID 3", "MaterialID 5"}, gmsh_areas,
-     [](auto f) { write_vtu(f, Encoding::binary_joint_uint32); }}};
+     [](auto f) { write_vtu(f, Encoding::binary_joint_uint32); }},
+    {"legacy VTK 3.0", "v3.vtk", "9", {"MaterialID 3", "MaterialID 5"}, gmsh_areas,
+     [](auto f) { write_vtk_legacy(f, false); }},
+    {"legacy VTK 5.1", "v5.vtk", "9", {"MaterialID 3", "MaterialID 5"}, gmsh_areas,
+     [](auto f) { write_vtk_legacy(f, true); }}};
 
   const auto read = [](const std::string &file) {
     const std::string extension = std::filesystem::path(file).extension().string();
     return extension == ".msh" ? Geometry::read_gmsh(file) :
            extension == ".inp" ? Geometry::read_abaqus(file) :
-                                 Geometry::read_vtu(file, "MaterialID");
+           extension == ".vtu" ? Geometry::read_vtu(file, "MaterialID") :
+                                 Geometry::read_vtk_legacy(file, "MaterialID");
   };
 
   const auto reference = run("set Shape = block\n subsection Shapes\n subsection block\n set Size = 1, 0.6, 0.4\n"

@@ -12,7 +12,7 @@ namespace IceImpact
   {
     /**
      * A hexahedral mesh read from a file: Gmsh (.msh), Abaqus (.inp) or VTK
-     * XML (.vtu). The file's parts (physical volumes, element sets, cell-data
+     * (.vtu, legacy .vtk). The file's parts (physical volumes, element sets, cell-data
      * values) are the body's components with their names; its tagged
      * surfaces are boundary ids (doc/running.md, "Meshes from files").
      * Optionally scaled and shifted. The file is read when the parameters are
@@ -31,14 +31,14 @@ namespace IceImpact
                           "named from $PhysicalNames; physical surface tags are boundary ids), "
                           "Abaqus input (.inp; the element sets of *SOLID SECTION, else of "
                           "*ELEMENT, are the components; *SURFACE sets are boundary ids 1, 2, "
-                          "... in the order of the file), or VTK XML unstructured grid (.vtu; "
-                          "see 'Component data array').");
+                          "... in the order of the file), or VTK unstructured grid (XML .vtu "
+                          "or legacy ASCII .vtk; see 'Component data array').");
         prm.declare_entry("Format", "from extension",
-                          dealii::Patterns::Selection("from extension|gmsh|abaqus|vtu"),
+                          dealii::Patterns::Selection("from extension|gmsh|abaqus|vtu|vtk"),
                           "Format of 'File': 'from extension' (.msh gmsh, .inp abaqus, .vtu "
-                          "vtu) or named.");
+                          "vtu, .vtk vtk) or named.");
         prm.declare_entry("Component data array", "MaterialID", dealii::Patterns::Anything(),
-                          "For .vtu files: the integer cell-data array whose values are the "
+                          "For .vtu and .vtk files: the integer cell-data array whose values are the "
                           "components of the hexahedra (in ascending order) and the boundary "
                           "ids of the quadrilaterals; without it the mesh is one component.");
         prm.declare_entry("Scale", "1", dealii::Patterns::Double(),
@@ -64,15 +64,17 @@ namespace IceImpact
         if (format == "from extension")
           {
             const std::string extension = std::filesystem::path(file).extension().string();
-            format = extension == ".msh" ? "gmsh" : extension == ".inp" ? "abaqus" : extension == ".vtu" ? "vtu" : "";
+            format = extension == ".msh" ? "gmsh" : extension == ".inp" ? "abaqus" : extension == ".vtu" ? "vtu" :
+                     extension == ".vtk" ? "vtk" : "";
             require(!format.empty(), "Format",
-                    "the extension of '" + file + "' is none of .msh, .inp, .vtu: name the format");
+                    "the extension of '" + file + "' is none of .msh, .inp, .vtu, .vtk: name the format");
           }
         try
           {
             mesh = format == "gmsh"   ? read_gmsh(file) :
                    format == "abaqus" ? read_abaqus(file) :
-                                        read_vtu(file, prm.get("Component data array"));
+                   format == "vtu"    ? read_vtu(file, prm.get("Component data array")) :
+                                        read_vtk_legacy(file, prm.get("Component data array"));
           }
         catch (const MeshFileError &error)
           {
@@ -124,5 +126,5 @@ namespace IceImpact
 
 ICE_IMPACT_REGISTER_SHAPE(IceImpact::Geometry::MeshFile,
                           "mesh file",
-                          "hexahedral mesh from a Gmsh, Abaqus or VTU file; its parts are the "
+                          "hexahedral mesh from a Gmsh, Abaqus or VTK file; its parts are the "
                           "components, its tagged surfaces boundary ids")

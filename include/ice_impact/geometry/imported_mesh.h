@@ -106,5 +106,13 @@ namespace IceImpact
      */
     ImportedMesh
     read_vtu(const std::string &file, const std::string &part_array);
+
+    /**
+     * Legacy VTK files (.vtk, versions up to 5.1, ASCII) of an unstructured
+     * grid: cells and parts as for read_vtu(), the part array a SCALARS or
+     * FIELD array of CELL_DATA.
+     */
+    ImportedMesh
+    read_vtk_legacy(const std::string &file, const std::string &part_array);
   } // namespace Geometry
 } // namespace IceImpact
