@@ -1,7 +1,9 @@
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/utilities.h>
 
 #include <ice_impact/application.h>
 #include <ice_impact/collision/collision_run.h>
+#include <ice_impact/collision/parameter_template.h>
 #include <ice_impact/config.h>
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/material_point/material_point_run.h>
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace IceImpact
 {
@@ -37,6 +40,9 @@ namespace IceImpact
           << "  --print-parameters [FILE]   write every parameter with its default and\n"
           << "                              documentation (a ready-to-edit annotated\n"
           << "                              parameter file) to FILE or standard output\n"
+          << "  --bodies A,B,...            with --print-parameters: a file for the\n"
+          << "                              collision of these bodies, with a subsection\n"
+          << "                              for each and the contact between them set\n"
           << "  --version                   print the version and exit\n"
           << "\n"
           << "Modes ('set Mode = ...' at the top of the file):\n"
@@ -48,23 +54,48 @@ namespace IceImpact
           << "Example: " << program << " prm/sphere_rigid_plate_constant.prm\n";
     }
 
+    /**
+     * Every parameter with its default, or (with @p bodies) the template for
+     * a collision of those bodies; to @p filename, or standard output.
+     */
     int
-    print_parameters(const std::string &filename)
+    print_parameters(const std::string &filename, const std::string &bodies, const std::string &program)
     {
-      dealii::ParameterHandler prm;
-      declare_parameters(prm);
-      if (filename.empty())
-        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
-      else
+      std::ostringstream text;
+      try
         {
-          std::ofstream out(filename);
-          prm.print_parameters(out, dealii::ParameterHandler::PRM);
-          if (!out)
+          if (bodies.empty())
             {
-              std::cerr << "error: cannot write '" << filename << "'\n";
-              return 1;
+              dealii::ParameterHandler prm;
+              declare_parameters(prm);
+              prm.print_parameters(text, dealii::ParameterHandler::PRM);
             }
+          else
+            Collision::write_parameter_template(text, dealii::Utilities::split_string_list(bodies));
         }
+      catch (const InputError &error)
+        {
+          std::cerr << program << ": --bodies '" << bodies << "': " << error.reason() << '\n';
+          return 2;
+        }
+      if (filename.empty())
+        {
+          std::cout << text.str();
+          return 0;
+        }
+      // Written whole or not at all.
+      const std::string partial = filename + ".part";
+      {
+        std::ofstream out(partial);
+        out << text.str();
+        if (!out.flush())
+          {
+            std::cerr << program << ": cannot write '" << filename << "'\n";
+            std::filesystem::remove(partial);
+            return 1;
+          }
+      }
+      std::filesystem::rename(partial, filename);
       return 0;
     }
   } // namespace
@@ -106,6 +137,9 @@ namespace IceImpact
     {
       std::string input_file, resume_directory;
       int         exit_status = -1; ///< >= 0: exit with it (help, version, a usage error)
+      bool        print_parameters = false;
+      std::string parameter_file_to_write; ///< of --print-parameters; empty: standard output
+      std::string template_bodies;         ///< of --bodies
     };
 
     CommandLine
@@ -141,9 +175,17 @@ namespace IceImpact
             }
           if (arg == "--print-parameters")
             {
-              const std::string file = (i + 1 < argc && argv[i + 1][0] != '-') ? std::string(argv[i + 1]) : "";
-              line.exit_status = root ? print_parameters(file) : 0;
-              return line;
+              line.print_parameters = true;
+              if (i + 1 < argc && argv[i + 1][0] != '-')
+                line.parameter_file_to_write = argv[++i];
+              continue;
+            }
+          if (arg == "--bodies")
+            {
+              if (i + 1 >= argc || argv[i + 1][0] == '-')
+                return usage_error(": --bodies needs the names of the bodies, e.g. --bodies iceberg,hull\n");
+              line.template_bodies = argv[++i];
+              continue;
             }
           if (!arg.empty() && arg[0] == '-')
             {
@@ -156,6 +198,16 @@ namespace IceImpact
             return usage_error(line.resume_directory.empty() ? ": only one parameter file may be given\n" :
                                                                ": --resume takes no parameter file\n");
           line.input_file = arg;
+        }
+      if (!line.template_bodies.empty() && !line.print_parameters)
+        return usage_error(": --bodies goes with --print-parameters\n");
+      if (line.print_parameters)
+        {
+          if (!line.input_file.empty())
+            return usage_error(": --print-parameters runs nothing: give no parameter file to run\n");
+          line.exit_status =
+            root ? print_parameters(line.parameter_file_to_write, line.template_bodies, program_name) : 0;
+          return line;
         }
       if (!line.resume_directory.empty() && !std::filesystem::is_directory(line.resume_directory))
         return usage_error(": --resume: '" + line.resume_directory + "' is not a folder of results\n");
