@@ -1,7 +1,9 @@
 #include <ice_impact/geometry/imported_mesh.h>
+#include <ice_impact/geometry/shell_model.h>
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -82,27 +84,60 @@ namespace IceImpact
         return types.count(type) > 0;
       }
 
+      /** Abaqus's 4-node shells (and continuum shells of 4 nodes' midsurface). */
+      bool
+      is_quadrilateral_shell(const std::string &type)
+      {
+        static const std::set<std::string> types = {"S4", "S4R", "S4R5", "S4RS", "S4RSW", "S4T", "S4RT"};
+        return types.count(type) > 0;
+      }
+
       /** Corners of the faces S1-S6 of an 8-node brick (Abaqus numbering, from 0). */
       constexpr unsigned int brick_face[6][4] = {{0, 1, 2, 3}, {4, 7, 6, 5}, {0, 4, 5, 1},
                                                  {1, 5, 6, 2}, {2, 6, 7, 3}, {3, 7, 4, 0}};
-    } // namespace
 
-
-    ImportedMesh
-    read_abaqus(const std::string &file)
-    {
+      /** What a deck holds that a mesh needs, in the file's numbers and names. */
+      struct Deck
+      {
+        std::unordered_map<long, unsigned int>   node_index;
+        std::vector<dealii::Point<3>>            points;
+        std::vector<std::vector<long>>           elements; // Abaqus node numbers
+        std::vector<long>                        element_number;
+        std::unordered_map<long, unsigned int>   element_index;
+        std::map<std::string, std::vector<long>> element_sets; // upper-case names
+        std::map<std::string, std::string>       set_display_name;
+        std::vector<std::string>                 element_line_sets, section_sets;
+        struct ShellSection
+        {
+          std::string set;
+          double      thickness = 0, offset = 0;
+        };
+        std::vector<ShellSection>                                                     shell_sections;
+        std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>> surfaces;
+        std::vector<std::pair<std::string, std::vector<long>>>                        node_sets;
+      };
+      /**
+       * Read a deck of 8-node bricks, or (@p shells) of 4-node shells; any
+       * other element type is refused at its *ELEMENT line.
+       */
+      Deck
+      parse_deck(const std::string &file, const bool shells)
+      {
       MeshText text(file);
-
-      std::unordered_map<long, unsigned int>   node_index;
-      std::vector<dealii::Point<3>>            points;
-      std::vector<std::array<long, 8>>         elements; // Abaqus node numbers
-      std::vector<long>                        element_number;
-      std::unordered_map<long, unsigned int>   element_index;
-      std::map<std::string, std::vector<long>> element_sets; // upper-case names
-      std::map<std::string, std::string>       set_display_name;
-      std::vector<std::string>                 element_line_sets, section_sets;
-      std::vector<std::pair<std::string, std::vector<std::pair<std::string, int>>>> surfaces;
-      unsigned int                             n_parts = 0;
+      Deck     deck;
+      auto &node_index = deck.node_index;
+      auto &points = deck.points;
+      auto &elements = deck.elements;
+      auto &element_number = deck.element_number;
+      auto &element_index = deck.element_index;
+      auto &element_sets = deck.element_sets;
+      auto &set_display_name = deck.set_display_name;
+      auto &element_line_sets = deck.element_line_sets;
+      auto &section_sets = deck.section_sets;
+      auto &surfaces = deck.surfaces;
+      unsigned int n_parts = 0;
+      const unsigned int n_corners = shells ? 4 : 8;
+      bool awaiting_thickness = false;
 
       const auto add_to_set = [&](const std::string &name, const long element) {
         const std::string key = upper(name);
@@ -136,10 +171,14 @@ namespace IceImpact
                   const std::string type = upper(keyword.get("TYPE"));
                   if (type.empty())
                     text.fail("*ELEMENT without TYPE");
-                  if (!is_hexahedron(type))
+                  if (!shells && !is_hexahedron(type))
                     text.fail("element type " + type +
                               " is not a hexahedron: a mesh file must hold 8-node bricks "
                               "(C3D8, C3D8R, C3D8I, C3D8H, C3D8RH, SC8R) only");
+                  if (shells && !is_quadrilateral_shell(type))
+                    text.fail("element type " + type +
+                              " is not a 4-node shell: a shell model must hold quadrilateral "
+                              "shells (S4, S4R, S4R5, S4RS, S4RSW, S4T, S4RT) only");
                   const std::string set = keyword.get("ELSET");
                   if (!set.empty() &&
                       std::find(element_line_sets.begin(), element_line_sets.end(), upper(set)) ==
@@ -156,6 +195,33 @@ namespace IceImpact
                     text.fail("*SOLID SECTION without ELSET");
                   section_sets.push_back(set);
                 }
+              else if (keyword.name == "SHELL SECTION")
+                {
+                  const std::string set = upper(keyword.get("ELSET"));
+                  if (set.empty())
+                    text.fail("*SHELL SECTION without ELSET");
+                  const std::string offset = upper(keyword.get("OFFSET"));
+                  Deck::ShellSection section{set, 0, 0};
+                  if (offset == "SPOS" || offset == "SNEG")
+                    section.offset = offset == "SPOS" ? 0.5 : -0.5;
+                  else if (!offset.empty())
+                    try
+                      {
+                        section.offset = std::stod(offset);
+                      }
+                    catch (const std::logic_error &)
+                      {
+                        text.fail("OFFSET must be SPOS, SNEG or a number, not '" + offset + "'");
+                      }
+                  deck.shell_sections.push_back(section);
+                  awaiting_thickness = true;
+                }
+              else if (keyword.name == "NSET")
+                {
+                  if (keyword.get("NSET").empty())
+                    text.fail("*NSET without NSET=");
+                  deck.node_sets.push_back({keyword.get("NSET"), {}});
+                }
               else if (keyword.name == "SURFACE")
                 {
                   const std::string type = upper(keyword.get("TYPE"));
@@ -168,7 +234,47 @@ namespace IceImpact
           if (!in_keyword)
             text.fail("data before the first keyword");
 
-          if (keyword.name == "NODE")
+          if (keyword.name == "SHELL SECTION" && awaiting_thickness)
+            {
+              // The first data line: thickness[, integration points].
+              const auto f = fields(line);
+              try
+                {
+                  deck.shell_sections.back().thickness = std::stod(f.at(0));
+                }
+              catch (const std::exception &)
+                {
+                  text.fail("cannot read the shell thickness from '" + line + "'");
+                }
+              if (!(deck.shell_sections.back().thickness > 0))
+                text.fail("the shell thickness must be positive: '" + line + "'");
+              awaiting_thickness = false;
+            }
+          else if (keyword.name == "NSET")
+            {
+              const auto f = fields(line);
+              try
+                {
+                  auto &nodes = deck.node_sets.back().second;
+                  if (keyword.parameters.count("GENERATE"))
+                    {
+                      const long first = std::stol(f.at(0)), last = std::stol(f.at(1)),
+                                 step = f.size() > 2 ? std::stol(f[2]) : 1;
+                      if (step <= 0 || last < first)
+                        text.fail("a GENERATE range is 'first, last[, increment]': '" + line + "'");
+                      for (long v = first; v <= last; v += step)
+                        nodes.push_back(v);
+                    }
+                  else
+                    for (const std::string &item : f)
+                      nodes.push_back(std::stol(item));
+                }
+              catch (const std::logic_error &)
+                {
+                  text.fail("cannot read the node set from '" + line + "' (node numbers only)");
+                }
+            }
+          else if (keyword.name == "NODE")
             {
               const auto f = fields(line);
               if (f.size() < 4)
@@ -189,18 +295,19 @@ namespace IceImpact
             {
               // An element's nodes may continue on the next line after a comma.
               pending += line;
-              if (trimmed(line).back() == ',' && fields(pending).size() < 9)
+              if (trimmed(line).back() == ',' && fields(pending).size() < n_corners + 1)
                 continue;
               const auto f = fields(pending);
               pending.clear();
-              if (f.size() != 9)
-                text.fail("an 8-node brick needs its number and 8 nodes: '" + line + "'");
-              std::array<long, 8> nodes;
-              long                number;
+              if (f.size() != n_corners + 1)
+                text.fail(std::string(shells ? "a 4-node shell" : "an 8-node brick") + " needs its number and " +
+                          std::to_string(n_corners) + " nodes: '" + line + "'");
+              std::vector<long> nodes(n_corners);
+              long              number;
               try
                 {
                   number = std::stol(f[0]);
-                  for (unsigned int i = 0; i < 8; ++i)
+                  for (unsigned int i = 0; i < n_corners; ++i)
                     nodes[i] = std::stol(f[i + 1]);
                 }
               catch (const std::logic_error &)
@@ -261,9 +368,27 @@ namespace IceImpact
                       "with 'Placement' instead");
         }
 
+      return deck;
+      }
+    } // namespace
+
+
+    ImportedMesh
+    read_abaqus(const std::string &file)
+    {
+      Deck        deck = parse_deck(file, /*shells=*/false);
+      const auto &node_index = deck.node_index;
+      const auto &elements = deck.elements;
+      const auto &element_number = deck.element_number;
+      const auto &element_index = deck.element_index;
+      auto       &element_sets = deck.element_sets;
+      auto       &set_display_name = deck.set_display_name;
+      const auto &element_line_sets = deck.element_line_sets;
+      const auto &section_sets = deck.section_sets;
+      const auto &surfaces = deck.surfaces;
       ImportedMesh mesh;
       mesh.file     = file;
-      mesh.vertices = std::move(points);
+      mesh.vertices = deck.points;
       const auto node = [&](const long element, const long number) {
         const auto i = node_index.find(number);
         if (i == node_index.end())
@@ -348,5 +473,105 @@ namespace IceImpact
         }
       return mesh;
     }
+    ShellModel
+    read_abaqus_shells(const std::string &file)
+    {
+      Deck       deck = parse_deck(file, /*shells=*/true);
+      ShellModel model;
+      model.file     = file;
+      model.vertices = deck.points;
+      const auto node = [&](const long element, const long number) {
+        const auto i = deck.node_index.find(number);
+        if (i == deck.node_index.end())
+          throw MeshFileError("mesh file '" + file + "': element " + std::to_string(element) + " uses node " +
+                              std::to_string(number) + ", which the file does not define");
+        return i->second;
+      };
+
+      // Parts: the shell sections' element sets (each with its thickness),
+      // else the element sets of the *ELEMENT lines (thickness from the
+      // parameter file).
+      std::vector<std::string> parts;
+      for (const auto &section : deck.shell_sections)
+        parts.push_back(section.set);
+      if (parts.empty())
+        parts = deck.element_line_sets;
+      std::vector<int> part(deck.elements.size(), parts.empty() ? 0 : -1);
+      if (!parts.empty())
+        model.part_names.clear();
+      for (std::size_t p = 0; p < parts.size(); ++p)
+        {
+          const auto set = deck.element_sets.find(parts[p]);
+          if (set == deck.element_sets.end())
+            throw MeshFileError("mesh file '" + file + "': the section's element set '" + parts[p] +
+                                "' is not defined");
+          for (const long e : set->second)
+            {
+              const auto c = deck.element_index.find(e);
+              if (c == deck.element_index.end())
+                throw MeshFileError("mesh file '" + file + "': the set '" + deck.set_display_name[parts[p]] +
+                                    "' holds element " + std::to_string(e) + ", which the file does not define");
+              if (part[c->second] >= 0)
+                throw MeshFileError("mesh file '" + file + "': element " + std::to_string(e) +
+                                    " is in the element sets '" + model.part_names[part[c->second]] + "' and '" +
+                                    deck.set_display_name[parts[p]] + "': a shell has one part");
+              part[c->second] = p;
+            }
+          model.part_names.push_back(deck.set_display_name[parts[p]]);
+        }
+      model.part_thickness.assign(model.part_names.size(), std::numeric_limits<double>::quiet_NaN());
+      model.part_offset.assign(model.part_names.size(), 0.);
+      for (std::size_t p = 0; p < deck.shell_sections.size(); ++p)
+        {
+          model.part_thickness[p] = deck.shell_sections[p].thickness;
+          model.part_offset[p]    = deck.shell_sections[p].offset;
+        }
+      for (std::size_t c = 0; c < deck.elements.size(); ++c)
+        {
+          if (part[c] < 0)
+            throw MeshFileError("mesh file '" + file + "': element " + std::to_string(deck.element_number[c]) +
+                                " is in no *SHELL SECTION's element set");
+          ShellModel::Shell shell;
+          for (unsigned int i = 0; i < 4; ++i)
+            shell.vertices[i] = node(deck.element_number[c], deck.elements[c][i]);
+          shell.part        = part[c];
+          shell.file_number = deck.element_number[c];
+          model.shells.push_back(shell);
+        }
+
+      // Node sets tag the free edges whose both nodes they hold.
+      std::map<std::pair<unsigned int, unsigned int>, unsigned int> edge_count;
+      for (const auto &shell : model.shells)
+        for (unsigned int i = 0; i < 4; ++i)
+          {
+            const unsigned int a = shell.vertices[i], b = shell.vertices[(i + 1) % 4];
+            ++edge_count[{std::min(a, b), std::max(a, b)}];
+          }
+      for (std::size_t k = 0; k < deck.node_sets.size(); ++k)
+        {
+          const unsigned int id = 3 + k;
+          if (id > 254)
+            throw MeshFileError("mesh file '" + file + "' defines more than 252 node sets, more than the "
+                                "boundary ids 3-254 hold");
+          std::set<unsigned int> nodes;
+          for (const long v : deck.node_sets[k].second)
+            {
+              const auto i = deck.node_index.find(v);
+              if (i != deck.node_index.end())
+                nodes.insert(i->second);
+            }
+          bool used = false;
+          for (const auto &[edge, n] : edge_count)
+            if (n == 1 && nodes.count(edge.first) && nodes.count(edge.second))
+              {
+                model.edges.push_back({{edge.first, edge.second}, static_cast<dealii::types::boundary_id>(id)});
+                used = true;
+              }
+          if (used)
+            model.edge_names.push_back(std::to_string(id) + " (" + deck.node_sets[k].first + ")");
+        }
+      return model;
+    }
+
   } // namespace Geometry
 } // namespace IceImpact

@@ -1,6 +1,9 @@
 #include <ice_impact/geometry/imported_mesh.h>
+#include <ice_impact/geometry/shell_model.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -28,17 +31,29 @@ namespace IceImpact
                                      name->second + " (Gmsh element type " + std::to_string(type) + ")";
       }
 
-      /** Nodes of each Gmsh element type that carries no cell or face. */
-      int
-      ignored_type_nodes(const int type)
+      /**
+       * What a Gmsh element type is in a mesh of hexahedra (@p shells false:
+       * cells 8-node hexahedra, faces quadrilaterals) or of shells (cells
+       * quadrilaterals, edges lines): its dimension there (-1: ignored, 0:
+       * refused) and its nodes.
+       */
+      std::pair<int, int>
+      element_role(const int type, const bool shells)
       {
-        return type == 15 ? 1 : type == 1 ? 2 : type == 8 ? 3 : 0;
+        if (shells)
+          return type == 3 ? std::pair{2, 4} : type == 1 ? std::pair{1, 2} : type == 15 ? std::pair{-1, 1} : std::pair{0, 0};
+        return type == 5  ? std::pair{3, 8} :
+               type == 3  ? std::pair{2, 4} :
+               type == 15 ? std::pair{-1, 1} :
+               type == 1  ? std::pair{-1, 2} :
+               type == 8  ? std::pair{-1, 3} :
+                            std::pair{0, 0};
       }
 
       /** What one element of the file is to the mesh. */
       struct Element
       {
-        int                        dim; // 3 cell, 2 face
+        int                        dim; // 3 hexahedron, 2 quadrilateral, 1 line
         unsigned long              number;
         int                        physical; // 0: none
         std::vector<unsigned long> nodes;
@@ -140,16 +155,18 @@ namespace IceImpact
       }
 
       void
-      read_elements(MeshText &text, GmshContent &content, const bool v4)
+      read_elements(MeshText &text, GmshContent &content, const bool v4, const bool shells)
       {
         const auto add = [&](const int type, const unsigned long number, const int physical,
                              std::istringstream &s, const std::string &line) {
-          const int n_nodes = type == 5 ? 8 : type == 3 ? 4 : ignored_type_nodes(type);
-          if (n_nodes == 0)
+          const auto [dim, n_nodes] = element_role(type, shells);
+          if (dim == 0)
             text.fail("element " + std::to_string(number) + " is a " + gmsh_type_name(type) +
-                      ": a mesh file must hold 8-node hexahedra (and 4-node quadrilaterals "
-                      "for its boundary) only");
-          Element e{type == 5 ? 3 : type == 3 ? 2 : -1, number, physical, std::vector<unsigned long>(n_nodes)};
+                      (shells ? ": a shell mesh must hold 4-node quadrilaterals (and lines for its "
+                                "edges) only" :
+                                ": a mesh file must hold 8-node hexahedra (and 4-node quadrilaterals "
+                                "for its boundary) only"));
+          Element e{dim, number, physical, std::vector<unsigned long>(n_nodes)};
           for (auto &node : e.nodes)
             if (!(s >> node))
               text.fail("cannot read the nodes of element " + std::to_string(number) + " from '" + line + "'");
@@ -185,12 +202,12 @@ namespace IceImpact
             int        physical  = 0;
             if (physicals != content.entity_physicals.end() && !physicals->second.empty())
               {
-                if (physicals->second.size() > 1 && (b[0] == 3 || b[0] == 2))
-                  text.fail("the " + std::string(b[0] == 3 ? "volume" : "surface") + " entity " +
+                if (physicals->second.size() > 1 && b[0] >= 1)
+                  text.fail("the " + std::string(b[0] == 3 ? "volume" : b[0] == 2 ? "surface" : "curve") + " entity " +
                             std::to_string(b[1]) + " belongs to the physical groups " +
                             std::to_string(physicals->second[0]) + " and " +
                             std::to_string(physicals->second[1]) +
-                            ": a cell has one component and a face one boundary id");
+                            ": a cell has one component and a face or edge one boundary id");
                 physical = physicals->second[0];
               }
             for (long i = 0; i < b[3]; ++i)
@@ -217,9 +234,11 @@ namespace IceImpact
     } // namespace
 
 
-    ImportedMesh
-    read_gmsh(const std::string &file)
+    namespace
     {
+      GmshContent
+      parse_gmsh(const std::string &file, const bool shells)
+      {
       MeshText    text(file);
       GmshContent content;
       bool        v4 = false, format_seen = false;
@@ -258,22 +277,53 @@ namespace IceImpact
           else if (section == "Nodes")
             read_nodes(text, content, v4);
           else if (section == "Elements")
-            read_elements(text, content, v4);
+            read_elements(text, content, v4, shells);
           // Each reader stops after its data; other sections are skipped whole.
           skip_section(text, section);
         }
       if (!format_seen)
         text.fail("the file is empty or not a Gmsh mesh file");
+      return content;
+      }
 
-      ImportedMesh mesh;
-      mesh.file     = file;
-      mesh.vertices = std::move(content.points);
-      const auto index = [&](const Element &e, const unsigned long node) {
+      /** Index of @p node of element @p e among the file's points. */
+      unsigned int
+      node_index(const GmshContent &content, const std::string &file, const Element &e, const unsigned long node)
+      {
         const auto i = content.node_index.find(node);
         if (i == content.node_index.end())
           throw MeshFileError("mesh file '" + file + "': element " + std::to_string(e.number) +
                               " uses node " + std::to_string(node) + ", which the file does not define");
         return i->second;
+      }
+
+      std::string
+      physical_name(const GmshContent &content, const int dim, const int tag, const std::string &fallback)
+      {
+        const auto name = content.physical_names.find({dim, tag});
+        return name != content.physical_names.end() ? name->second : fallback;
+      }
+
+      void
+      check_boundary_tag(const std::string &file, const int tag, const std::string &what)
+      {
+        if (tag < 0 || tag > 254)
+          throw MeshFileError("mesh file '" + file + "': the physical " + what + " tag " + std::to_string(tag) +
+                              " cannot be a boundary id, which lie in 0-254: renumber the physical " + what);
+      }
+    } // namespace
+
+
+    ImportedMesh
+    read_gmsh(const std::string &file)
+    {
+      GmshContent content = parse_gmsh(file, /*shells=*/false);
+
+      ImportedMesh mesh;
+      mesh.file        = file;
+      mesh.vertices    = content.points;
+      const auto index = [&](const Element &e, const unsigned long node) {
+        return node_index(content, file, e, node);
       };
 
       // Physical volumes in the order of their tags are the parts.
@@ -287,10 +337,8 @@ namespace IceImpact
           mesh.part_names.clear();
           for (const int tag : volumes)
             {
-              part_of[tag]    = mesh.part_names.size();
-              const auto name = content.physical_names.find({3, tag});
-              mesh.part_names.push_back(name != content.physical_names.end() ? name->second :
-                                                                               "volume " + std::to_string(tag));
+              part_of[tag] = mesh.part_names.size();
+              mesh.part_names.push_back(physical_name(content, 3, tag, "volume " + std::to_string(tag)));
             }
         }
       std::set<int> surfaces;
@@ -314,11 +362,7 @@ namespace IceImpact
           }
         else if (e.physical != 0)
           {
-            if (e.physical < 0 || e.physical > 254)
-              throw MeshFileError("mesh file '" + file + "': the physical surface tag " +
-                                  std::to_string(e.physical) +
-                                  " cannot be a boundary id, which lie in 0-254: renumber the "
-                                  "physical surface");
+            check_boundary_tag(file, e.physical, "surface");
             ImportedMesh::BoundaryFace face;
             for (unsigned int i = 0; i < 4; ++i)
               face.vertices[i] = index(e, e.nodes[quad_order[i]]);
@@ -328,11 +372,64 @@ namespace IceImpact
           }
       for (const int tag : surfaces)
         {
-          const auto name = content.physical_names.find({2, tag});
-          mesh.boundary_names.push_back(std::to_string(tag) +
-                                        (name != content.physical_names.end() ? " (" + name->second + ")" : ""));
+          const std::string name = physical_name(content, 2, tag, "");
+          mesh.boundary_names.push_back(std::to_string(tag) + (name.empty() ? "" : " (" + name + ")"));
         }
       return mesh;
     }
+    ShellModel
+    read_gmsh_shells(const std::string &file)
+    {
+      GmshContent content = parse_gmsh(file, /*shells=*/true);
+      ShellModel  model;
+      model.file     = file;
+      model.vertices = content.points;
+
+      std::set<int> surfaces, curves;
+      for (const Element &e : content.elements)
+        if (e.dim == 2 && e.physical != 0)
+          surfaces.insert(e.physical);
+      std::map<int, unsigned int> part_of;
+      if (!surfaces.empty())
+        {
+          model.part_names.clear();
+          for (const int tag : surfaces)
+            {
+              part_of[tag] = model.part_names.size();
+              model.part_names.push_back(physical_name(content, 2, tag, "surface " + std::to_string(tag)));
+            }
+        }
+      model.part_thickness.assign(model.part_names.size(), std::numeric_limits<double>::quiet_NaN());
+      model.part_offset.assign(model.part_names.size(), 0.);
+      // Gmsh's quadrilaterals run counter-clockwise, as the shells' corners do.
+      for (const Element &e : content.elements)
+        if (e.dim == 2)
+          {
+            if (!surfaces.empty() && e.physical == 0)
+              throw MeshFileError("mesh file '" + file + "': quadrilateral " + std::to_string(e.number) +
+                                  " belongs to no physical surface, while others do: every shell "
+                                  "needs its part (and thickness)");
+            ShellModel::Shell shell;
+            for (unsigned int i = 0; i < 4; ++i)
+              shell.vertices[i] = node_index(content, file, e, e.nodes[i]);
+            shell.part        = surfaces.empty() ? 0 : part_of[e.physical];
+            shell.file_number = e.number;
+            model.shells.push_back(shell);
+          }
+        else if (e.dim == 1 && e.physical != 0)
+          {
+            check_boundary_tag(file, e.physical, "curve");
+            model.edges.push_back({{node_index(content, file, e, e.nodes[0]), node_index(content, file, e, e.nodes[1])},
+                                   static_cast<dealii::types::boundary_id>(e.physical)});
+            curves.insert(e.physical);
+          }
+      for (const int tag : curves)
+        {
+          const std::string name = physical_name(content, 1, tag, "");
+          model.edge_names.push_back(std::to_string(tag) + (name.empty() ? "" : " (" + name + ")"));
+        }
+      return model;
+    }
+
   } // namespace Geometry
 } // namespace IceImpact
