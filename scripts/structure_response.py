@@ -102,18 +102,41 @@ def plot(h, directory, hull="hull", ice="iceberg"):
     save(fig, "energy_ratio.png")
 
 
+def bodies(directory):
+    """The 'Structure' and 'Striking body' of the run's parameters.prm
+    (hull, iceberg where it does not name them)."""
+    names = {"Structure": "hull", "Striking body": "iceberg"}
+    section = []
+    try:
+        with open(os.path.join(directory, "parameters.prm")) as f:
+            for line in f:
+                words = line.split("#", 1)[0].split()
+                if words[:1] == ["subsection"]:
+                    section.append(" ".join(words[1:]))
+                elif words[:1] == ["end"] and section:
+                    section.pop()
+                elif words[:1] == ["set"] and section[-1:] == ["Structure response"] and "=" in words:
+                    key = " ".join(words[1:words.index("=")])
+                    if key in names and words.index("=") + 1 < len(words):
+                        names[key] = " ".join(words[words.index("=") + 1:])
+    except OSError:
+        pass
+    return names["Structure"], names["Striking body"]
+
+
 def main(directory):
     h = read(os.path.join(directory, "time_history.csv"))
     if "penetration_depth" not in h:
         return False
-    row = summarise(h)
+    hull, ice = bodies(directory)
+    row = summarise(h, hull)
     target = os.path.join(directory, "structure_response.csv")
     with open(target + ".part", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(row))
         writer.writeheader()
         writer.writerow(row)
     os.replace(target + ".part", target)
-    plot(h, directory)
+    plot(h, directory, hull, ice)
     return True
 
 
