@@ -13,8 +13,9 @@
 //  - an L-shaped plate folded by 90 degrees: the extruded volume is the
 //    mid-surface area times t exactly (the fold's nodes move by
 //    t / (2 cos 45°) along the mean normal);
-//  - refusals naming the entry and the file: a T-joint, a part without
-//    thickness, a thickness for a part the file lacks, a triangle.
+//  - refusals naming the entry and the file: a T-joint that ends inside
+//    the plate, a part without thickness, a thickness for a part the file
+//    lacks, a triangle.
 // Run on 1 and 2 ranks.
 
 #include <deal.II/base/mpi.h>
@@ -59,17 +60,17 @@ namespace
     for (unsigned int j = 0; j <= n; ++j)
       for (unsigned int i = 0; i <= n; ++i)
         out << 1 + node(i, j) << ' ' << i * h << ' ' << j * h << ' ' << z << '\n';
-    if (t_joint) // a web standing on the line x = 4 h
+    if (t_joint) // a web standing on the line x = 4 h, over half the plate
       for (unsigned int j = 0; j <= n; ++j)
         out << 1 + (n + 1) * (n + 1) + j << ' ' << 4 * h << ' ' << j * h << ' ' << z + 0.4 << '\n';
-    out << "$EndNodes\n$Elements\n" << n * n + 2 * n + (t_joint ? n : 0) + triangle << '\n';
+    out << "$EndNodes\n$Elements\n" << n * n + 2 * n + (t_joint ? n / 2 : 0) + triangle << '\n';
     unsigned int number = 1;
     for (unsigned int j = 0; j < n; ++j)
       for (unsigned int i = 0; i < n; ++i)
         out << number++ << " 3 2 1 1 " << 1 + node(i, j) << ' ' << 1 + node(i + 1, j) << ' ' << 1 + node(i + 1, j + 1)
             << ' ' << 1 + node(i, j + 1) << '\n';
     if (t_joint)
-      for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int j = 0; j < n / 2; ++j)
         out << number++ << " 3 2 1 1 " << 1 + node(4, j) << ' ' << 1 + node(4, j + 1) << ' '
             << 2 + (n + 1) * (n + 1) + j << ' ' << 1 + (n + 1) * (n + 1) + j << '\n';
     if (triangle)
@@ -279,8 +280,8 @@ main(int argc, char **argv)
     return "set Mode = collision\nsubsection Bodies\nset Names = plate\nsubsection plate\n" + shape + "\nend\nend\n";
   };
   const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> refused = {
-    {"a T-joint", body(shell_shape(dir + "/t_joint.msh", "plating: 0.02")),
-     {"Shapes/shell mesh/File", "t_joint.msh", "three or more plates"}},
+    {"a T-joint that ends inside the plate", body(shell_shape(dir + "/t_joint.msh", "plating: 0.02")),
+     {"Shapes/shell mesh/File", "t_joint.msh", "ends inside a plate"}},
     {"a part without thickness", body(shell_shape(dir + "/plate.msh", "")),
      {"Shapes/shell mesh/Thicknesses", "plating", "no thickness"}},
     {"a thickness for a part the file lacks", body(shell_shape(dir + "/plate.msh", "plating: 0.02, web: 0.014")),

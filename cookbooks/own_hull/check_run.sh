@@ -3,10 +3,11 @@
 # model struck by a Gmsh-meshed ice block, to 0.12 s on 2 MPI ranks. With
 # gmsh installed the two .geo files are meshed afresh and used; otherwise
 # the committed .msh files. Independent references: the panel's steel mass
-# equals rho (A_side t_side + A_bilge t_bilge) of panel.geo's plates within
-# 0.5 % (the bilge is 16 chords of its arc), the energy account closes to
-# 1 %; the components carry the file's names in the log, time_history.csv
-# and the energy plot, and both plates take up energy.
+# equals that of panel.geo's drawing, rho (A_side t_side + A_bilge t_bilge
+# + 3 L (d - t_side/2) t_stiffener), within 0.5 % (the bilge is 16 chords
+# of its arc; a stiffener stands on the shell's face), the energy account
+# closes to 1 %; the components carry the file's names in the log,
+# time_history.csv and the energy plot, and every part takes up energy.
 #   check_run.sh ICE_IMPACT SOURCE_DIR
 set -e
 exe=$1 root=$2
@@ -31,10 +32,10 @@ mpirun ${MPIEXEC_PREFLAGS} -n 2 "$exe" $work/run.prm > $work/log.txt 2>&1 || { c
 ok=0
 check() { if eval "$2"; then echo "ok   $1"; else echo "FAIL $1"; ok=1; fi; }
 check "the log names the parts with their thickness" \
-  "grep -q 'side shell (600, t = 20 mm), bilge strake (480, t = 25 mm)' $work/log.txt"
+  "grep -q 'side shell (600, t = 20 mm), bilge strake (480, t = 25 mm), stiffeners (180, t = 12 mm)' $work/log.txt"
 mass=$(sed -n 's/.*solid shells: mass \([0-9.e+]*\) kg.*/\1/p' $work/log.txt)
-check "panel mass $mass kg = 7890 (6 m² x 0.020 + 1.5 pi m² x 0.025) within 0.5 %" \
-  "awk -v m=$mass 'BEGIN { r = 7890 * (6 * 0.020 + 1.5 * 3.14159265358979 * 0.025); exit !(m > 0.995 * r && m < 1.005 * r) }'"
+check "panel mass $mass kg = 7890 (6 m² x 0.020 + 1.5 pi m² x 0.025 + 9 m x 0.19 m x 0.012) within 0.5 %" \
+  "awk -v m=$mass 'BEGIN { r = 7890 * (6 * 0.020 + 1.5 * 3.14159265358979 * 0.025 + 9 * 0.19 * 0.012); exit !(m > 0.995 * r && m < 1.005 * r) }'"
 for f in time_history.csv structure_response.csv component_energies.png; do
   check "wrote $f" "[ -s $work/output/$f ]"
 done
@@ -42,7 +43,8 @@ awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
          { last = $0 }
          END { split(last, v, ",");
                e = v[c["energy_error"]]; s = v[c["internal:panel/side_shell"]]; b = v[c["internal:panel/bilge_strake"]];
-               printf "%s  energy balance %.2g %%, side shell %.3g J, bilge strake %.3g J\n",
-                      (e < 0.01 && e > -0.01 && s > 0 && b > 0) ? "ok  " : "FAIL", 100 * e, s, b;
-               exit !(e < 0.01 && e > -0.01 && s > 0 && b > 0) }' $work/output/time_history.csv || ok=1
+               f = v[c["internal:panel/stiffeners"]]; good = e < 0.01 && e > -0.01 && s > 0 && b > 0 && f > 0;
+               printf "%s  energy balance %.2g %%, side shell %.3g J, bilge strake %.3g J, stiffeners %.3g J\n",
+                      good ? "ok  " : "FAIL", 100 * e, s, b, f;
+               exit !good }' $work/output/time_history.csv || ok=1
 exit $ok
