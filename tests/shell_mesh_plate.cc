@@ -13,9 +13,10 @@
 //  - an L-shaped plate folded by 90 degrees: the extruded volume is the
 //    mid-surface area times t exactly (the fold's nodes move by
 //    t / (2 cos 45°) along the mean normal);
-//  - refusals naming the entry and the file: a T-joint that ends inside
-//    the plate, a part without thickness, a thickness for a part the file
-//    lacks, a triangle.
+//  - a web standing on half the plate (its joint line ends inside the
+//    plate): the volume of plate and web, the joint counted once;
+//  - refusals naming the entry and the file: a part without thickness, a
+//    thickness for a part the file lacks, a triangle.
 // Run on 1 and 2 ranks.
 
 #include <deal.II/base/mpi.h>
@@ -273,15 +274,30 @@ main(int argc, char **argv)
             "L-shaped plate folded by 90°, t = 50 mm: extruded volume " + fmt(volume, 12) + " m³ = 2 m² x t");
   }
 
+  // A web over half the plate: its joint's split runs on through the
+  // plate to the free edge; the volume counts the joint once.
+  {
+    write_gmsh_plate(dir + "/t_joint.msh", t / 2, true);
+    auto model              = Geometry::read_gmsh_shells(dir + "/t_joint.msh");
+    model.part_thickness[0] = t;
+    dealii::Triangulation<3> tria;
+    model.extrude(1, 2).create_triangulation(tria);
+    double volume = 0;
+    for (const auto &cell : tria.active_cell_iterators())
+      volume += cell->measure();
+    const double expected = a / 2 * a / 2 * t + (0.4 - t / 2) * (n / 2 * h) * t;
+    if (root)
+      check(std::abs(volume - expected) < 1e-12,
+            "a web standing on half the plate (its joint line ends inside it): extruded, volume " +
+              fmt(volume, 10) + " m³ = plate + web above the plate's face (" + fmt(expected, 10) + ")");
+  }
+
   // Refusals.
-  write_gmsh_plate(dir + "/t_joint.msh", t / 2, true);
   write_gmsh_plate(dir + "/triangle.msh", t / 2, false, true);
   const auto body = [&](const std::string &shape) {
     return "set Mode = collision\nsubsection Bodies\nset Names = plate\nsubsection plate\n" + shape + "\nend\nend\n";
   };
   const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> refused = {
-    {"a T-joint that ends inside the plate", body(shell_shape(dir + "/t_joint.msh", "plating: 0.02")),
-     {"Shapes/shell mesh/File", "t_joint.msh", "ends inside a plate"}},
     {"a part without thickness", body(shell_shape(dir + "/plate.msh", "")),
      {"Shapes/shell mesh/Thicknesses", "plating", "no thickness"}},
     {"a thickness for a part the file lacks", body(shell_shape(dir + "/plate.msh", "plating: 0.02, web: 0.014")),

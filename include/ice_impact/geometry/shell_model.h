@@ -62,14 +62,14 @@ namespace IceImpact
        * on the normals' side get @p upper_id, the others @p lower_id, the
        * faces through the thickness at tagged edges the edge's id.
        * Connected shells are first oriented like the first shell of their
-       * plate. At a T-joint (an edge of three shells: a plate and a member
-       * at right angles) the plate gets a strip of cells as wide as the
-       * member is thick and the member starts on the plate's face, sharing
-       * the strip's nodes, as in the generated FPSO segment. Throws
-       * MeshFileError for a part without thickness, a cross-joint (four or
-       * more shells at an edge), T-joints that meet, bend, end inside a
-       * plate or are not at right angles, a fold of more than 120 degrees,
-       * or a surface that cannot be oriented.
+       * plate. Joints (T- and cross-joints at right angles, their crossings,
+       * joint lines ending inside a plate) are made as the generated FPSO
+       * segment's tensor grid makes them: a node at a joint becomes the
+       * vertices at the faces of the plates there, strips of the through
+       * plate fill the joint lines (doc/running.md, "Shell models"). Throws
+       * MeshFileError for a part without thickness, plates meeting at a
+       * joint at another angle than 90 degrees, a fold of more than 120
+       * degrees, or a surface that cannot be oriented.
        */
       ImportedMesh
       extrude(dealii::types::boundary_id upper_id, dealii::types::boundary_id lower_id) const;

@@ -1,4 +1,4 @@
-// A T-joint of a shell model extruded to solid shells (doc/running.md,
+// Joints of shell models extruded to solid shells (doc/running.md,
 // "Shell models"): the T-beam of test solid_shell_t_joint -- a flange
 // 0.3 m x 20 mm and a web 0.3 m x 14 mm, L = 2.25 m in 225 mm elements --
 // written as a Gmsh shell model on the plates' mid-surfaces (flange z =
@@ -10,10 +10,16 @@
 //    settled by mass damping): tip deflection w L⁴ / (8 E I) + w L² /
 //    (2 G A_web), w = ρ g A, within 5 % (the web must carry the shear flow
 //    into the flange: unattached it would be 3 times softer);
-//  - a cross-joint (four plates at an edge) is refused naming the file.
+//  - a stiffened panel, a frame crossing a stiffener (T-joints, a
+//    cross-joint, their crossing in the plating, the stiffener's end inside
+//    the frame): the extruded mesh is the tensor grid the generated FPSO
+//    segment would build (grid lines at the members' faces, a cell steel
+//    where it lies in a member), cell for cell, with the same components;
+//  - a frame leaning by 45 degrees is refused naming the file.
 // Run on 1 and 2 ranks.
 
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/table.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
 
@@ -25,6 +31,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "tests.h"
@@ -40,17 +47,17 @@ namespace
   constexpr double       E = 2.1e11, nu = 0.3, rho = 7890, g = 100;
   constexpr unsigned int n = 10;
 
-  /** The T-beam's mid-surfaces; with @p cross a second web below the flange. */
+  /** The T-beam's mid-surfaces. */
   void
-  write_t_beam(const std::string &file, const bool cross = false)
+  write_t_beam(const std::string &file)
   {
     std::ofstream out(file);
     out.precision(17);
     // Nodes (i, k): flange k = 0, 1, 2 at y = -b/2, 0, b/2; web k = 3, 4 at
-    // z = t_f + h_w/2, t_f + h_w above the joint node (i, 1); k = 5 below.
+    // z = t_f + h_w/2, t_f + h_w above the joint node (i, 1).
     const auto id = [](const unsigned int i, const unsigned int k) { return 1 + k + 6 * i; };
     out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n2\n2 1 \"flange\"\n2 2 \"web\"\n"
-        << "$EndPhysicalNames\n$Nodes\n" << 6 * (n + 1) << '\n';
+        << "$EndPhysicalNames\n$Nodes\n" << 5 * (n + 1) << '\n';
     for (unsigned int i = 0; i <= n; ++i)
       {
         const double x = i * L / n;
@@ -58,19 +65,83 @@ namespace
             << id(i, 1) << ' ' << x << " 0 " << t_f / 2 << '\n'
             << id(i, 2) << ' ' << x << ' ' << b_f / 2 << ' ' << t_f / 2 << '\n'
             << id(i, 3) << ' ' << x << " 0 " << t_f + h_w / 2 << '\n'
-            << id(i, 4) << ' ' << x << " 0 " << t_f + h_w << '\n'
-            << id(i, 5) << ' ' << x << " 0 " << -h_w / 2 << '\n';
+            << id(i, 4) << ' ' << x << " 0 " << t_f + h_w << '\n';
       }
-    out << "$EndNodes\n$Elements\n" << 4 * n + (cross ? n : 0) << '\n';
+    out << "$EndNodes\n$Elements\n" << 4 * n << '\n';
     unsigned int e = 1;
     for (unsigned int i = 0; i < n; ++i)
       for (const auto &[k0, k1, tag] : {std::tuple{0u, 1u, 1}, {1u, 2u, 1}, {1u, 3u, 2}, {3u, 4u, 2}})
         out << e++ << " 3 2 " << tag << ' ' << tag << ' ' << id(i, k0) << ' ' << id(i + 1, k0) << ' ' << id(i + 1, k1)
             << ' ' << id(i, k1) << '\n';
-    if (cross)
-      for (unsigned int i = 0; i < n; ++i)
-        out << e++ << " 3 2 2 2 " << id(i, 5) << ' ' << id(i + 1, 5) << ' ' << id(i + 1, 1) << ' ' << id(i, 1) << '\n';
     out << "$EndElements\n";
+  }
+
+  /**
+   * A stiffened panel with a frame crossing a stiffener: plating x = t_p/2
+   * (y, z in [0, 1.2]), a frame y = 0.6 from the plating to x = 0.4, a
+   * stiffener z = 0.6 from the plating to x = 0.2, shells of 0.2 m; with
+   * @p tilted the frame leans by 45 degrees.
+   */
+  constexpr double t_p = 0.02, t_frame = 0.014, t_stiffener = 0.01;
+  void
+  write_panel(const std::string &file, const bool tilted = false)
+  {
+    std::ofstream out(file);
+    out.precision(17);
+    std::vector<dealii::Point<3>>            nodes;
+    std::vector<std::array<unsigned int, 5>> quads; // 4 nodes and the part
+    const auto node = [&](const dealii::Point<3> &x) {
+      for (unsigned int k = 0; k < nodes.size(); ++k)
+        if (nodes[k].distance(x) < 1e-12)
+          return k;
+      nodes.push_back(x);
+      return static_cast<unsigned int>(nodes.size() - 1);
+    };
+    const double xs[3] = {t_p / 2, 0.2, 0.4};
+    for (unsigned int j = 0; j < 6; ++j)
+      for (unsigned int k = 0; k < 6; ++k)
+        quads.push_back({node({t_p / 2, 0.2 * j, 0.2 * k}), node({t_p / 2, 0.2 * (j + 1), 0.2 * k}),
+                         node({t_p / 2, 0.2 * (j + 1), 0.2 * (k + 1)}), node({t_p / 2, 0.2 * j, 0.2 * (k + 1)}), 1});
+    for (unsigned int i = 0; i < 2; ++i)
+      for (unsigned int k = 0; k < 6; ++k)
+        {
+          const double lean = tilted ? 1 : 0; // y = 0.6 + lean (x - t_p/2)
+          quads.push_back({node({xs[i], 0.6 + lean * (xs[i] - t_p / 2), 0.2 * k}),
+                           node({xs[i + 1], 0.6 + lean * (xs[i + 1] - t_p / 2), 0.2 * k}),
+                           node({xs[i + 1], 0.6 + lean * (xs[i + 1] - t_p / 2), 0.2 * (k + 1)}),
+                           node({xs[i], 0.6 + lean * (xs[i] - t_p / 2), 0.2 * (k + 1)}), 2});
+        }
+    for (unsigned int j = 0; j < 6; ++j)
+      quads.push_back({node({xs[0], 0.2 * j, 0.6}), node({xs[1], 0.2 * j, 0.6}), node({xs[1], 0.2 * (j + 1), 0.6}),
+                       node({xs[0], 0.2 * (j + 1), 0.6}), 3});
+    out << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n3\n2 1 \"plating\"\n2 2 \"frame\"\n"
+        << "2 3 \"stiffener\"\n$EndPhysicalNames\n$Nodes\n" << nodes.size() << '\n';
+    for (unsigned int k = 0; k < nodes.size(); ++k)
+      out << k + 1 << ' ' << nodes[k] << '\n';
+    out << "$EndNodes\n$Elements\n" << quads.size() << '\n';
+    for (unsigned int e = 0; e < quads.size(); ++e)
+      out << e + 1 << " 3 2 " << quads[e][4] << ' ' << quads[e][4] << ' ' << quads[e][0] + 1 << ' ' << quads[e][1] + 1
+          << ' ' << quads[e][2] + 1 << ' ' << quads[e][3] + 1 << '\n';
+    out << "$EndElements\n";
+  }
+
+  /**
+   * The same panel as the generated FPSO segment builds it: one tensor
+   * grid whose lines are the members' faces, a cell steel where it lies in
+   * a member (at the crossing, the frame's: the part named first).
+   */
+  void
+  panel_reference(dealii::Triangulation<3> &tria)
+  {
+    const double             fw = (0.2 - t_frame / 2), sw = (0.2 - t_stiffener / 2);
+    const std::vector<double> x = {t_p, 0.2 - t_p, 0.2}, y = {0.2, 0.2, fw, t_frame, fw, 0.2, 0.2},
+                              z = {0.2, 0.2, sw, t_stiffener, sw, 0.2, 0.2};
+    dealii::Table<3, dealii::types::material_id> id(x.size(), y.size(), z.size());
+    for (unsigned int i = 0; i < x.size(); ++i)
+      for (unsigned int j = 0; j < y.size(); ++j)
+        for (unsigned int k = 0; k < z.size(); ++k)
+          id(i, j, k) = i == 0 ? 0 : j == 3 ? 1 : (k == 3 && i == 1) ? 2 : dealii::numbers::invalid_material_id;
+    dealii::GridGenerator::subdivided_hyper_rectangle(tria, {x, y, z}, dealii::Point<3>(0, 0, 0), id);
   }
 
   /** A cell as the sorted set of its corners, rounded to 1e-12 m. */
@@ -157,7 +228,7 @@ main(int argc, char **argv)
          << "\n   set Mass damping = " << 2 * omega << "\n  end\n end\nend\n"
          << "subsection Contact\n set Interfaces = none\nend\n"
          << "subsection Time\n set End time = " << 16 / omega << "\nend\n"
-         << "subsection Output\n set Directory = t_joint_output\n set Overwrite existing output = true\n"
+         << "subsection Output\n set Directory = joints_output\n set Overwrite existing output = true\n"
          << " set Plots = false\n set Time history interval = 1000000\n"
          << " set Probes = tip: beam: nearest 2.25 0 0.02\nend\n";
     dealii::ParameterHandler prm;
@@ -170,7 +241,7 @@ main(int argc, char **argv)
     MPI_Barrier(MPI_COMM_WORLD);
     if (root)
       {
-        const testing::TimeHistory history("t_joint_output/time_history.csv");
+        const testing::TimeHistory history("joints_output/time_history.csv");
         const double               tip = -history(history.rows.back(), "uz:tip");
         check(testing::relatively_close(tip, theory, 0.05),
               "T-beam under its weight: tip deflection " + fmt(tip * 1e3, 4) + " mm, beam theory " +
@@ -178,14 +249,39 @@ main(int argc, char **argv)
       }
   }
 
-  // A cross-joint is refused.
+  // A frame crossing a stiffener: the generated segment's tensor grid.
   {
-    write_t_beam(dir + "/cross.msh", true);
+    write_panel(dir + "/panel.msh");
+    auto model           = Geometry::read_gmsh_shells(dir + "/panel.msh");
+    model.part_thickness = {t_p, t_frame, t_stiffener};
+    dealii::Triangulation<3> extruded, reference;
+    model.extrude(1, 2).create_triangulation(extruded);
+    panel_reference(reference);
+    std::map<unsigned int, unsigned int> count, expected;
+    for (const auto &cell : extruded.active_cell_iterators())
+      ++count[cell->material_id()];
+    for (const auto &cell : reference.active_cell_iterators())
+      ++expected[cell->material_id()];
+    const bool same = extruded.n_vertices() == reference.n_vertices() &&
+                      extruded.n_active_cells() == reference.n_active_cells() && cells(extruded) == cells(reference) &&
+                      count == expected;
+    if (root)
+      check(same, "stiffened panel, frame crossing the stiffener (T-joints, a cross-joint, the crossing in the "
+                  "plating, the stiffener's split run on through the frame): the extruded mesh is the tensor grid "
+                  "of the generated segment: " +
+                    std::to_string(extruded.n_active_cells()) + " cells (plating " + std::to_string(count[0]) +
+                    ", frame " + std::to_string(count[1]) + ", stiffener " + std::to_string(count[2]) + "), " +
+                    std::to_string(extruded.n_vertices()) + " vertices");
+  }
+
+  // A frame leaning by 45 degrees is refused.
+  {
+    write_panel(dir + "/tilted.msh", true);
     std::string message;
     try
       {
-        auto model           = Geometry::read_gmsh_shells(dir + "/cross.msh");
-        model.part_thickness = {t_f, t_w};
+        auto model           = Geometry::read_gmsh_shells(dir + "/tilted.msh");
+        model.part_thickness = {t_p, t_frame, t_stiffener};
         model.extrude(1, 2);
       }
     catch (const Geometry::MeshFileError &error)
@@ -193,8 +289,8 @@ main(int argc, char **argv)
         message = error.what();
       }
     if (root)
-      check(message.find("cross.msh") != std::string::npos && message.find("cross-joint") != std::string::npos,
-            "refused, a cross-joint: " + message);
+      check(message.find("tilted.msh") != std::string::npos && message.find("angle") != std::string::npos,
+            "refused, a frame at 45 degrees: " + message);
   }
 
   MPI_Barrier(MPI_COMM_WORLD);
@@ -202,7 +298,7 @@ main(int argc, char **argv)
     {
       std::filesystem::remove_all(dir);
       if (root)
-        std::filesystem::remove_all("t_joint_output");
+        std::filesystem::remove_all("joints_output");
     }
   return testing::finish();
 }
