@@ -197,6 +197,7 @@ main(int argc, char **argv)
   // Free-text entries where 'nan' is a word: names and folders.
   const std::set<std::string> names = {"Bodies/Names",
                                        "Bodies/iceberg/Components",
+                                       "Bodies/iceberg/Shapes/mesh file/Component data array",
                                        "Contact/single surface/Bodies",
                                        "Contact/two surface/Bodies",
                                        "Output/Directory",

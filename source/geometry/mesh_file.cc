@@ -1,10 +1,4 @@
-#include <deal.II/grid/grid_tools.h>
-
-#include <ice_impact/geometry/imported_mesh.h>
-#include <ice_impact/geometry/shape.h>
-#include <ice_impact/utilities/input_error.h>
-
-#include <filesystem>
+#include "imported_shape.h"
 
 namespace IceImpact
 {
@@ -15,11 +9,9 @@ namespace IceImpact
      * (.vtu, legacy .vtk). The file's parts (physical volumes, element sets, cell-data
      * values) are the body's components with their names; its tagged
      * surfaces are boundary ids (doc/running.md, "Meshes from files").
-     * Optionally scaled and shifted. The file is read when the parameters are
-     * parsed, so that its components are known to the rest of the input and
-     * a bad file is reported before anything runs.
+     * Optionally scaled and shifted.
      */
-    class MeshFile : public Shape
+    class MeshFile : public ImportedShape
     {
     public:
       static void
@@ -41,34 +33,15 @@ namespace IceImpact
                           "For .vtu and .vtk files: the integer cell-data array whose values are the "
                           "components of the hexahedra (in ascending order) and the boundary "
                           "ids of the quadrilaterals; without it the mesh is one component.");
-        prm.declare_entry("Scale", "1", dealii::Patterns::Double(),
-                          "Factor applied to the coordinates (e.g. 0.001 for mm).");
-        prm.declare_entry("Shift", "0, 0, 0",
-                          dealii::Patterns::List(dealii::Patterns::Double(), 3, 3),
-                          "Translation applied after scaling [m].");
+        declare_scale_and_shift(prm, "coordinates");
       }
 
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        const std::string file = prm.get("File");
-        file_entry             = entry_path("File");
-        scale                  = get_number(prm, "Scale");
-        require(!file.empty(), "File", "no mesh file given");
-        require(std::filesystem::is_regular_file(file), "File", "cannot open mesh file '" + file + "'");
-        require(scale > 0, "Scale", "must be positive");
-        const auto s = parse_number_list(prm.get("Shift"), "Shift");
-        shift        = dealii::Tensor<1, 3>({s[0], s[1], s[2]});
-
-        std::string format = prm.get("Format");
-        if (format == "from extension")
-          {
-            const std::string extension = std::filesystem::path(file).extension().string();
-            format = extension == ".msh" ? "gmsh" : extension == ".inp" ? "abaqus" : extension == ".vtu" ? "vtu" :
-                     extension == ".vtk" ? "vtk" : "";
-            require(!format.empty(), "Format",
-                    "the extension of '" + file + "' is none of .msh, .inp, .vtu, .vtk: name the format");
-          }
+        std::string       format;
+        const std::string file =
+          parse_file(prm, {{".msh", "gmsh"}, {".inp", "abaqus"}, {".vtu", "vtu"}, {".vtk", "vtk"}}, format);
         try
           {
             mesh = format == "gmsh"   ? read_gmsh(file) :
@@ -80,33 +53,8 @@ namespace IceImpact
           {
             input_error("File", error.what());
           }
-      }
-
-      void
-      create_mesh(dealii::Triangulation<3> &tria) const override
-      {
-        try
-          {
-            mesh.create_triangulation(tria);
-          }
-        catch (const MeshFileError &error)
-          {
-            throw InputError(file_entry, error.what());
-          }
-        dealii::GridTools::scale(scale, tria);
-        dealii::GridTools::shift(shift, tria);
-      }
-
-      ElementEstimate
-      estimate_elements() const override
-      {
-        return {static_cast<double>(mesh.cells.size()), "File"};
-      }
-
-      std::vector<std::string>
-      default_component_names() const override
-      {
-        return mesh.part_names;
+        for (auto &x : mesh.vertices)
+          x *= scale;
       }
 
       std::string
@@ -115,11 +63,6 @@ namespace IceImpact
         return mesh.summary();
       }
 
-    private:
-      ImportedMesh         mesh;
-      std::string          file_entry; ///< full path of 'File', for errors while meshing
-      double               scale = 1;
-      dealii::Tensor<1, 3> shift;
     };
   } // namespace Geometry
 } // namespace IceImpact

@@ -1,13 +1,11 @@
 #include <deal.II/base/utilities.h>
-#include <deal.II/grid/grid_tools.h>
 
-#include <ice_impact/geometry/shape.h>
 #include <ice_impact/geometry/shell_model.h>
-#include <ice_impact/utilities/input_error.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
+
+#include "imported_shape.h"
 
 namespace IceImpact
 {
@@ -20,7 +18,7 @@ namespace IceImpact
      * 'Element technology = solid shell' (doc/running.md, "Shell models").
      * The parts are the body's components.
      */
-    class ShellMesh : public Shape
+    class ShellMesh : public ImportedShape
     {
     public:
       static void
@@ -44,35 +42,28 @@ namespace IceImpact
                           "side their corners run counter-clockwise about).");
         prm.declare_entry("Lower face boundary id", "2", dealii::Patterns::Integer(0, 254),
                           "Boundary id of the faces on the other side.");
-        prm.declare_entry("Scale", "1", dealii::Patterns::Double(),
-                          "Factor applied to the file's coordinates and thicknesses (e.g. 0.001 "
-                          "for mm).");
-        prm.declare_entry("Shift", "0, 0, 0", dealii::Patterns::List(dealii::Patterns::Double(), 3, 3),
-                          "Translation applied after scaling [m].");
+        declare_scale_and_shift(prm, "coordinates and thicknesses");
       }
 
       void
       parse_parameters(dealii::ParameterHandler &prm) override
       {
-        const std::string file = prm.get("File");
-        file_entry             = entry_path("File");
-        const double scale     = get_number(prm, "Scale");
-        require(!file.empty(), "File", "no shell model file given");
-        require(std::filesystem::is_regular_file(file), "File", "cannot open shell model file '" + file + "'");
-        require(scale > 0, "Scale", "must be positive");
-        const auto s = parse_number_list(prm.get("Shift"), "Shift");
-        shift        = dealii::Tensor<1, 3>({s[0], s[1], s[2]});
+        // The thicknesses are checked before the file is read.
+        std::vector<std::pair<std::string, double>> thicknesses;
+        for (const std::string &pair : dealii::Utilities::split_string_list(prm.get("Thicknesses")))
+          {
+            const auto colon = pair.rfind(':');
+            require(colon != std::string::npos, "Thicknesses", "'" + pair + "' is not 'part: thickness'");
+            const double t = parse_number_list(pair.substr(colon + 1), "Thicknesses").at(0);
+            require(t > 0, "Thicknesses", "the thickness in '" + pair + "' must be positive");
+            thicknesses.push_back({dealii::Utilities::trim(pair.substr(0, colon)), t});
+          }
+        std::string       format;
+        const std::string file = parse_file(prm, {{".msh", "gmsh"}, {".inp", "abaqus"}}, format);
         const auto upper = static_cast<dealii::types::boundary_id>(prm.get_integer("Upper face boundary id"));
         const auto lower = static_cast<dealii::types::boundary_id>(prm.get_integer("Lower face boundary id"));
         require(upper != lower, "Lower face boundary id", "must differ from 'Upper face boundary id'");
 
-        std::string format = prm.get("Format");
-        if (format == "from extension")
-          {
-            const std::string extension = std::filesystem::path(file).extension().string();
-            format = extension == ".msh" ? "gmsh" : extension == ".inp" ? "abaqus" : "";
-            require(!format.empty(), "Format", "the extension of '" + file + "' is neither .msh nor .inp: name the format");
-          }
         try
           {
             model = format == "gmsh" ? read_gmsh_shells(file) : read_abaqus_shells(file);
@@ -86,20 +77,15 @@ namespace IceImpact
         for (double &t : model.part_thickness)
           t *= scale;
 
-        // 'part: t' pairs by the parts' names.
-        for (const std::string &pair : dealii::Utilities::split_string_list(prm.get("Thicknesses")))
+        // 'part: t' pairs, by the parts' names in the file.
+        for (const auto &[name, t] : thicknesses)
           {
-            const auto colon = pair.rfind(':');
-            require(colon != std::string::npos, "Thicknesses", "'" + pair + "' is not 'part: thickness'");
-            const std::string name = dealii::Utilities::trim(pair.substr(0, colon));
-            const auto        part = std::find(model.part_names.begin(), model.part_names.end(), name);
-            std::string       known;
+            const auto  part = std::find(model.part_names.begin(), model.part_names.end(), name);
+            std::string known;
             for (const auto &n : model.part_names)
               known += (known.empty() ? "" : ", ") + n;
             require(part != model.part_names.end(), "Thicknesses",
                     "'" + file + "' has no part '" + name + "'; its parts: " + known);
-            const double t = parse_number_list(pair.substr(colon + 1), "Thicknesses").at(0);
-            require(t > 0, "Thicknesses", "the thickness of '" + name + "' must be positive");
             model.part_thickness[part - model.part_names.begin()] = t;
           }
         for (std::size_t p = 0; p < model.part_names.size(); ++p)
@@ -120,32 +106,6 @@ namespace IceImpact
           }
       }
 
-      void
-      create_mesh(dealii::Triangulation<3> &tria) const override
-      {
-        try
-          {
-            mesh.create_triangulation(tria);
-          }
-        catch (const MeshFileError &error)
-          {
-            throw InputError(file_entry, error.what());
-          }
-        dealii::GridTools::shift(shift, tria);
-      }
-
-      ElementEstimate
-      estimate_elements() const override
-      {
-        return {static_cast<double>(mesh.cells.size()), "File"};
-      }
-
-      std::vector<std::string>
-      default_component_names() const override
-      {
-        return mesh.part_names;
-      }
-
       std::string
       summary() const override
       {
@@ -156,10 +116,7 @@ namespace IceImpact
       }
 
     private:
-      ShellModel           model;
-      ImportedMesh         mesh;
-      std::string          file_entry;
-      dealii::Tensor<1, 3> shift;
+      ShellModel model;
     };
   } // namespace Geometry
 } // namespace IceImpact

@@ -532,8 +532,13 @@ namespace IceImpact
       std::ostringstream text;
       text << "shell model '" << file << "': " << shells.size() << " shells extruded to solid shells, parts";
       for (std::size_t p = 0; p < part_names.size(); ++p)
-        text << (p ? ", " : " ") << part_names[p] << " (" << count[p] << ", t = " << part_thickness[p] * 1e3
-             << " mm" << (part_offset[p] != 0 ? ", offset " + std::to_string(part_offset[p]) : "") << ")";
+        {
+          text << (p ? ", " : " ") << part_names[p] << " (" << count[p] << ", t = " << part_thickness[p] * 1e3
+               << " mm";
+          if (part_offset[p] != 0)
+            text << ", offset " << part_offset[p] << " t";
+          text << ")";
+        }
       return text.str();
     }
   } // namespace Geometry
