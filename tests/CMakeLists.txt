@@ -18,6 +18,17 @@ add_compile_definitions(ICE_IMPACT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 deal_ii_pickup_tests()
 
+# The variants of one test (tests/<name>.release, .mpirun=1, .mpirun=2) build
+# and run one executable: under 'ctest -j' two of them could link it while
+# the other starts it ("Text file busy"). A lock per test name keeps them
+# apart; different tests still run side by side.
+get_property(_picked_up DIRECTORY PROPERTY TESTS)
+foreach(_test ${_picked_up})
+  if(_test MATCHES "^tests/([^.]+)(\\.mpirun=[0-9]+)?\\.(release|debug)$")
+    set_tests_properties(${_test} PROPERTIES RESOURCE_LOCK "test_${CMAKE_MATCH_1}")
+  endif()
+endforeach()
+
 # Reproductions of the paper that take minutes: 'ctest -L long' runs them,
 # the quick-start test command leaves them out.
 foreach(_test tests/validation_sphere_constant.mpirun=2.release)
