@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace IceImpact
 {
@@ -212,6 +213,425 @@ namespace IceImpact
         const double a = (-0.5 - o) * t * sign, b = (0.5 - o) * t * sign;
         return {d, {std::min(a, b), std::max(a, b)}};
       }
+      /**
+       * The steps of ShellModel::extrude(), on the shells oriented alike:
+       * split the joints' nodes, place the vertices, then the shells' cells,
+       * the joints' strips and crossing boxes, and the tagged edges' faces.
+       */
+      class Extrusion
+      {
+      public:
+        Extrusion(const ShellModel &model, const types::boundary_id upper_id, const types::boundary_id lower_id)
+          : model(model)
+          , x(model.vertices)
+          , upper_id(upper_id)
+          , lower_id(lower_id)
+        {
+          std::tie(edge_shells, joints) = edges_and_joints(model);
+          corners                       = oriented(model, edge_shells, joints);
+          shell_n.resize(model.shells.size());
+          node_shells.resize(x.size());
+          for (unsigned int s = 0; s < model.shells.size(); ++s)
+            {
+              shell_n[s] = shell_normal(x, corners[s]);
+              for (const unsigned int v : corners[s])
+                node_shells[v].push_back(s);
+            }
+          mesh.file       = model.file;
+          mesh.part_names = model.part_names;
+        }
+
+        ImportedMesh
+        run()
+        {
+          split_joint_nodes();
+          place_plain_nodes();
+          make_vertices();
+          shell_cells();
+          strip_cells();
+          crossing_cells();
+          edge_faces();
+          mesh.boundary_names = {std::to_string(upper_id) + " (upper faces)",
+                                 std::to_string(lower_id) + " (lower faces)"};
+          mesh.boundary_names.insert(mesh.boundary_names.end(), model.edge_names.begin(), model.edge_names.end());
+          return std::move(mesh);
+        }
+
+      private:
+        double
+        t_of(const unsigned int s) const
+        {
+          return model.part_thickness[model.shells[s].part];
+        }
+
+        double
+        o_of(const unsigned int s) const
+        {
+          return model.part_offset[model.shells[s].part];
+        }
+
+        [[noreturn]] void
+        fail(const unsigned int s, const std::string &what) const
+        {
+          throw MeshFileError("mesh file '" + model.file + "': " + what.substr(0, what.find('@')) + number(model, s) +
+                              what.substr(what.find('@') + 1));
+        }
+
+        /** Add @p direction to node v's (false if it has it already); shell @p s for messages. */
+        bool
+        add_direction(const unsigned int v, const Direction &direction, const unsigned int s)
+        {
+          auto &list = split[v];
+          for (const Direction &d : list)
+            if (std::abs(d.d * direction.d) > 1 - 1e-9)
+              {
+                const double sign = d.d * direction.d > 0 ? 1 : -1;
+                const double w0 = sign > 0 ? direction.w[0] : -direction.w[1],
+                             w1 = sign > 0 ? direction.w[1] : -direction.w[0];
+                if (std::abs(w0 - d.w[0]) > 1e-9 || std::abs(w1 - d.w[1]) > 1e-9)
+                  fail(s, "at shell @ plates of different thickness or offset meet at a joint, in one plane");
+                return false;
+              }
+            else if (std::abs(d.d * direction.d) > 1e-6)
+              fail(s, "at shell @ plates meet at a joint at an angle other than 90 degrees");
+          if (list.size() == 3)
+            fail(s, "more than three directions meet at shell @");
+          list.push_back(direction);
+          return true;
+        }
+
+        /** Node v split by the plates of all its shells. */
+        void
+        split_by_own_plates(const unsigned int v)
+        {
+          for (const unsigned int s : node_shells[v])
+            {
+              const Direction d = plate_direction(shell_n[s], t_of(s), o_of(s), shell_n[s]);
+              if (add_direction(v, d, s))
+                queue.push_back({v, d});
+            }
+        }
+
+        /**
+         * The split nodes and their directions: at a joint's nodes the
+         * normals of the plates there (at right angles), each with its faces.
+         * A joint cuts the plates it crosses: where the plates on either
+         * side of a plate's mesh line are those of a direction (the line at
+         * right angles to it), the split runs on along the line, through the
+         * plate to its free edges, as the grid lines of the generated
+         * segment do.
+         */
+        void
+        split_joint_nodes()
+        {
+          for (const JointEdge &joint : joints)
+            {
+              for (const unsigned int v : {joint.a, joint.b})
+                if (!split.count(v))
+                  split_by_own_plates(v);
+              strips.push_back({key(joint.a, joint.b), joint.pairs[0].first});
+              strip_edges.insert(key(joint.a, joint.b));
+            }
+          while (!queue.empty())
+            {
+              const auto [v, direction] = queue.front();
+              queue.pop_front();
+              for (const unsigned int s : node_shells[v])
+                for (unsigned int i = 0; i < 4; ++i)
+                  {
+                    const unsigned int a = corners[s][i], b = corners[s][(i + 1) % 4];
+                    if ((a == v || b == v) && cut_by(a == v ? b : a, v, direction))
+                      {
+                        const unsigned int u = a == v ? b : a;
+                        strips.push_back({key(a, b), edge_shells.at(key(a, b))[0]});
+                        strip_edges.insert(key(a, b));
+                        if (!split.count(u))
+                          split_by_own_plates(u);
+                        if (add_direction(u, direction, edge_shells.at(key(a, b))[0]))
+                          queue.push_back({u, direction});
+                      }
+                  }
+            }
+        }
+
+        /** Whether the split @p direction of node v runs on along the mesh line to u. */
+        bool
+        cut_by(const unsigned int u, const unsigned int v, const Direction &direction) const
+        {
+          const auto &list = edge_shells.at(key(u, v));
+          if (list.size() != 2 || strip_edges.count(key(u, v)))
+            return false;
+          const unsigned int s1 = list[0], s2 = list[1];
+          const Tensor<1, 3> e  = x[u] - x[v];
+          return std::abs(shell_n[s1] * direction.d) <= 1e-6 && std::abs(shell_n[s2] * direction.d) <= 1e-6 &&
+                 std::abs(e * direction.d) <= 1e-9 * e.norm() &&
+                 ((centroid(x, corners[s1]) - x[v]) * direction.d) * ((centroid(x, corners[s2]) - x[v]) * direction.d) <
+                   0;
+        }
+
+        /** Plain nodes: the mean of their shells' normals, thicknesses, offsets. */
+        void
+        place_plain_nodes()
+        {
+          const std::size_t n = x.size();
+          normal.assign(n, Tensor<1, 3>());
+          thickness.assign(n, 0);
+          offset.assign(n, 0);
+          stretch.assign(n, 1);
+          for (std::size_t v = 0; v < n; ++v)
+            if (!split.count(v) && !node_shells[v].empty())
+              {
+                for (const unsigned int s : node_shells[v])
+                  {
+                    normal[v] += shell_n[s];
+                    thickness[v] += t_of(s);
+                    offset[v] += o_of(s);
+                  }
+                normal[v] /= normal[v].norm();
+                thickness[v] /= node_shells[v].size();
+                offset[v] /= node_shells[v].size();
+                // The thickness across a fold: the node moves along the mean
+                // normal by 1 / cos(θ/2) of it, θ the fold's angle, so that
+                // each shell's plate keeps its thickness normal to itself.
+                for (const unsigned int s : node_shells[v])
+                  {
+                    const double c = normal[v] * shell_n[s];
+                    if (c < 0.5)
+                      fail(s, "the shells at shell @ fold by more than 120 degrees: too sharp a fold for one "
+                              "normal per node");
+                    stretch[v] = std::max(stretch[v], 1 / c);
+                  }
+              }
+        }
+
+        /**
+         * Two vertices per plain node (lower, upper); 2^K per split node of
+         * K directions, vertex bits b_k = 0 on the face w[0] of direction k.
+         */
+        void
+        make_vertices()
+        {
+          base.resize(x.size());
+          for (std::size_t v = 0; v < x.size(); ++v)
+            {
+              base[v]         = mesh.vertices.size();
+              const auto node = split.find(v);
+              if (node == split.end())
+                {
+                  const Tensor<1, 3> d = normal[v] * (stretch[v] * thickness[v]);
+                  mesh.vertices.push_back(x[v] + d * (-0.5 - offset[v]));
+                  mesh.vertices.push_back(x[v] + d * (0.5 - offset[v]));
+                }
+              else
+                {
+                  const auto &dirs = node->second;
+                  for (unsigned int bits = 0; bits < (1u << dirs.size()); ++bits)
+                    {
+                      Point<3> y = x[v];
+                      for (unsigned int k = 0; k < dirs.size(); ++k)
+                        y += dirs[k].w[(bits >> k) & 1] * dirs[k].d;
+                      mesh.vertices.push_back(y);
+                    }
+                }
+            }
+        }
+
+        /**
+         * The vertex of split node v on the side of a point y, or, along the
+         * direction @p own, on face @p face (-1 lower, +1 upper); shell @p s
+         * for messages.
+         */
+        unsigned int
+        vertex_towards(const unsigned int v, const Point<3> &y, const Tensor<1, 3> &own, const int face,
+                       const unsigned int s) const
+        {
+          const auto  &dirs = split.at(v);
+          unsigned int bits = 0;
+          for (unsigned int k = 0; k < dirs.size(); ++k)
+            {
+              unsigned int bit;
+              if (std::abs(own * dirs[k].d) > 0.5)
+                bit = (own * dirs[k].d > 0) == (face > 0) ? 1 : 0;
+              else
+                {
+                  const double side = (y - x[v]) * dirs[k].d;
+                  if (std::abs(side) < 1e-9)
+                    fail(s, "shell @ lies on neither side of a joint's plate at one of its corners");
+                  bit = side > 0 ? 1 : 0;
+                }
+              bits |= bit << k;
+            }
+          return base[v] + bits;
+        }
+
+        /** The lower and upper vertex of shell s at its corner v. */
+        std::pair<unsigned int, unsigned int>
+        ends(const unsigned int s, const unsigned int v) const
+        {
+          if (!split.count(v))
+            return {base[v], base[v] + 1};
+          const Point<3> c = centroid(x, corners[s]);
+          return {vertex_towards(v, c, shell_n[s], -1, s), vertex_towards(v, c, shell_n[s], +1, s)};
+        }
+
+        /** One hexahedron per shell, its lower and upper faces tagged. */
+        void
+        shell_cells()
+        {
+          // Corners counter-clockwise at the bottom, then the top: to
+          // deal.II's lexicographic order.
+          static constexpr unsigned int lexicographic[4] = {0, 1, 3, 2};
+          for (unsigned int s = 0; s < model.shells.size(); ++s)
+            {
+              ImportedMesh::Cell         cell;
+              ImportedMesh::BoundaryFace lower, upper;
+              for (unsigned int i = 0; i < 4; ++i)
+                {
+                  const auto [l, u]    = ends(s, corners[s][lexicographic[i]]);
+                  cell.vertices[i]     = l;
+                  cell.vertices[i + 4] = u;
+                  lower.vertices[i]    = ends(s, corners[s][i]).first;
+                  upper.vertices[i]    = ends(s, corners[s][i]).second;
+                }
+              cell.part        = model.shells[s].part;
+              cell.file_number = model.shells[s].file_number;
+              mesh.cells.push_back(cell);
+              lower.id = lower_id;
+              upper.id = upper_id;
+              mesh.boundary_faces.push_back(lower);
+              mesh.boundary_faces.push_back(upper);
+            }
+        }
+
+        /**
+         * A cell from corner vertices vertex(i, j, k), i, j, k in {0, 1},
+         * oriented positively, in the part of @p part_shell, its faces along
+         * that shell's normal tagged as the plate's faces.
+         */
+        void
+        add_cell(const std::function<unsigned int(unsigned int, unsigned int, unsigned int)> &vertex,
+                 const unsigned int                                                           part_shell)
+        {
+          ImportedMesh::Cell cell;
+          for (unsigned int k = 0; k < 2; ++k)
+            for (unsigned int j = 0; j < 2; ++j)
+              for (unsigned int i = 0; i < 2; ++i)
+                cell.vertices[i + 2 * j + 4 * k] = vertex(i, j, k);
+          const auto &y = mesh.vertices;
+          auto       &c = cell.vertices;
+          if (cross_product_3d(y[c[1]] - y[c[0]], y[c[2]] - y[c[0]]) * (y[c[4]] - y[c[0]]) < 0)
+            for (unsigned int k = 0; k < 2; ++k)
+              {
+                std::swap(c[4 * k], c[4 * k + 1]);
+                std::swap(c[4 * k + 2], c[4 * k + 3]);
+              }
+          cell.part        = model.shells[part_shell].part;
+          cell.file_number = model.shells[part_shell].file_number;
+          mesh.cells.push_back(cell);
+          // Its six faces; those on the body's surface get the plate's face ids.
+          static constexpr unsigned int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                                       {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+          Point<3> middle;
+          for (const unsigned int v : c)
+            middle += y[v] / 8.;
+          const Tensor<1, 3> n_part = shell_n[part_shell];
+          for (const auto &f : faces)
+            {
+              const Point<3>     centre = (y[c[f[0]]] + y[c[f[1]]] + y[c[f[2]]] + y[c[f[3]]]) / 4;
+              const Tensor<1, 3> out    = centre - middle;
+              if (std::abs(out * n_part) >= 0.5 * out.norm())
+                mesh.boundary_faces.push_back({{c[f[0]], c[f[1]], c[f[2]], c[f[3]]}, out * n_part > 0 ? upper_id : lower_id});
+            }
+        }
+
+        /**
+         * The strips: along each joint edge and each edge a joint's split
+         * runs through, a cell of the plate there between the two split nodes.
+         */
+        void
+        strip_cells()
+        {
+          for (const auto &[edge, part_shell] : strips)
+            {
+              const unsigned int        a = edge.first, b = edge.second;
+              const Tensor<1, 3>        e = x[b] - x[a];
+              std::vector<Tensor<1, 3>> across;
+              for (const Direction &d : split.at(a))
+                if (std::abs(d.d * e) < 0.5 * e.norm())
+                  across.push_back(d.d);
+              if (across.size() != 2)
+                fail(part_shell, "the joint at shell @ is not split in two directions across its line");
+              // vertex_towards() with a point off the node along the two
+              // directions across, and towards the other end along the edge.
+              add_cell(
+                [&](const unsigned int i, const unsigned int j, const unsigned int k) {
+                  const unsigned int v = i ? b : a, w = i ? a : b;
+                  const Point<3>     y = x[v] + (x[w] - x[v]) * 0.5 + (j ? 1. : -1.) * across[0] * 1e-3 * e.norm() +
+                                     (k ? 1. : -1.) * across[1] * 1e-3 * e.norm();
+                  return vertex_towards(v, y, Tensor<1, 3>(), 0, part_shell);
+                },
+                part_shell);
+            }
+        }
+
+        /** Where three directions meet, the box between all their faces, in the plate of most shells there. */
+        void
+        crossing_cells()
+        {
+          for (const auto &[v, dirs] : split)
+            if (dirs.size() == 3)
+              {
+                unsigned int most = node_shells[v][0], count = 0;
+                for (const unsigned int s : node_shells[v])
+                  {
+                    unsigned int c = 0;
+                    for (const unsigned int r : node_shells[v])
+                      c += std::abs(shell_n[r] * shell_n[s]) > 0.5;
+                    if (c > count)
+                      count = c, most = s;
+                  }
+                const unsigned int first = base[v];
+                add_cell([first](const unsigned int i, const unsigned int j,
+                                 const unsigned int k) { return first + i + 2 * j + 4 * k; },
+                         most);
+              }
+        }
+
+        /** Tagged edges: the faces through the thickness of the shells at them. */
+        void
+        edge_faces()
+        {
+          for (const ShellModel::Edge &edge : model.edges)
+            {
+              const auto list = edge_shells.find(key(edge.vertices[0], edge.vertices[1]));
+              if (list == edge_shells.end())
+                continue;
+              for (const unsigned int s : list->second)
+                {
+                  const auto [la, ua] = ends(s, edge.vertices[0]);
+                  const auto [lb, ub] = ends(s, edge.vertices[1]);
+                  mesh.boundary_faces.push_back({{la, lb, ub, ua}, edge.id});
+                }
+            }
+        }
+
+        const ShellModel                             &model;
+        const std::vector<Point<3>>                  &x;
+        const types::boundary_id                      upper_id, lower_id;
+        std::map<EdgeKey, std::vector<unsigned int>>  edge_shells;
+        std::vector<JointEdge>                        joints;
+        std::vector<std::array<unsigned int, 4>>      corners;
+        std::vector<Tensor<1, 3>>                     shell_n;
+        std::vector<std::vector<unsigned int>>        node_shells;
+        std::map<unsigned int, std::vector<Direction>> split;
+        std::deque<std::pair<unsigned int, Direction>> queue;
+        std::vector<std::pair<EdgeKey, unsigned int>> strips; // edge, shell whose part fills it
+        std::set<EdgeKey>                             strip_edges;
+        std::vector<Tensor<1, 3>>                     normal;
+        std::vector<double>                           thickness, offset, stretch;
+        std::vector<unsigned int>                     base;
+        ImportedMesh                                  mesh;
+      };
     } // namespace
 
 
@@ -222,304 +642,7 @@ namespace IceImpact
         if (!(part_thickness[p] > 0))
           throw MeshFileError("mesh file '" + file + "': the part '" + part_names[p] +
                               "' has no thickness (give it in 'Thicknesses')");
-      const auto [edge_shells, joints] = edges_and_joints(*this);
-      const auto corners               = oriented(*this, edge_shells, joints);
-      const auto t_of = [&](const unsigned int s) { return part_thickness[shells[s].part]; };
-      const auto o_of = [&](const unsigned int s) { return part_offset[shells[s].part]; };
-      const std::size_t n = vertices.size();
-      std::vector<Tensor<1, 3>> shell_n(shells.size());
-      for (unsigned int s = 0; s < shells.size(); ++s)
-        shell_n[s] = shell_normal(vertices, corners[s]);
-      std::vector<std::vector<unsigned int>> node_shells(n);
-      for (unsigned int s = 0; s < shells.size(); ++s)
-        for (const unsigned int v : corners[s])
-          node_shells[v].push_back(s);
-
-      // The split nodes and their directions: at a joint's nodes the normals
-      // of the plates there (at right angles), each with its faces.
-      std::map<unsigned int, std::vector<Direction>> split;
-      const auto add_direction = [&](const unsigned int v, const Direction &direction, const unsigned int s) {
-        auto &list = split[v];
-        for (const Direction &d : list)
-          if (std::abs(d.d * direction.d) > 1 - 1e-9)
-            {
-              const double sign = d.d * direction.d > 0 ? 1 : -1;
-              const double w0 = sign > 0 ? direction.w[0] : -direction.w[1],
-                           w1 = sign > 0 ? direction.w[1] : -direction.w[0];
-              if (std::abs(w0 - d.w[0]) > 1e-9 || std::abs(w1 - d.w[1]) > 1e-9)
-                throw MeshFileError("mesh file '" + file + "': at shell " + number(*this, s) +
-                                    " plates of different thickness or offset meet at a joint, in one plane");
-              return false;
-            }
-            else if (std::abs(d.d * direction.d) > 1e-6)
-              throw MeshFileError("mesh file '" + file + "': at shell " + number(*this, s) +
-                                  " plates meet at a joint at an angle other than 90 degrees");
-        if (list.size() == 3)
-          throw MeshFileError("mesh file '" + file + "': more than three directions meet at shell " + number(*this, s));
-        list.push_back(direction);
-        return true;
-      };
-      std::deque<std::pair<unsigned int, Direction>> queue;
-      for (const JointEdge &joint : joints)
-        for (const unsigned int v : {joint.a, joint.b})
-          if (!split.count(v))
-            for (const unsigned int s : node_shells[v])
-              {
-                const Direction d = plate_direction(shell_n[s], t_of(s), o_of(s), shell_n[s]);
-                if (add_direction(v, d, s))
-                  queue.push_back({v, d});
-              }
-      // A joint cuts the plates it crosses: where the plates on either side
-      // of a plate's mesh line are those of a direction (the line at right
-      // angles to it), the split runs on along the line, through the plate
-      // to its free edges, as the grid lines of the generated segment do.
-      std::vector<std::pair<EdgeKey, unsigned int>> strips; // edge, shell whose part fills it
-      std::set<EdgeKey>                             strip_edges;
-      for (const JointEdge &joint : joints)
-        {
-          strips.push_back({key(joint.a, joint.b), joint.pairs[0].first});
-          strip_edges.insert(key(joint.a, joint.b));
-        }
-      while (!queue.empty())
-        {
-          const auto [v, direction] = queue.front();
-          queue.pop_front();
-          for (const unsigned int s : node_shells[v])
-            for (unsigned int i = 0; i < 4; ++i)
-              {
-                const unsigned int a = corners[s][i], b = corners[s][(i + 1) % 4];
-                if (a != v && b != v)
-                  continue;
-                const unsigned int u = a == v ? b : a;
-                const auto         list = edge_shells.find(key(a, b));
-                if (list->second.size() != 2 || strip_edges.count(key(a, b)))
-                  continue;
-                const unsigned int s1 = list->second[0], s2 = list->second[1];
-                const Tensor<1, 3> e  = vertices[u] - vertices[v];
-                if (std::abs(shell_n[s1] * direction.d) > 1e-6 || std::abs(shell_n[s2] * direction.d) > 1e-6 ||
-                    std::abs(e * direction.d) > 1e-9 * e.norm() ||
-                    ((centroid(vertices, corners[s1]) - vertices[v]) * direction.d) *
-                        ((centroid(vertices, corners[s2]) - vertices[v]) * direction.d) >=
-                      0)
-                  continue;
-                strips.push_back({key(a, b), s1});
-                strip_edges.insert(key(a, b));
-                if (!split.count(u))
-                  for (const unsigned int r : node_shells[u])
-                    {
-                      const Direction d = plate_direction(shell_n[r], t_of(r), o_of(r), shell_n[r]);
-                      if (add_direction(u, d, r))
-                        queue.push_back({u, d});
-                    }
-                if (add_direction(u, direction, s1))
-                  queue.push_back({u, direction});
-              }
-        }
-
-      // Plain nodes: the mean of their shells' normals, thicknesses, offsets.
-      std::vector<Tensor<1, 3>> normal(n);
-      std::vector<double>       thickness(n, 0), offset(n, 0), stretch(n, 1);
-      for (std::size_t v = 0; v < n; ++v)
-        if (!split.count(v) && !node_shells[v].empty())
-          {
-            for (const unsigned int s : node_shells[v])
-              {
-                normal[v] += shell_n[s];
-                thickness[v] += t_of(s);
-                offset[v] += o_of(s);
-              }
-            normal[v] /= normal[v].norm();
-            thickness[v] /= node_shells[v].size();
-            offset[v] /= node_shells[v].size();
-            // The thickness across a fold: the node moves along the mean
-            // normal by 1 / cos(θ/2) of it, θ the fold's angle, so that each
-            // shell's plate keeps its thickness normal to itself.
-            for (const unsigned int s : node_shells[v])
-              {
-                const double c = normal[v] * shell_n[s];
-                if (c < 0.5)
-                  throw MeshFileError("mesh file '" + file + "': the shells at shell " + number(*this, s) +
-                                      " fold by more than 120 degrees: too sharp a fold for one normal per node");
-                stretch[v] = std::max(stretch[v], 1 / c);
-              }
-          }
-
-      ImportedMesh mesh;
-      mesh.file       = file;
-      mesh.part_names = part_names;
-      // Vertices: two per plain node (lower, upper); 2^K per split node of K
-      // directions, vertex bits b_k = 0 on the face w[0] of direction k.
-      std::vector<unsigned int> base(n);
-      for (std::size_t v = 0; v < n; ++v)
-        {
-          base[v]         = mesh.vertices.size();
-          const auto node = split.find(v);
-          if (node == split.end())
-            {
-              const Tensor<1, 3> d = normal[v] * (stretch[v] * thickness[v]);
-              mesh.vertices.push_back(vertices[v] + d * (-0.5 - offset[v]));
-              mesh.vertices.push_back(vertices[v] + d * (0.5 - offset[v]));
-            }
-          else
-            {
-              const auto &dirs = node->second;
-              for (unsigned int bits = 0; bits < (1u << dirs.size()); ++bits)
-                {
-                  Point<3> x = vertices[v];
-                  for (unsigned int k = 0; k < dirs.size(); ++k)
-                    x += dirs[k].w[(bits >> k) & 1] * dirs[k].d;
-                  mesh.vertices.push_back(x);
-                }
-            }
-        }
-      // The vertex of node v on the side of a point y (or, along the
-      // direction @p own, on face @p face).
-      const auto vertex_towards = [&](const unsigned int v, const Point<3> &y, const Tensor<1, 3> &own,
-                                      const int face, const unsigned int s) {
-        const auto &dirs = split.at(v);
-        unsigned int bits = 0;
-        for (unsigned int k = 0; k < dirs.size(); ++k)
-          {
-            unsigned int bit;
-            if (std::abs(own * dirs[k].d) > 0.5)
-              bit = (own * dirs[k].d > 0) == (face > 0) ? 1 : 0;
-            else
-              {
-                const double side = (y - vertices[v]) * dirs[k].d;
-                if (std::abs(side) < 1e-9)
-                  throw MeshFileError("mesh file '" + file + "': shell " + number(*this, s) +
-                                      " lies on neither side of a joint's plate at one of its corners");
-                bit = side > 0 ? 1 : 0;
-              }
-            bits |= bit << k;
-          }
-        return base[v] + bits;
-      };
-      // The lower and upper vertex of shell s at its corner v.
-      const auto ends = [&](const unsigned int s, const unsigned int v) -> std::pair<unsigned int, unsigned int> {
-        if (!split.count(v))
-          return {base[v], base[v] + 1};
-        const Point<3> c = centroid(vertices, corners[s]);
-        return {vertex_towards(v, c, shell_n[s], -1, s), vertex_towards(v, c, shell_n[s], +1, s)};
-      };
-
-      // Corners counter-clockwise at the bottom, then the top: to deal.II's
-      // lexicographic order.
-      static constexpr unsigned int lexicographic[4] = {0, 1, 3, 2};
-      for (unsigned int s = 0; s < shells.size(); ++s)
-        {
-          ImportedMesh::Cell         cell;
-          ImportedMesh::BoundaryFace lower, upper;
-          for (unsigned int i = 0; i < 4; ++i)
-            {
-              const auto [l, u]    = ends(s, corners[s][lexicographic[i]]);
-              cell.vertices[i]     = l;
-              cell.vertices[i + 4] = u;
-              lower.vertices[i]    = ends(s, corners[s][i]).first;
-              upper.vertices[i]    = ends(s, corners[s][i]).second;
-            }
-          cell.part        = shells[s].part;
-          cell.file_number = shells[s].file_number;
-          mesh.cells.push_back(cell);
-          lower.id = lower_id;
-          upper.id = upper_id;
-          mesh.boundary_faces.push_back(lower);
-          mesh.boundary_faces.push_back(upper);
-        }
-
-      // A cell from corner positions given by bits along three directions
-      // (vertex(i, j, k) for i, j, k in {0, 1}), oriented positively, with
-      // its faces along the plates' normals tagged as the plates' faces.
-      const auto add_cell = [&](const std::function<unsigned int(unsigned int, unsigned int, unsigned int)> &vertex,
-                                const unsigned int part_shell) {
-        ImportedMesh::Cell cell;
-        for (unsigned int k = 0; k < 2; ++k)
-          for (unsigned int j = 0; j < 2; ++j)
-            for (unsigned int i = 0; i < 2; ++i)
-              cell.vertices[i + 2 * j + 4 * k] = vertex(i, j, k);
-        const auto &x = mesh.vertices;
-        const auto &c = cell.vertices;
-        if (cross_product_3d(x[c[1]] - x[c[0]], x[c[2]] - x[c[0]]) * (x[c[4]] - x[c[0]]) < 0)
-          for (unsigned int k = 0; k < 2; ++k)
-            std::swap(cell.vertices[4 * k], cell.vertices[4 * k + 1]), std::swap(cell.vertices[4 * k + 2], cell.vertices[4 * k + 3]);
-        cell.part        = shells[part_shell].part;
-        cell.file_number = shells[part_shell].file_number;
-        mesh.cells.push_back(cell);
-        // Its six faces; those on the body's surface get the plate's face ids.
-        static constexpr unsigned int faces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                                                     {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
-        const Tensor<1, 3> n_part = shell_n[part_shell];
-        for (const auto &f : faces)
-          {
-            const Point<3> centre = (x[cell.vertices[f[0]]] + x[cell.vertices[f[1]]] + x[cell.vertices[f[2]]] +
-                                     x[cell.vertices[f[3]]]) / 4;
-            Point<3> middle;
-            for (const unsigned int v : cell.vertices)
-              middle += x[v] / 8.;
-            const Tensor<1, 3> out = centre - middle;
-            if (std::abs(out * n_part) < 0.5 * out.norm())
-              continue;
-            mesh.boundary_faces.push_back(
-              {{cell.vertices[f[0]], cell.vertices[f[1]], cell.vertices[f[2]], cell.vertices[f[3]]},
-               out * n_part > 0 ? upper_id : lower_id});
-          }
-      };
-      // The strips: along each joint edge and each edge a joint's split runs
-      // through, a cell of the plate there between the two split nodes.
-      for (const auto &[edge, part_shell] : strips)
-        {
-          const unsigned int a = edge.first, b = edge.second;
-          const Tensor<1, 3> e = vertices[b] - vertices[a];
-          std::vector<Tensor<1, 3>> across;
-          for (const Direction &d : split.at(a))
-            if (std::abs(d.d * e) < 0.5 * e.norm())
-              across.push_back(d.d);
-          if (across.size() != 2)
-            throw MeshFileError("mesh file '" + file + "': the joint at shell " + number(*this, part_shell) +
-                                " is not split in two directions across its line");
-          // vertex_towards() with a point off the node along the two
-          // directions across, and towards the other end along the edge.
-          add_cell(
-            [&](const unsigned int i, const unsigned int j, const unsigned int k) {
-              const unsigned int v = i ? b : a, w = i ? a : b;
-              const Point<3>     y = vertices[v] + (vertices[w] - vertices[v]) * 0.5 +
-                                 (j ? 1. : -1.) * across[0] * 1e-3 * e.norm() + (k ? 1. : -1.) * across[1] * 1e-3 * e.norm();
-              return vertex_towards(v, y, Tensor<1, 3>(), 0, part_shell);
-            },
-            part_shell);
-        }
-      // Where three directions meet, the box between all their faces.
-      for (const auto &[v, dirs] : split)
-        if (dirs.size() == 3)
-          {
-            unsigned int most = node_shells[v][0], count = 0;
-            for (const unsigned int s : node_shells[v])
-              {
-                unsigned int c = 0;
-                for (const unsigned int r : node_shells[v])
-                  c += std::abs(shell_n[r] * shell_n[s]) > 0.5;
-                if (c > count)
-                  count = c, most = s;
-              }
-            add_cell([&, v = v](const unsigned int i, const unsigned int j, const unsigned int k) { return base[v] + i + 2 * j + 4 * k; },
-                     most);
-          }
-      // Tagged edges: the faces through the thickness of the shells at them.
-      for (const Edge &edge : edges)
-        {
-          const auto list = edge_shells.find(key(edge.vertices[0], edge.vertices[1]));
-          if (list == edge_shells.end())
-            continue;
-          for (const unsigned int s : list->second)
-            {
-              const auto [la, ua] = ends(s, edge.vertices[0]);
-              const auto [lb, ub] = ends(s, edge.vertices[1]);
-              mesh.boundary_faces.push_back({{la, lb, ub, ua}, edge.id});
-            }
-        }
-      mesh.boundary_names = {std::to_string(upper_id) + " (upper faces)", std::to_string(lower_id) + " (lower faces)"};
-      mesh.boundary_names.insert(mesh.boundary_names.end(), edge_names.begin(), edge_names.end());
-      return mesh;
+      return Extrusion(*this, upper_id, lower_id).run();
     }
 
 
