@@ -39,6 +39,103 @@ namespace IceImpact
           }
         return positive == 8 ? 1 : negative == 8 ? -1 : 0;
       }
+
+
+      /**
+       * Whether the cells of @p mesh are numbered the other way round
+       * throughout (then they are mirrored): a convention. Single inverted
+       * or tangled cells are a broken mesh that a silent fix would hide
+       * (their volume, mass and stable step are wrong), and are refused.
+       */
+      bool
+      numbered_mirrored(const ImportedMesh &mesh)
+      {
+        unsigned long             n_negative = 0;
+        const ImportedMesh::Cell *first_negative = nullptr, *first_positive = nullptr;
+        for (const ImportedMesh::Cell &cell : mesh.cells)
+          {
+            const int sign = orientation(mesh.vertices, cell.vertices);
+            if (sign == 0)
+              throw MeshFileError("mesh file '" + mesh.file + "': cell " + std::to_string(cell.file_number) +
+                                  " is tangled (the sign of its Jacobian changes between its "
+                                  "corners) or has zero volume");
+            if (sign < 0)
+              {
+                ++n_negative;
+                if (!first_negative)
+                  first_negative = &cell;
+              }
+            else if (!first_positive)
+              first_positive = &cell;
+          }
+        const bool mirror = n_negative == mesh.cells.size();
+        if (n_negative > 0 && !mirror)
+          throw MeshFileError("mesh file '" + mesh.file + "': " + std::to_string(n_negative) + " of " +
+                              std::to_string(mesh.cells.size()) +
+                              " cells are inverted (numbered against the others, negative volume), "
+                              "the first is cell " + std::to_string(first_negative->file_number) +
+                              " (cell " + std::to_string(first_positive->file_number) +
+                              " is the right way round)");
+        return mirror;
+      }
+
+
+      /** deal.II's create_triangulation(), its refusal an error naming the file. */
+      void
+      create_checked(Triangulation<3> &tria, const std::string &file, const std::vector<Point<3>> &vertices,
+                     std::vector<CellData<3>> &cells)
+      {
+        GridTools::consistently_order_cells(cells);
+        try
+          {
+            tria.create_triangulation(vertices, cells, SubCellData());
+          }
+        catch (const ExceptionBase &error)
+          {
+            std::ostringstream reason;
+            error.print_info(reason);
+            std::string text = reason.str();
+            text.erase(0, text.find_first_not_of(" \t\n"));
+            text.erase(text.find_last_not_of(" \t\n") + 1);
+            throw MeshFileError("mesh file '" + file + "' does not make a valid mesh: " + text);
+          }
+      }
+
+
+      /**
+       * The ids of @p faces on the boundary of @p tria, whose vertex i is
+       * the file's vertex v with new_index[v] = i; 0 on the other faces.
+       */
+      void
+      set_boundary_ids(Triangulation<3> &tria, const std::vector<ImportedMesh::BoundaryFace> &faces,
+                       const std::vector<unsigned int> &new_index)
+      {
+        std::map<std::array<unsigned int, 4>, types::boundary_id> face_ids;
+        for (const ImportedMesh::BoundaryFace &face : faces)
+          {
+            std::array<unsigned int, 4> key;
+            bool                        in_mesh = true;
+            for (unsigned int i = 0; i < 4; ++i)
+              {
+                key[i]  = new_index[face.vertices[i]];
+                in_mesh = in_mesh && key[i] != numbers::invalid_unsigned_int;
+              }
+            std::sort(key.begin(), key.end());
+            if (in_mesh)
+              face_ids[key] = face.id;
+          }
+        for (const auto &cell : tria.active_cell_iterators())
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                std::array<unsigned int, 4> key;
+                for (unsigned int i = 0; i < 4; ++i)
+                  key[i] = cell->face(f)->vertex_index(i);
+                std::sort(key.begin(), key.end());
+                const auto id = face_ids.find(key);
+                cell->face(f)->set_boundary_id(id == face_ids.end() ? 0 : id->second);
+              }
+      }
     } // namespace
 
 
@@ -47,36 +144,7 @@ namespace IceImpact
     {
       if (cells.empty())
         throw MeshFileError("mesh file '" + file + "' holds no hexahedra");
-
-      // The orientation: a mesh numbered the other way round throughout is a
-      // convention; single inverted or tangled cells are a broken mesh that
-      // a silent fix would hide (their volume, mass and stable step are wrong).
-      unsigned long n_negative = 0;
-      const Cell   *first_negative = nullptr, *first_positive = nullptr;
-      for (const Cell &cell : cells)
-        {
-          const int sign = orientation(vertices, cell.vertices);
-          if (sign == 0)
-            throw MeshFileError("mesh file '" + file + "': cell " + std::to_string(cell.file_number) +
-                                " is tangled (the sign of its Jacobian changes between its "
-                                "corners) or has zero volume");
-          if (sign < 0)
-            {
-              ++n_negative;
-              if (!first_negative)
-                first_negative = &cell;
-            }
-          else if (!first_positive)
-            first_positive = &cell;
-        }
-      const bool mirror = n_negative == cells.size();
-      if (n_negative > 0 && !mirror)
-        throw MeshFileError("mesh file '" + file + "': " + std::to_string(n_negative) + " of " +
-                            std::to_string(cells.size()) +
-                            " cells are inverted (numbered against the others, negative volume), "
-                            "the first is cell " + std::to_string(first_negative->file_number) +
-                            " (cell " + std::to_string(first_positive->file_number) +
-                            " is the right way round)");
+      const bool mirror = numbered_mirrored(*this);
 
       // Only the vertices of cells enter the triangulation; the map renumbers
       // the boundary faces' vertices with them.
@@ -100,46 +168,8 @@ namespace IceImpact
           cell_data[c].material_id = cells[c].part;
           cell_data[c].manifold_id = numbers::flat_manifold_id;
         }
-      GridTools::consistently_order_cells(cell_data);
-      try
-        {
-          tria.create_triangulation(used, cell_data, SubCellData());
-        }
-      catch (const ExceptionBase &error)
-        {
-          std::ostringstream reason;
-          error.print_info(reason);
-          std::string text = reason.str();
-          text.erase(0, text.find_first_not_of(" \t\n"));
-          text.erase(text.find_last_not_of(" \t\n") + 1);
-          throw MeshFileError("mesh file '" + file + "' does not make a valid mesh: " + text);
-        }
-
-      std::map<std::array<unsigned int, 4>, types::boundary_id> face_ids;
-      for (const BoundaryFace &face : boundary_faces)
-        {
-          std::array<unsigned int, 4> key;
-          bool                        in_mesh = true;
-          for (unsigned int i = 0; i < 4; ++i)
-            {
-              key[i]  = new_index[face.vertices[i]];
-              in_mesh = in_mesh && key[i] != numbers::invalid_unsigned_int;
-            }
-          std::sort(key.begin(), key.end());
-          if (in_mesh)
-            face_ids[key] = face.id;
-        }
-      for (const auto &cell : tria.active_cell_iterators())
-        for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary())
-            {
-              std::array<unsigned int, 4> key;
-              for (unsigned int i = 0; i < 4; ++i)
-                key[i] = cell->face(f)->vertex_index(i);
-              std::sort(key.begin(), key.end());
-              const auto id = face_ids.find(key);
-              cell->face(f)->set_boundary_id(id == face_ids.end() ? 0 : id->second);
-            }
+      create_checked(tria, file, used, cell_data);
+      set_boundary_ids(tria, boundary_faces, new_index);
     }
 
 
