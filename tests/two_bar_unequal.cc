@@ -16,7 +16,11 @@
 // scheme's kinetic energy from the nodal velocities plus the strain energy
 // of the element stresses -- within 0.1 % of the impact energy; for the
 // penalty method (the default) the same energy checks, no energy created
-// by the contact and at most 3 % kept by it between the bars; and bars
+// by the contact and at most 3 % kept by it between the bars; with its
+// 'Penalty release = no push' the contact time within 2 % and the bar
+// velocities within 5 % of v0 of the theory (the elastic springs throw the
+// short bar back at -0.14 m/s and touch 19 % longer), at most 25 % of the
+// impact energy kept by the contact; and bars
 // twice as long at ν = 0.3 through the penalty contact: velocities within
 // 10 % of v0 of the theory, the contact time within 10 %. On 2 ranks the contact face is the partition boundary;
 // reference there: the serial run.
@@ -57,6 +61,10 @@ namespace
       const bool bulk_viscosity, const double nu = 0, const double scale = 1)
   {
     const bool plate = interface == "rigid plate";
+    // "penalty (no push)": the penalty method with 'Penalty release = no push'.
+    const bool        no_push = method == "penalty (no push)";
+    const std::string entries = "set Method = " + std::string(no_push ? "penalty" : method) +
+                                (no_push ? "\n set Penalty release = no push" : "") + "\n";
     dealii::ParameterHandler prm;
     Contact::declare_parameters(prm);
     prm.parse_input_from_string(R"(
@@ -65,17 +73,17 @@ namespace
         set Friction coefficient = 0
         subsection two surface
           set Bodies = short, long
-          set Method = )" + method + R"(
+          )" + entries + R"(
         end
         subsection single surface
-          set Method = )" + method + R"(
+          )" + entries + R"(
         end
         subsection rigid plate
           # Where the long bar's end would be, facing the short bar.
           set Point = )" + std::to_string(scale * L_s + gap) + R"(, 0, 0
           set Normal = -1, 0, 0
           set Velocity = 0, 0, 0
-          set Method = )" + method + R"(
+          set Method = )" + (no_push ? std::string("penalty") : method) + R"(
         end
       end
     )");
@@ -186,10 +194,13 @@ main(int argc, char **argv)
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   const double       c       = std::sqrt(E / rho);
   for (const std::string interface : {"two surface", "single surface", "rigid plate"})
-    for (const std::string method : {"kinematic", "penalty"})
+    for (const std::string method : {"kinematic", "penalty", "penalty (no push)"})
       for (const bool viscosity : {false, true})
         {
-          const bool        plate = interface == "rigid plate";
+          const bool plate = interface == "rigid plate";
+          if (plate && method == "penalty (no push)")
+            continue; // an entry of the node-to-surface interfaces
+
           const Result      r     = run(MPI_COMM_WORLD, interface, method, viscosity);
           const std::string what  = interface + ", " + method +
                                    (viscosity ? ", bulk viscosity" : ", no bulk viscosity");
@@ -216,6 +227,26 @@ main(int argc, char **argv)
               if (method == "penalty" && !plate)
                 check(r.contact_energy <= 0.03 * r.kinetic0,
                       what + ": the frictionless penalty contact keeps at most 3 % of the impact energy");
+              // 'Penalty release = no push': the springs stop the approach and
+              // never throw the bars apart, so the pulse ends at 2 L_s / c
+              // and the short bar is left at rest, as in 1-D theory. The
+              // price (doc/formulation.md, "Penalty release"): the bound also
+              // clips the springs' own oscillation while the bars press, and
+              // the contact keeps about a fifth of the impact energy (0.20 /
+              // 0.18 measured) where the elastic springs keep 2 %.
+              if (method == "penalty (no push)")
+                {
+                  const double duration = r.contact_end - r.contact_start;
+                  check(testing::relatively_close(duration, 2 * L_s / c, 0.02),
+                        what + ": contact lasts " + fmt(duration * 1e6, 3) + " us at half force, 2 L_s/c = " +
+                          fmt(2 * L_s / c * 1e6, 3) + " us (within 2 %)");
+                  check(std::abs(r.v_short) <= 0.05 * v0 && std::abs(r.v_long - v0 * L_s / L_l) <= 0.05 * v0,
+                        what + ": short bar " + fmt(r.v_short, 2) + " m/s (theory 0), long bar " +
+                          fmt(r.v_long, 2) + " m/s (theory 0.5, within 5 % of v0)");
+                  check(r.contact_energy <= 0.25 * r.kinetic0,
+                        what + ": the contact keeps at most 25 % of the impact energy (" +
+                          fmt(r.contact_energy / r.kinetic0, 2) + ")");
+                }
               if (method == "kinematic")
                 {
                   const double duration = r.contact_end - r.contact_start;
@@ -254,10 +285,11 @@ main(int argc, char **argv)
   // their edges sit in the planes of the other bar's side faces. The
   // penalty layer's compliance (doc/formulation.md, "Why: the penalty's
   // compliance") allows 10 % of v0 and of the contact time here.
+  for (const std::string method : {"penalty", "penalty (no push)"})
   for (const bool viscosity : {false, true})
     {
-      const Result      r    = run(MPI_COMM_WORLD, "two surface", "penalty", viscosity, 0.3, 2);
-      const std::string what = std::string("two surface, penalty, nu = 0.3, bars of 1 and 2 m") +
+      const Result      r    = run(MPI_COMM_WORLD, "two surface", method, viscosity, 0.3, 2);
+      const std::string what = "two surface, " + method + ", nu = 0.3, bars of 1 and 2 m" +
                                (viscosity ? ", bulk viscosity" : ", no bulk viscosity");
       if (rank == 0)
         {

@@ -318,6 +318,8 @@ namespace IceImpact
           velocity.reinit(partitioner);
           mass.reinit(partitioner);
           force_buffer.reinit(partitioner);
+          if (parameters.release_without_push)
+            acceleration.reinit(partitioner);
           if (parameters.kinematic)
             {
               predicted.reinit(partitioner);
@@ -489,6 +491,8 @@ namespace IceImpact
       // Kinematic contact acts on the velocities instead (correct_velocities()).
       if (parameters.kinematic)
         return totals;
+      if (parameters.release_without_push)
+        gather_accelerations(force);
       force_buffer = 0.;
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
@@ -533,6 +537,22 @@ namespace IceImpact
     }
 
 
+    void
+    NodeToSurface::gather_accelerations(const VectorType &force)
+    {
+      // A rigid body's nodes keep their prescribed velocity.
+      for (unsigned int k = 0; k < view.surface->owned_nodes.size(); ++k)
+        {
+          const unsigned int i     = view.surface->owned_nodes[k];
+          const bool         rigid = view.body_is_rigid[view.surface->owned_node_bodies[k]];
+          for (unsigned int d = 0; d < 3; ++d)
+            acceleration.local_element(i + d) =
+              rigid ? 0. : force.local_element(i + d) / view.mass->local_element(i + d);
+        }
+      acceleration.update_ghost_values();
+    }
+
+
     bool
     NodeToSurface::pair_force(const unsigned int s, const unsigned int chosen, const Projection &contact_point,
                               const double dt, double *history_entry, double (&f)[3])
@@ -565,7 +585,24 @@ namespace IceImpact
       // is seen from both sides (two passes), and an explicit dashpot
       // of more than m_red / Δt per side overshoots. The pair never pulls.
       const double dashpot = std::min(2 * contact.damping * std::sqrt(k * reduced), 0.5 * reduced / dt);
-      const double fn      = std::max(0., -k * depth - dashpot * vn);
+      double fn = std::max(0., -k * depth - dashpot * vn);
+      if (parameters.release_without_push)
+        {
+          // The relative normal velocity the pair would reach at the end of
+          // the step without contact; the force that stops it, shared by
+          // the two passes that see the pair (½), bounds the springs: they
+          // stop an approach, and never throw the bodies apart.
+          double an = 0;
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              double a_rel = acceleration.local_element(i + d);
+              for (unsigned int a = 0; a < 4; ++a)
+                a_rel -= contact_point.N[a] * acceleration.local_element(face.nodes[a] + d);
+              an += a_rel * n[d];
+            }
+          const double approach = -(vn + dt * an);
+          fn                    = std::min(fn, 0.5 * reduced * std::max(0., approach) / dt);
+        }
       double vt[3], slip = 0;
       for (unsigned int d = 0; d < 3; ++d)
         {

@@ -35,6 +35,14 @@ namespace IceImpact
                         "the next step (LS-DYNA's constraint contact): no compliance, a clean "
                         "release, and only dissipation, no stored energy "
                         "(doc/formulation.md, 'Kinematic node-to-surface contact').");
+      prm.declare_entry("Penalty release", "elastic", Patterns::Selection("elastic|no push"),
+                        "'elastic': the penalty springs push until their compression is "
+                        "gone and give back the energy they stored, which throws parting "
+                        "bodies apart. 'no push': a pair's force never exceeds the force "
+                        "that stops its approach within the step, so that bodies part "
+                        "with the velocities their own stresses give them; what the "
+                        "springs stored is booked as dissipation (doc/formulation.md, "
+                        "'Penalty release'). Penalty method only.");
     }
 
 
@@ -44,6 +52,7 @@ namespace IceImpact
       margin_factor          = get_number(prm, "Search margin");
       max_penetration_factor = get_number(prm, "Maximum penetration");
       kinematic              = prm.get("Method") == "kinematic";
+      release_without_push   = prm.get("Penalty release") == "no push";
       require(margin_factor > 0 && margin_factor <= 2, "Search margin", "must lie in (0, 2]");
       require(max_penetration_factor > 0 && max_penetration_factor <= 1, "Maximum penetration",
               "must lie in (0, 1]");

@@ -34,6 +34,15 @@ namespace IceImpact
        * node-to-surface contact").
        */
       bool kinematic = false;
+      /**
+       * Penalty method only. false ('elastic'): the springs push until
+       * their compression is gone, and give back what they stored. true
+       * ('no push'): a pair's normal force never exceeds the force that
+       * stops its approach within the step, so that bodies part with the
+       * velocities their own stresses give them, the springs' compression
+       * left behind as dissipation (doc/formulation.md, "Penalty release").
+       */
+      bool release_without_push = false;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -269,6 +278,15 @@ namespace IceImpact
 
       std::shared_ptr<dealii::Utilities::MPI::Partitioner> partitioner;
       VectorType position, velocity, mass, force_buffer;
+      /**
+       * 'no push' release: the nodes' accelerations f / m from the forces
+       * of this step before this interface's, for the approach the pairs
+       * would have without contact.
+       */
+      VectorType acceleration;
+      /** Fill acceleration from the nodal forces @p force (collective). */
+      void
+      gather_accelerations(const VectorType &force);
       /** Kinematic method: predicted positions, velocity changes and their counts. */
       VectorType predicted, correction, constraints;
       std::vector<FacePlane> predicted_planes;
