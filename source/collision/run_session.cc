@@ -239,9 +239,20 @@ namespace IceImpact
           out << "  body '" << scenario.bodies[k].name() << "': " << scenario.bodies[k].summary() << '\n';
           const Solver::NonlocalAverage &nonlocal = solver->get_nonlocal_average();
           if (nonlocal.passes_of(k) > 0)
-            out << "    non-local failure: " << nonlocal.passes_of(k)
-                << " averaging passes over elements of mean size " << nonlocal.mean_size_of(k)
-                << " m (doc/ice_model.md, 'Non-local failure')\n";
+            {
+              // About 3 mean sizes keep a burst of tensile erosion
+              // independent of the time step (doc/ice_model.md).
+              const double ratio = scenario.bodies[k].material_model().nonlocal_failure_length() /
+                                   nonlocal.mean_size_of(k);
+              std::ostringstream length;
+              length << std::setprecision(2) << ratio;
+              out << "    non-local failure: " << nonlocal.passes_of(k)
+                  << " averaging passes over elements of mean size " << nonlocal.mean_size_of(k)
+                  << " m, 'Nonlocal length' " << length.str() << " times that ("
+                  << (ratio < 2.5 ? "below about 3 times, a burst of tensile erosion may move with the time step; " :
+                                    "")
+                  << "doc/ice_model.md, 'Non-local failure')\n";
+            }
         }
       if (shell_mass > 0)
         out << "  solid shells: mass " << shell_mass << " kg, selective mass scaling adds " << added_mass
