@@ -58,13 +58,16 @@ PAPER_TABLE3 = {"transverse_web_frame": (24.94, 16.44), "outer_plating": (45.94,
 # (16.6 us for the prism) sets the run's step (doc/validation_fpso.md,
 # "Reduced resolution"). segment: the whole segment with the reduced
 # resolution's ice and mass scaling, so that it differs from 'reduced' by
-# the window alone ("The reduced window").
+# the window alone ("The reduced window"). The paper's prism is meshed in
+# rings (doc/running.md, "Shapes"): its kites' cells at the centroid would
+# set a step half of what 50 mm cells allow; the reduced study's step is the
+# shells', and its results were computed with the kites.
 RESOLUTIONS = {"paper": {"window": "false", "ice_size": 0.05, "window_y": 7, "window_z": 5.2,
-                         "mass_scaling_length": 0.1},
+                         "mass_scaling_length": 0.1, "prism_mesh": "rings"},
                "reduced": {"window": "true", "ice_size": 0.15, "window_y": 3.5, "window_z": 3.25,
-                           "mass_scaling_length": 0.16},
+                           "mass_scaling_length": 0.16, "prism_mesh": "kites"},
                "segment": {"window": "false", "ice_size": 0.15, "window_y": 3.5, "window_z": 3.25,
-                           "mass_scaling_length": 0.16}}
+                           "mass_scaling_length": 0.16, "prism_mesh": "kites"}}
 
 
 def cases():
@@ -86,6 +89,7 @@ def case_prm(shape, profile, resolution, run_dir, end_time, tensile_failure=""):
              open(os.path.join(PRM, shape + ".prm")).read()]
     exponential = (f"      subsection exponential\n        set Rate = {rate}\n      end\n"
                    if rate else "")
+    prism_mesh = (f"        set Cross-section mesh = {res['prism_mesh']}\n" if shape == "prism" else "")
     parts.append(f"""
 # Written by scripts/fpso_study.py: profile '{profile}', resolution '{resolution}'.
 subsection Bodies
@@ -93,7 +97,7 @@ subsection Bodies
     subsection Shapes
       subsection {shape}
         set Element size = {res['ice_size']}
-      end
+{prism_mesh}      end
     end
     subsection Temperature profile
       set Model               = {model}
