@@ -21,6 +21,7 @@
 #include <ice_impact/geometry/shape.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "tests.h"
 
@@ -128,12 +129,19 @@ main()
                     at + ": shortest V / largest face " + fmt(m.shortest / h, 2) +
                       " h, the centroid cells' 0.5 s / 2n to O(1/n)");
             }
-          else if (n >= 15)
-            check(m.shortest >= 0.8 * h, at + ": shortest V / largest face " + fmt(m.shortest / h, 2) +
-                                           " h (at least 0.8 h from 30 cells along a side)");
           else
-            check(m.shortest >= 1.5 * kites, at + ": shortest V / largest face " + fmt(m.shortest / h, 2) +
-                                               " h (below 30 cells along a side: at least 1.5 times the kites')");
+            {
+              // The optimised points' figure goes to the log, not into the
+              // compared output: its third digit may move with the libm.
+              std::cout << at << ": shortest V / largest face " << m.shortest / h << " h\n";
+              if (n >= 15)
+                check(m.shortest >= 0.8 * h, at + ": shortest V / largest face at least 0.8 h (30 or more "
+                                                  "cells along a side)");
+              else
+                check(m.shortest >= 1.5 * kites,
+                      at + ": shortest V / largest face at least 1.5 times the kites' (fewer than 30 cells "
+                           "along a side)");
+            }
         }
     }
   return testing::finish();
