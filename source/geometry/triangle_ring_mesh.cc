@@ -97,6 +97,40 @@ namespace IceImpact
         return best;
       }
 
+      /**
+       * Where a ring's inner points lie along each inner side (0 to the
+       * side's length), from the outer ones @p xs: the outer points between
+       * the corner rhombi projected onto the inner side (its corner lies
+       * 1.5 d along from the outer one, d = xs[1]) and stretched to its
+       * length; with a diamond, the points on either side of its apex (under
+       * its middle outer point) stretched to it.
+       */
+      std::vector<double>
+      inner_positions(const std::vector<double> &xs, const Ring &ring)
+      {
+        const double        d = xs[1], inner_side = ring.side - 3 * d;
+        const unsigned int  m = ring.cells - 2;
+        std::vector<double> o(m + 1);
+        for (unsigned int j = 0; j <= m; ++j)
+          o[j] = xs[j + 1] - 1.5 * d;
+        std::vector<double> inner_xs;
+        const unsigned int  J = (m - 2) / 2; // the diamond's first outer segment
+        if (!ring.diamond)
+          for (unsigned int j = 0; j <= m; ++j)
+            inner_xs.push_back((o[j] - o[0]) / (o[m] - o[0]) * inner_side);
+        else
+          {
+            const double apex = o[J + 1];
+            for (unsigned int j = 0; j < J; ++j)
+              inner_xs.push_back((o[j] - o[0]) / (o[J] - o[0]) * apex);
+            inner_xs.push_back(apex);
+            for (unsigned int j = J + 3; j <= m; ++j)
+              inner_xs.push_back(apex + (o[j] - o[J + 2]) / (o[m] - o[J + 2]) * (inner_side - apex));
+          }
+        return inner_xs;
+      }
+
+
       /** Points, cells and the rings' loops of the ring mesh before its points are optimised. */
       struct RingTopology
       {
@@ -159,25 +193,8 @@ namespace IceImpact
           {
             const double       d = xs[1], inner_side = ring.side - 3 * d;
             const unsigned int m = ring.cells - 2;
-            // The outer points between the corner rhombi, projected onto the
-            // inner side (its corner lies 1.5 d along from the outer one).
-            std::vector<double> o(m + 1);
-            for (unsigned int j = 0; j <= m; ++j)
-              o[j] = xs[j + 1] - 1.5 * d;
-            std::vector<double> inner_xs;
-            const unsigned int  J = (m - 2) / 2; // the diamond's first outer segment
-            if (!ring.diamond)
-              for (unsigned int j = 0; j <= m; ++j)
-                inner_xs.push_back((o[j] - o[0]) / (o[m] - o[0]) * inner_side);
-            else
-              {
-                const double apex = o[J + 1];
-                for (unsigned int j = 0; j < J; ++j)
-                  inner_xs.push_back((o[j] - o[0]) / (o[J] - o[0]) * apex);
-                inner_xs.push_back(apex);
-                for (unsigned int j = J + 3; j <= m; ++j)
-                  inner_xs.push_back(apex + (o[j] - o[J + 2]) / (o[m] - o[J + 2]) * (inner_side - apex));
-              }
+            const std::vector<double> inner_xs = inner_positions(xs, ring);
+            const unsigned int        J        = (m - 2) / 2; // the diamond's first outer segment
             const Loop inner = make_loop(inner_side, inner_xs);
             top.on_boundary.resize(points.size(), false);
             for (unsigned int k = 0; k < 3; ++k)
@@ -208,6 +225,43 @@ namespace IceImpact
           cells.push_back({{outer[k][0], outer[k][1], centre, outer[(k + 2) % 3][1]}});
         return top;
       }
+
+      /**
+       * A cell's smooth length A / E_p, E_p the 24-norm of its edges (the
+       * longest edge, differentiable), and its gradient @p dl by the
+       * corners' coordinates: ∂E/∂x_i = ∂E/∂e_{i-1} - ∂E/∂e_i with
+       * ∂E/∂e_j = (|e_j| / E)^{p-2} e_j / E.
+       */
+      double
+      smooth_length(const std::array<P2, 4> &x4, std::array<double, 8> &dl)
+      {
+        constexpr double p = 24;
+        double           A = 0, e[4][2], len[4], e_max = 0;
+        for (unsigned int i = 0; i < 4; ++i)
+          {
+            const P2 &a = x4[i], &b = x4[(i + 1) % 4];
+            A += 0.5 * (a[0] * b[1] - b[0] * a[1]);
+            e[i][0] = b[0] - a[0];
+            e[i][1] = b[1] - a[1];
+            len[i]  = std::hypot(e[i][0], e[i][1]);
+            e_max   = std::max(e_max, len[i]);
+          }
+        double sum = 0;
+        for (const double li : len)
+          sum += std::pow(li / e_max, p);
+        const double E = e_max * std::pow(sum, 1 / p);
+        for (unsigned int i = 0; i < 4; ++i)
+          {
+            const P2 &         next = x4[(i + 1) % 4], &prev = x4[(i + 3) % 4];
+            const unsigned int j    = (i + 3) % 4;
+            const double       wj = std::pow(len[j] / E, p - 2) / E, wi = std::pow(len[i] / E, p - 2) / E;
+            const double       dA[2] = {0.5 * (next[1] - prev[1]), 0.5 * (prev[0] - next[0])};
+            for (unsigned int d = 0; d < 2; ++d)
+              dl[2 * i + d] = dA[d] / E - A / (E * E) * (wj * e[j][d] - wi * e[i][d]);
+          }
+        return A / E;
+      }
+
 
       /**
        * Move the interior points so that the smallest cell length (area /
@@ -254,7 +308,6 @@ namespace IceImpact
         dealii::Vector<double> best          = x;
         double                 best_shortest = smallest(x);
 
-        constexpr double p = 24;
         std::vector<double> l(cells.size());
         for (const double kappa : {40., 80., 160., 320.})
           {
@@ -269,37 +322,12 @@ namespace IceImpact
               for (unsigned int c = 0; c < cells.size(); ++c)
                 for (unsigned int a = 0; a < 4; ++a)
                   q[c][a] = position(z, cells[c][a]);
-              // Smooth cell lengths l = A / E_p and the soft minimum.
+              // Smooth cell lengths and the soft minimum.
               std::vector<std::array<double, 8>> dl(cells.size());
               for (unsigned int c = 0; c < cells.size(); ++c)
                 {
-                  const auto &x4 = q[c];
-                  double      A = 0, e[4][2], len[4], e_max = 0;
-                  for (unsigned int i = 0; i < 4; ++i)
-                    {
-                      const P2 &a = x4[i], &b = x4[(i + 1) % 4];
-                      A += 0.5 * (a[0] * b[1] - b[0] * a[1]);
-                      e[i][0] = b[0] - a[0];
-                      e[i][1] = b[1] - a[1];
-                      len[i]  = std::hypot(e[i][0], e[i][1]);
-                      e_max   = std::max(e_max, len[i]);
-                    }
-                  double sum = 0;
-                  for (const double li : len)
-                    sum += std::pow(li / e_max, p);
-                  const double E = e_max * std::pow(sum, 1 / p);
-                  l[c]           = A / E;
-                  largest        = std::max(largest, -kappa * (l[c] - 1));
-                  for (unsigned int i = 0; i < 4; ++i)
-                    {
-                      const P2 &next = x4[(i + 1) % 4], &prev = x4[(i + 3) % 4];
-                      // ∂E/∂x_i = ∂E/∂e_{i-1} - ∂E/∂e_i, ∂E/∂e_j = (|e_j| / E)^{p-2} e_j / E.
-                      const unsigned int j = (i + 3) % 4;
-                      const double       wj = std::pow(len[j] / E, p - 2) / E, wi = std::pow(len[i] / E, p - 2) / E;
-                      const double dA[2] = {0.5 * (next[1] - prev[1]), 0.5 * (prev[0] - next[0])};
-                      for (unsigned int d = 0; d < 2; ++d)
-                        dl[c][2 * i + d] = dA[d] / E - A / (E * E) * (wj * e[j][d] - wi * e[i][d]);
-                    }
+                  l[c]    = smooth_length(q[c], dl[c]);
+                  largest = std::max(largest, -kappa * (l[c] - 1));
                 }
               double total = 0;
               for (unsigned int c = 0; c < cells.size(); ++c)
