@@ -262,6 +262,8 @@ namespace IceImpact
       for (unsigned int p = 0; p < solver->get_parts().size(); ++p)
         out << (p > 0 ? "," : "") << ' ' << p << " = " << solver->get_parts()[p].name;
       out << '\n';
+      if (const std::string rates = solver->subcycling_description(); !rates.empty())
+        out << "  subcycling: " << rates << " (doc/formulation.md, 'Multi-rate time stepping')\n";
     }
 
 

@@ -321,6 +321,8 @@ namespace IceImpact
       write_row(out, "safety_factor", {time.safety_factor});
       write_row(out, "step", {double(step_number)});
       write_row(out, "steps_since_dt_update", {double(steps_since_dt_update)});
+      if (subcycling.enabled())
+        write_row(out, "subcycling", subcycling.state());
       for (const auto &[name, value] : erosion.scalars())
         write_row(out, name, {value});
       for (unsigned int k = 0; k < contacts.size(); ++k)
@@ -397,6 +399,8 @@ namespace IceImpact
       dt                    = file.value("time_step");
       step_number           = file.value("step");
       steps_since_dt_update = file.value("steps_since_dt_update");
+      if (subcycling.enabled())
+        subcycling.load_state(file["subcycling"]);
       erosion.restore_scalars([&](const std::string &name) { return file.value(name); });
       // The pressure faces' forces of the last step, for the trapezoidal
       // work of the next: they were computed from the state just restored,

@@ -5,6 +5,8 @@
 #include <ice_impact/solver/stable_step_factor.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <tuple>
 #include <cmath>
 #include <sstream>
 
@@ -65,25 +67,67 @@ namespace IceImpact
     }
 
 
+    std::pair<std::vector<bool>, std::vector<std::uint64_t>>
+    ElementBuilder::part_junctions() const
+    {
+      // The parts around each vertex, from the owned and ghost cells: a
+      // ghost cell is what an owned cell's neighbour on another rank is.
+      const auto bit = [](const unsigned int part) {
+        return part < 64 ? std::uint64_t(1) << part : ~std::uint64_t(0);
+      };
+      std::vector<std::uint64_t> around(mesh.triangulation.n_vertices(), 0);
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (!cell->is_artificial() && mesh.has_element[cell->active_cell_index()])
+          for (const unsigned int v : cell->vertex_indices())
+            around[cell->vertex_index(v)] |= bit(cell->material_id());
+      std::vector<bool>          junction(mesh.triangulation.n_active_cells(), false);
+      std::vector<std::uint64_t> adjacent(parts.size(), 0);
+      for (const auto &cell : mesh.dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned() && mesh.has_element[cell->active_cell_index()])
+          for (const unsigned int v : cell->vertex_indices())
+            {
+              const std::uint64_t here = around[cell->vertex_index(v)];
+              if (here != bit(cell->material_id()))
+                {
+                  junction[cell->active_cell_index()] = true;
+                  adjacent[cell->material_id()] |= here & ~bit(cell->material_id());
+                }
+            }
+      std::vector<std::uint64_t> global(adjacent.size());
+      const int ierr = MPI_Allreduce(adjacent.data(), global.data(), adjacent.size(), MPI_UINT64_T, MPI_BOR,
+                                     mesh.triangulation.get_communicator());
+      AssertThrowMPI(ierr);
+      return {junction, global};
+    }
+
+
     std::vector<ElementBuilder::CellIterator>
-    ElementBuilder::cells_in_sets(ElementSets &sets) const
+    ElementBuilder::cells_in_sets(ElementSets &sets, const bool junctions) const
     {
       std::vector<CellIterator> cells;
       for (const auto &cell : mesh.dof_handler.active_cell_iterators())
         if (cell->is_locally_owned() && mesh.has_element[cell->active_cell_index()])
           cells.push_back(cell);
+      std::vector<bool> junction(mesh.triangulation.n_active_cells(), false);
+      sets.clear();
+      if (junctions)
+        {
+          std::vector<std::uint64_t> adjacent;
+          std::tie(junction, adjacent) = part_junctions();
+          sets.set_adjacent_parts(adjacent);
+        }
       // Each part (so each material) one contiguous range for the kernel.
       const auto key = [&](const auto &cell) {
-        return std::make_pair(!mesh.boundary_cell[cell->active_cell_index()], cell->material_id());
+        const unsigned int i = cell->active_cell_index();
+        return std::make_tuple(!mesh.boundary_cell[i], cell->material_id(), !junction[i]);
       };
       std::stable_sort(cells.begin(), cells.end(), [&](const auto &a, const auto &b) { return key(a) < key(b); });
-      sets.clear();
       for (unsigned int e = 0; e < cells.size(); ++e)
         {
           const unsigned int part = cells[e]->material_id();
+          const unsigned int i    = cells[e]->active_cell_index();
           const Body &       body = bodies[parts[part].body];
-          sets.append(e, part, parts[part].body, *body.technology, *body.material,
-                              mesh.boundary_cell[cells[e]->active_cell_index()]);
+          sets.append(e, part, parts[part].body, *body.technology, *body.material, mesh.boundary_cell[i], junction[i]);
         }
       return cells;
     }

@@ -9,22 +9,24 @@ namespace IceImpact
   {
     void
     ElementSets::append(const unsigned int e, const unsigned int part, const unsigned int body,
-                        const ElementTechnology &technology, const Material::Interface &material, const bool boundary)
+                        const ElementTechnology &technology, const Material::Interface &material, const bool boundary,
+                        const bool junction)
     {
-      if (!sets.empty() && sets.back().part == part && sets.back().boundary == boundary && sets.back().end == e)
+      if (!sets.empty() && sets.back().part == part && sets.back().boundary == boundary &&
+          sets.back().junction == junction && sets.back().end == e)
         ++sets.back().end;
       else
-        sets.push_back({e, e + 1, part, body, &technology, &material, boundary});
+        sets.push_back({e, e + 1, part, body, &technology, &material, boundary, junction});
     }
 
 
     void
-    ElementSets::add_internal_forces(const bool boundary, const ElementSettings &settings, const double time_step,
-                                     const NodalView &nodal, ElementArrays &elements, KernelTotals &totals,
-                                     EnergyAccount &energy) const
+    ElementSets::add_internal_forces(const bool boundary, const Subcycling &subcycling, const unsigned int rate,
+                                     const ElementSettings &settings, const double time_step, const NodalView &nodal,
+                                     ElementArrays &elements, KernelTotals &totals, EnergyAccount &energy) const
     {
       for (const ElementSet &set : sets)
-        if (set.boundary == boundary && set.deformable())
+        if (set.boundary == boundary && set.deformable() && subcycling.rate(set.part, set.junction) == rate)
           {
             const KernelTotals part =
               set.technology->internal_forces(*set.material, settings, time_step, nodal, elements, set.begin, set.end);
@@ -44,6 +46,20 @@ namespace IceImpact
           step = std::min(step, set.technology->stable_time_step(*set.material, nodal, elements, set.begin, set.end,
                                                                  settings.finite_deformation));
       return step;
+    }
+
+
+    std::vector<double>
+    ElementSets::stable_time_steps(const unsigned int n_parts, const ElementSettings &settings,
+                                   const NodalView &nodal, const ElementArrays &elements) const
+    {
+      std::vector<double> steps(n_parts, std::numeric_limits<double>::infinity());
+      for (const ElementSet &set : sets)
+        if (set.deformable())
+          steps[set.part] =
+            std::min(steps[set.part], set.technology->stable_time_step(*set.material, nodal, elements, set.begin,
+                                                                       set.end, settings.finite_deformation));
+      return steps;
     }
 
 

@@ -50,6 +50,7 @@ namespace IceImpact
                              bodies[b].name :
                              bodies[b].name + "/" + bodies[b].component_names[c]});
       energy.reset(parts.size(), contacts.size());
+      subcycling.configure(time.subcycling, time.subcycling_largest_ratio, parts.size());
     }
 
 
@@ -111,7 +112,8 @@ namespace IceImpact
       nodal.velocity.update_ghost_values();
       energy.start(local_kinetic_energy());
 
-      const double stable = estimate_stable_time_step();
+      std::vector<double> part_steps;
+      const double        stable = estimate_stable_time_step(&part_steps);
       if (time.fixed_time_step > 0)
         {
           if (time.fixed_time_step > stable)
@@ -123,6 +125,7 @@ namespace IceImpact
         }
       else
         dt = stable;
+      subcycling.plan_rates(part_steps, dt, true);
     }
 
 
@@ -138,8 +141,11 @@ namespace IceImpact
     {
       mesh.distribute_dofs();
       erosion.set_departed_cells(0);
-      nodal.reinit(mesh.dof_handler.locally_owned_dofs(), mesh.locally_relevant, communicator,
-                   contacts.nodal_vectors());
+      std::vector<VectorType *> carried = contacts.nodal_vectors();
+      for (VectorType *v : subcycling.nodal_vectors())
+        carried.push_back(v);
+      nodal.reinit(mesh.dof_handler.locally_owned_dofs(), mesh.locally_relevant, communicator, carried);
+      subcycling.reinit(nodal.force);
 
       std::vector<types::global_dof_index> dofs(mesh.fe[mesh.active_fe].n_dofs_per_cell());
       for (const auto &cell : mesh.dof_handler.active_cell_iterators())
@@ -156,7 +162,8 @@ namespace IceImpact
     ExplicitSolver::build_elements(const ElementArrays *previous, const std::vector<int> &previous_index)
     {
       const ElementBuilder builder(mesh, bodies, parts, *nodal.displacement.get_partitioner());
-      std::vector<ElementBuilder::CellIterator> cells = builder.cells_in_sets(element_sets);
+      std::vector<ElementBuilder::CellIterator> cells = builder.cells_in_sets(element_sets, subcycling.enabled());
+      subcycling.set_adjacent_parts(element_sets.get_adjacent_parts());
       elements      = builder.build(cells, previous, previous_index);
       element_cells = std::move(cells);
 
@@ -216,6 +223,8 @@ namespace IceImpact
     {
       std::vector<VectorType *> fields = nodal.carried_by_cells();
       for (VectorType *v : contacts.nodal_vectors())
+        fields.push_back(v);
+      for (VectorType *v : subcycling.nodal_vectors())
         fields.push_back(v);
       return fields;
     }

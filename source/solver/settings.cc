@@ -121,6 +121,27 @@ namespace IceImpact
                           "(doc/running.md, 'When a run fails') exceeds this, checked at "
                           "every time-history row: a sound run stays within a few %, so "
                           "0.5 means energy is being created, a blow-up. 0: no check.");
+        prm.declare_entry("Subcycling", "false", dealii::Patterns::Bool(),
+                          "Multi-rate time stepping (doc/formulation.md, 'Multi-rate time "
+                          "stepping'): the elements of a body component whose stable step "
+                          "is at least 2, 4, ... times the run's step compute their forces "
+                          "only every 2nd, 4th, ... step and give their nodes the impulse "
+                          "of the whole interval (Lew et al. 2003); contact and the other "
+                          "components act every step. For a hull whose mass-scaled shells "
+                          "step several times longer than the ice (doc/running.md, "
+                          "'Multi-rate time stepping').");
+        prm.declare_entry("Subcycling largest ratio", "4", dealii::Patterns::Integer(2, 64),
+                          "The largest multiple of the run's step a component may take "
+                          "with 'Subcycling' (a power of 2). The hull's mass-scaled shells "
+                          "of the FPSO study step 2 to 3 times longer than the paper's 50 mm "
+                          "ice, so 4 leaves room as crushing shortens the ice's step.");
+        prm.declare_entry("Subcycling safety factor", "0.9", dealii::Patterns::Double(),
+                          "A component steps every r-th step only if r times the run's step "
+                          "(grown by the 5 % it may grow until the next estimate) is at most "
+                          "this fraction of the component's stable step; in (0, 1]. The "
+                          "slower its interval runs to that limit, the more its sharp wave "
+                          "fronts differ from the single-rate run (doc/formulation.md, "
+                          "'Multi-rate time stepping', with the table): 0.45 for 1 %.");
       }
       const ScopedSubsection scope(prm, "Erosion");
       prm.declare_entry("Removal interval", "10", dealii::Patterns::Integer(1),
@@ -178,6 +199,13 @@ namespace IceImpact
         fixed_time_step = get_number(prm, "Fixed time step");
         update_interval = prm.get_integer("Time step update interval");
         energy_error_limit = prm.get_double("Energy error limit");
+        subcycling         = prm.get_bool("Subcycling");
+        subcycling_largest_ratio = prm.get_integer("Subcycling largest ratio");
+        subcycling_safety_factor = get_number(prm, "Subcycling safety factor");
+        require(subcycling_safety_factor > 0 && subcycling_safety_factor <= 1, "Subcycling safety factor",
+                "must lie in (0, 1]");
+        require((subcycling_largest_ratio & (subcycling_largest_ratio - 1)) == 0, "Subcycling largest ratio",
+                "must be a power of 2");
         require(end_time > 0, "End time", "must be positive");
         require(safety_factor > 0 && safety_factor <= 1, "Safety factor", "must lie in (0, 1]");
       }

@@ -1,6 +1,7 @@
 // ExplicitSolver's time step: the stages of advance() (doc/formulation.md,
 // "Time integration") and the stable step.
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/base/mpi.h>
 
 #include <ice_impact/solver/explicit_solver.h>
@@ -72,22 +73,34 @@ namespace IceImpact
 
 
     double
-    ExplicitSolver::estimate_stable_time_step() const
+    ExplicitSolver::estimate_stable_time_step(std::vector<double> *part_steps) const
     {
       const NodalView view{nodal.reference_position.begin(), nodal.displacement.begin(), nodal.velocity.begin(),
                            nullptr};
-      const double local = element_sets.stable_time_step(element_settings, view, elements);
-      double stable = Utilities::MPI::min(local, communicator) * time.safety_factor;
+      // LS-DYNA: Δt = l / (Q + sqrt(Q² + c²)) with Q = C_l c from the
+      // linear bulk viscosity term.
+      const double q      = element_settings.bulk_viscosity_linear;
+      const double factor =
+        time.subcycling_safety_factor / (element_settings.bulk_viscosity ? q + std::sqrt(1 + q * q) : 1.);
+      double       stable = 0;
+      if (part_steps && subcycling.enabled())
+        {
+          const std::vector<double> local =
+            element_sets.stable_time_steps(parts.size(), element_settings, view, elements);
+          part_steps->resize(local.size());
+          Utilities::MPI::min(make_array_view(local), communicator, make_array_view(*part_steps));
+          stable      = *std::min_element(part_steps->begin(), part_steps->end()) * time.safety_factor;
+          for (double &s : *part_steps)
+            s *= factor;
+        }
+      else
+        stable = Utilities::MPI::min(element_sets.stable_time_step(element_settings, view, elements), communicator) *
+                 time.safety_factor;
       // Every element eroded: nothing limits the step any more.
       if (std::isinf(stable) && dt > 0 && n_active_elements() == 0)
         return dt;
       if (element_settings.bulk_viscosity)
-        {
-          // LS-DYNA: Δt = l / (Q + sqrt(Q² + c²)) with Q = C_l c from the
-          // linear bulk viscosity term.
-          const double q = element_settings.bulk_viscosity_linear;
-          stable /= q + std::sqrt(1 + q * q);
-        }
+        stable /= q + std::sqrt(1 + q * q);
       if (!(std::isfinite(stable) && stable > 0))
         throw InstabilityError("no finite stable time step (no deformable element left, or one "
                                "is inverted)",
@@ -103,6 +116,7 @@ namespace IceImpact
       // The central-difference scheme of doc/formulation.md, "Time
       // integration", one stage per line.
       const double t_new = current_time + dt;
+      subcycling.begin_step(dt);
       update_displacements();
       const KernelTotals totals = compute_element_forces(t_new);
       if (Utilities::MPI::max(totals.inverted_element, communicator) >= 0)
@@ -116,6 +130,7 @@ namespace IceImpact
         NodalLoads::add_gravity(bodies, node_sets.owned, node_sets.owned_body, nodal, dt, step_number == 0));
       const double dt_new = next_time_step();
       update_velocities(step, dt_new, rigid_partner_work);
+      subcycling.end_step(step_number, nodal.displacement);
 
       energy.book_element_step(totals);
       erosion.book_element_step(totals);
@@ -145,7 +160,8 @@ namespace IceImpact
       const NodalView view = nodal.view();
       const auto compute = [&](const bool boundary) {
         const AddElapsed timer(timings.internal_force);
-        element_sets.add_internal_forces(boundary, element_settings, dt, view, elements, totals, energy);
+        element_sets.add_internal_forces(boundary, subcycling, 1, element_settings, dt, view, elements, totals,
+                                         energy);
       };
       {
         const AddElapsed timer(timings.internal_force);
@@ -174,9 +190,41 @@ namespace IceImpact
         const AddElapsed timer(timings.communication);
         nodal.finish_force_exchange();
       }
-      local_element_cycles += elements.size();
+      if (subcycling.enabled())
+        {
+          const AddElapsed   timer(timings.internal_force);
+          const unsigned int slow = add_subcycled_forces(totals);
+          unsigned int       every_step = 0;
+          for (const ElementSet &set : element_sets)
+            if (subcycling.rate(set.part, set.junction) == 1)
+              every_step += set.end - set.begin;
+          local_element_cycles += every_step + slow;
+        }
+      else
+        local_element_cycles += elements.size();
       timings.material += totals.material_seconds;
       return totals;
+    }
+
+
+    unsigned int
+    ExplicitSolver::add_subcycled_forces(KernelTotals &totals)
+    {
+      // Each rate's elements see their nodes' mean velocity over their
+      // interval T and give the impulse T f at its end (solver/subcycling.h).
+      unsigned int computed = 0;
+      for (const unsigned int rate : subcycling.updated_rates(step_number))
+        {
+          const NodalView view = subcycling.view(rate, nodal.reference_position, nodal.displacement);
+          for (const bool boundary : {true, false})
+            element_sets.add_internal_forces(boundary, subcycling, rate, element_settings, subcycling.interval(rate),
+                                             view, elements, totals, energy);
+          subcycling.add_impulse(rate, dt, nodal.force);
+          for (const ElementSet &set : element_sets)
+            if (subcycling.rate(set.part, set.junction) == rate)
+              computed += set.end - set.begin;
+        }
+      return computed;
     }
 
 
@@ -196,8 +244,15 @@ namespace IceImpact
     {
       if (time.fixed_time_step > 0 || ++steps_since_dt_update < time.update_interval)
         return dt;
+      // A subcycled interval that ends now took its impulse for Δt_mean = Δt:
+      // the estimate waits for the next step.
+      if (!subcycling.time_step_may_change(step_number))
+        return dt;
       steps_since_dt_update = 0;
-      return std::min(estimate_stable_time_step(), 1.05 * dt);
+      std::vector<double> part_steps;
+      const double        dt_new = std::min(estimate_stable_time_step(&part_steps), 1.05 * dt);
+      subcycling.plan_rates(part_steps, dt_new, false);
+      return dt_new;
     }
 
 

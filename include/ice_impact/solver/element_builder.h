@@ -34,10 +34,12 @@ namespace IceImpact
        * The owned cells with elements in their element order, and @p sets
        * for it: each part one contiguous range, its boundary elements first
        * (they add forces to ghost entries, which go to their owners while
-       * the interior elements are computed).
+       * the interior elements are computed). With @p junctions, each range
+       * begins with the elements that share a node with another part, and
+       * @p sets learn which parts meet (collective; solver/subcycling.h).
        */
       std::vector<CellIterator>
-      cells_in_sets(ElementSets &sets) const;
+      cells_in_sets(ElementSets &sets, const bool junctions) const;
 
       /**
        * The elements of @p cells; data of cells that were elements before
@@ -49,6 +51,14 @@ namespace IceImpact
             const std::vector<int> &previous_index) const;
 
     private:
+      /**
+       * Per active cell: whether it shares a vertex with a cell of another
+       * part; and per part, the parts it shares vertices with (a bit mask,
+       * all bits for parts beyond 64), over all ranks (collective).
+       */
+      std::pair<std::vector<bool>, std::vector<std::uint64_t>>
+      part_junctions() const;
+
       /** The element technology of the cell's body. */
       const ElementTechnology &
       technology_of(const CellIterator &cell) const;

@@ -5,7 +5,9 @@
 #include <ice_impact/solver/element_kernel.h>
 #include <ice_impact/solver/element_technology.h>
 #include <ice_impact/solver/energy_account.h>
+#include <ice_impact/solver/subcycling.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace IceImpact
@@ -25,6 +27,7 @@ namespace IceImpact
       const ElementTechnology *  technology; ///< its body's 'Element technology'
       const Material::Interface *material;   ///< its body's material
       bool                       boundary;   ///< adds forces to ghost entries
+      bool                       junction;   ///< shares nodes with another part (ordered so only with subcycling)
 
       /** Rigid bodies carry no stress: their nodes' motion is prescribed. */
       bool
@@ -48,6 +51,7 @@ namespace IceImpact
       clear()
       {
         sets.clear();
+        adjacent_parts.clear();
       }
 
       /**
@@ -56,21 +60,40 @@ namespace IceImpact
        */
       void
       append(const unsigned int e, const unsigned int part, const unsigned int body,
-             const ElementTechnology &technology, const Material::Interface &material, const bool boundary);
+             const ElementTechnology &technology, const Material::Interface &material, const bool boundary,
+             const bool junction);
+
+      /** Which parts share nodes with each part (bit q of entry p; set by ElementBuilder with junctions). */
+      void
+      set_adjacent_parts(const std::vector<std::uint64_t> &adjacent)
+      {
+        adjacent_parts = adjacent;
+      }
+      const std::vector<std::uint64_t> &
+      get_adjacent_parts() const
+      {
+        return adjacent_parts;
+      }
 
       /**
        * The internal forces of the deformable sets on the @p boundary side
-       * (or the interior), added to @p totals set by set; each component's
-       * eroded internal energy booked in @p energy.
+       * (or the interior) whose part has the rate @p rate of @p subcycling,
+       * over the interval @p time_step, added to @p totals set by set; each
+       * component's eroded internal energy booked in @p energy.
        */
       void
-      add_internal_forces(const bool boundary, const ElementSettings &settings, const double time_step,
-                          const NodalView &nodal, ElementArrays &elements, KernelTotals &totals,
-                          EnergyAccount &energy) const;
+      add_internal_forces(const bool boundary, const Subcycling &subcycling, const unsigned int rate,
+                          const ElementSettings &settings, const double time_step, const NodalView &nodal,
+                          ElementArrays &elements, KernelTotals &totals, EnergyAccount &energy) const;
 
       /** The least stable step of the deformable sets on this rank, without safety factor (∞ if none). */
       double
       stable_time_step(const ElementSettings &settings, const NodalView &nodal, const ElementArrays &elements) const;
+
+      /** The same for each of @p n_parts parts (∞ for a part without deformable sets here). */
+      std::vector<double>
+      stable_time_steps(const unsigned int n_parts, const ElementSettings &settings, const NodalView &nodal,
+                        const ElementArrays &elements) const;
 
       /** Elements of deformable bodies on this rank. */
       unsigned int
@@ -88,7 +111,8 @@ namespace IceImpact
       }
 
     private:
-      std::vector<ElementSet> sets;
+      std::vector<ElementSet>    sets;
+      std::vector<std::uint64_t> adjacent_parts;
     };
   } // namespace Solver
 } // namespace IceImpact

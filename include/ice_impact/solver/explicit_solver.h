@@ -19,6 +19,7 @@
 #include <ice_impact/solver/nonlocal_average.h>
 #include <ice_impact/solver/selective_mass_scaling.h>
 #include <ice_impact/solver/solver_reports.h>
+#include <ice_impact/solver/subcycling.h>
 #include <ice_impact/solver/time_settings.h>
 #include <ice_impact/temperature/temperature_profile.h>
 
@@ -216,6 +217,16 @@ namespace IceImpact
         return erosion.n_fragment_elements_failed();
       }
 
+      /** "'part' every r steps" for the subcycled components, or empty (Time/Subcycling). */
+      std::string
+      subcycling_description() const
+      {
+        std::vector<std::string> names;
+        for (const Part &p : parts)
+          names.push_back(p.name);
+        return subcycling.describe(names);
+      }
+
       /** Global counts (collective). */
       unsigned int
       n_active_elements() const;
@@ -318,6 +329,13 @@ namespace IceImpact
       /** f^{n+1}: the elements' internal forces and the surface pressure, summed over the ranks. */
       KernelTotals
       compute_element_forces(const double t_new);
+      /**
+       * The impulses of the subcycled parts whose interval ends in this
+       * step, added to f^{n+1} (solver/subcycling.h); returns the elements
+       * computed.
+       */
+      unsigned int
+      add_subcycled_forces(KernelTotals &totals);
       /** The penalty contact forces at u^{n+1}; returns the work of moving rigid partners. */
       double
       add_contact_forces(const Contact::Step &step);
@@ -370,8 +388,12 @@ namespace IceImpact
        */
       void
       build_nodal_data();
+      /**
+       * The run's stable step with safety factor and bulk viscosity; with
+       * @p part_steps, also each part's (for the subcycling rates).
+       */
       double
-      estimate_stable_time_step() const;
+      estimate_stable_time_step(std::vector<double> *part_steps = nullptr) const;
       /**
        * "body 'b', component 'c', reference position (x)" of element @p e
        * of the rank that passes e >= 0 (the lowest such rank), or empty if
@@ -448,6 +470,8 @@ namespace IceImpact
       Contact::ExteriorSurface surface;
       /** Selective mass scaling of the solid-shell thickness modes. */
       SelectiveMassScaling mass_scaling;
+      /** The parts' rates of multi-rate time stepping and their intervals' start. */
+      Subcycling subcycling;
       double       current_time = 0;
       double       dt           = 0;
       unsigned int step_number  = 0;

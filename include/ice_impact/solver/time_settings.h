@@ -15,6 +15,9 @@ namespace IceImpact
       double       safety_factor    = 0.9;
       double       fixed_time_step  = 0; ///< 0: stable step, re-estimated
       unsigned int update_interval  = 10; ///< steps between stable-step estimates
+      bool         subcycling       = false; ///< multi-rate steps per component (solver/subcycling.h)
+      unsigned int subcycling_largest_ratio = 4;
+      double       subcycling_safety_factor = 0.9; ///< of a subcycled component's own stable step
       unsigned int erosion_interval = 10; ///< steps between removals of failed elements
       unsigned int nonlocal_interval = 1; ///< steps between updates of the non-local failure measures
       bool         repartition      = true; ///< rebalance ranks when elements are removed
