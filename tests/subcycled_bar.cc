@@ -21,14 +21,18 @@
 // viscosity, which the slow elements book from their interval's mean
 // strain rate) and 0.2 % (0.41); the coarse part's
 // momentum history within 2.5 % (0.82) and 1 % (0.41) of its peak of the
-// single-rate run's. On 2 ranks the reference is the serial run.
+// single-rate run's. On 2 ranks the reference is the serial run. And a
+// checkpoint written inside an interval of rate 4, resumed: bit for bit.
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
 
+#include <ice_impact/contact/contact_interface.h>
+#include <ice_impact/solver/checkpoint.h>
 #include <ice_impact/solver/explicit_solver.h>
 
 #include <cmath>
+#include <memory>
 
 #include "elastic_material.h"
 #include "serial_reference.h"
@@ -67,10 +71,10 @@ namespace
     return dealii::Utilities::MPI::sum(p, solver.get_communicator());
   }
 
-  /** The fine part's cells along the axis, @p n_fine (4.4 or 8.8 per coarse cell). */
-  Result
-  run(const MPI_Comm communicator, const unsigned int n_fine, const bool subcycling, const double subcycling_safety,
-      const bool bulk_viscosity)
+  /** The bar with @p n_fine cells along the fine part (4.4 or 8.8 per coarse cell), set up. */
+  std::unique_ptr<Solver::ExplicitSolver>
+  make_solver(const MPI_Comm communicator, const unsigned int n_fine, const bool subcycling,
+              const double subcycling_safety, const bool bulk_viscosity)
   {
     std::vector<Solver::Body> bodies(1);
     bodies[0].name            = "bar";
@@ -92,12 +96,24 @@ namespace
     Solver::ElementSettings element;
     element.bulk_viscosity = bulk_viscosity;
     Solver::TimeSettings time;
-    const double         c = std::sqrt(E / rho);
-    time.end_time          = 20 * (L_f + L_c) / c;
-    time.subcycling        = subcycling;
+    time.end_time                 = 20 * (L_f + L_c) / std::sqrt(E / rho);
+    time.subcycling               = subcycling;
     time.subcycling_safety_factor = subcycling_safety;
-    Solver::ExplicitSolver solver(communicator, bodies, {}, element, time);
+    return std::make_unique<Solver::ExplicitSolver>(communicator, bodies,
+                                                    std::vector<std::shared_ptr<Contact::Interface>>(), element,
+                                                    time);
+  }
+
+
+  Result
+  run(const MPI_Comm communicator, const unsigned int n_fine, const bool subcycling, const double subcycling_safety,
+      const bool bulk_viscosity)
+  {
+    const double c          = std::sqrt(E / rho);
+    const auto   solver_ptr = make_solver(communicator, n_fine, subcycling, subcycling_safety, bulk_viscosity);
+    Solver::ExplicitSolver &solver = *solver_ptr;
     solver.setup();
+    const Solver::Body &body = solver.get_bodies()[0];
 
     Result r;
     r.rates     = solver.subcycling_description();
@@ -155,7 +171,7 @@ namespace
     double      strain   = 0;
     const auto &elements = solver.get_elements();
     for (unsigned int k = 0; k < elements.size(); ++k)
-      strain += elements.reference_volume[k] * bodies[0].material->strain_energy_density(elements.states[k].stress);
+      strain += elements.reference_volume[k] * body.material->strain_energy_density(elements.states[k].stress);
     strain = dealii::Utilities::MPI::sum(strain, communicator);
     const double independent_total = kinetic + strain + e.plastic + e.hourglass + e.bulk_viscosity;
     r.balance_error     = e.relative_error();
@@ -214,5 +230,30 @@ main(int argc, char **argv)
                   what + ": 1 and " + std::to_string(n_ranks) +
                     " ranks: the coarse part's momentum history within 1e-6 of its peak");
       }
+  // Restart: a checkpoint after step 101 (inside an interval of rate 4)
+  // resumed by a new solver; the coarse part's momentum up to step 400 must
+  // be the uninterrupted run's, bit for bit.
+  {
+    const auto record = [](Solver::ExplicitSolver &solver, const unsigned int last) {
+      std::vector<double> p;
+      while (solver.get_step() < last)
+        {
+          solver.advance();
+          p.push_back(momentum_beyond(solver, L_f + h / 4));
+        }
+      return p;
+    };
+    auto a = make_solver(MPI_COMM_WORLD, 44, true, 0.9, true);
+    a->setup();
+    std::vector<double> reference = record(*a, 101);
+    Solver::write_checkpoint(*a, "subcycled_restart", "");
+    const std::vector<double> after = record(*a, 400);
+    auto                      b     = make_solver(MPI_COMM_WORLD, 44, true, 0.9, true);
+    b->resume(Solver::find_checkpoint("subcycled_restart"));
+    const std::vector<double> resumed = record(*b, 400);
+    if (rank == 0)
+      check(resumed == after && b->subcycling_description() == "'bar/coarse' every 4 steps",
+            "resumed inside an interval of rate 4: the coarse part's momentum bit for bit");
+  }
   return rank == 0 ? testing::finish() : 0;
 }

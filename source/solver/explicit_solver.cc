@@ -126,13 +126,31 @@ namespace IceImpact
       else
         dt = stable;
       subcycling.plan_rates(part_steps, dt, true);
+      if (subcycling.subcycles_any() && Utilities::MPI::n_mpi_processes(communicator) > 1)
+        rebalance_for_rates();
+    }
+
+
+    void
+    ExplicitSolver::rebalance_for_rates()
+    {
+      // The cells were cut by their work per step; a subcycled part's work
+      // is a fraction of it (part_weight()), so cut again.
+      std::vector<int> previous_index(mesh.triangulation.n_active_cells(), -1);
+      for (unsigned int e = 0; e < elements.size(); ++e)
+        previous_index[element_cells[e]->active_cell_index()] = e;
+      ElementArrays previous = std::move(elements);
+      element_cells.clear();
+      compact_departed_cells(true, std::move(previous), std::move(previous_index));
+      build_nodal_data();
+      contacts.setup(contact_view(), false);
     }
 
 
     double
     ExplicitSolver::part_weight(const unsigned int part) const
     {
-      return bodies[parts[part].body].technology->partition_weight();
+      return bodies[parts[part].body].technology->partition_weight() / subcycling.rate(part);
     }
 
 

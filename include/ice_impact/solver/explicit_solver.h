@@ -356,10 +356,14 @@ namespace IceImpact
       /**
        * The work of an element of part @p part per step relative to a
        * one-point hexahedron ('Element/Solid shell/Partition weight' for
-       * solid shells, else 1), by which the ranks are balanced.
+       * solid shells, else 1), divided by the part's subcycling rate, by
+       * which the ranks are balanced.
        */
       double
       part_weight(const unsigned int part) const;
+      /** Move cells to new owners by part_weight() once the subcycling rates are known (collective). */
+      void
+      rebalance_for_rates();
       /**
        * Drop the bodies' serial meshes once the distributed mesh and the
        * temperatures are set up (every rank holds them whole, about 0.35 KB

@@ -103,6 +103,13 @@ namespace IceImpact
       void
       plan_rates(const std::vector<double> &part_steps, const double time_step, const bool immediately);
 
+      /** Whether some part has a rate above 1. */
+      bool
+      subcycles_any() const
+      {
+        return on && *std::max_element(rates.begin(), rates.end()) > 1;
+      }
+
       /** Whether the run's step may change after step @p step: no rate above 1 is updated in it. */
       bool
       time_step_may_change(const unsigned int step) const;
