@@ -9,6 +9,8 @@
 
 #include <malloc.h>
 
+#include <algorithm>
+
 #include <sstream>
 
 namespace IceImpact
@@ -50,7 +52,16 @@ namespace IceImpact
                              bodies[b].name :
                              bodies[b].name + "/" + bodies[b].component_names[c]});
       energy.reset(parts.size(), contacts.size());
-      subcycling.configure(time.subcycling, time.subcycling_largest_ratio, parts.size());
+      // Contact acts every step on nodes of subcycled elements, as fast
+      // elements do at a junction, but no junction layer is possible on a
+      // surface that may touch anywhere: rate 4 across contact gained 1.4-6 %
+      // energy on the two-bar impact, rate 2 kept it within 0.5 % (test
+      // subcycled_two_bar; doc/formulation.md, "Multi-rate time stepping").
+      const unsigned int across_contact = 2;
+      subcycling.configure(time.subcycling,
+                           contacts.size() > 0 ? std::min(time.subcycling_largest_ratio, across_contact) :
+                                                 time.subcycling_largest_ratio,
+                           parts.size());
     }
 
 

@@ -134,7 +134,10 @@ namespace IceImpact
                           "The largest multiple of the run's step a component may take "
                           "with 'Subcycling' (a power of 2). The hull's mass-scaled shells "
                           "of the FPSO study step 2 to 3 times longer than the paper's 50 mm "
-                          "ice, so 4 leaves room as crushing shortens the ice's step.");
+                          "ice, so 4 leaves room as crushing shortens the ice's step. With "
+                          "contact interfaces at most 2 is used (doc/formulation.md, "
+                          "'Multi-rate time stepping': across contact, rate 4 does not keep "
+                          "the energy).");
         prm.declare_entry("Subcycling safety factor", "0.9", dealii::Patterns::Double(),
                           "A component steps every r-th step only if r times the run's step "
                           "(grown by the 5 % it may grow until the next estimate) is at most "
