@@ -93,12 +93,12 @@ namespace IceImpact
       }
 
       /**
-       * From each part's stable step (with safety factor; ∞ for a part
-       * without deformable elements) and the run's step: the rate each part
-       * takes at its next change (the largest power of 2 ≤ step / (1.05 Δt),
-       * the 5 % the run's step may grow by between estimates), at most
-       * 'Time/Subcycling largest ratio'. At setup (@p immediately) the rates
-       * apply at once.
+       * From each part's stable step (times 'Time/Subcycling safety factor'
+       * and the bulk viscosity's factor; ∞ for a part without deformable
+       * elements) and the run's step: the rate each part takes at its next
+       * change (the largest power of 2 ≤ step / (1.05 Δt), the 5 % the
+       * run's step may grow by between estimates), at most the largest
+       * ratio. At setup (@p immediately) the rates apply at once.
        */
       void
       plan_rates(const std::vector<double> &part_steps, const double time_step, const bool immediately);
