@@ -99,28 +99,12 @@ namespace IceImpact
     }
 
 
-    void
-    TimeSettings::declare_parameters(dealii::ParameterHandler &prm)
+    namespace
     {
+      /** The entries of multi-rate time stepping, in subsection "Time" (solver/subcycling.h). */
+      void
+      declare_subcycling_parameters(dealii::ParameterHandler &prm)
       {
-        const ScopedSubsection scope(prm, "Time");
-        prm.declare_entry("End time", "0.1", dealii::Patterns::Double(),
-                          "Simulated duration [s]; must be positive.");
-        prm.declare_entry("Safety factor", "0.9", dealii::Patterns::Double(),
-                          "Fraction of the stable time step min(l/c) that is used "
-                          "(LS-DYNA TSSFAC default 0.9); in (0, 1].");
-        prm.declare_entry("Fixed time step", "0", dealii::Patterns::Double(0),
-                          "If positive, this time step [s] is used throughout; it must not "
-                          "exceed the stable one. 0: the stable step, re-estimated.");
-        prm.declare_entry("Time step update interval", "10", dealii::Patterns::Integer(1),
-                          "Steps between estimates of the stable time step (elements "
-                          "distort, so it changes during the run).");
-        prm.declare_entry("Energy error limit", "0.5", dealii::Patterns::Double(0),
-                          "The run stops (as for NaN or an inverted element) when the "
-                          "energy balance error |E_total - E_kin,0 - W_ext| / E_scale "
-                          "(doc/running.md, 'When a run fails') exceeds this, checked at "
-                          "every time-history row: a sound run stays within a few %, so "
-                          "0.5 means energy is being created, a blow-up. 0: no check.");
         prm.declare_entry("Subcycling", "false", dealii::Patterns::Bool(),
                           "Multi-rate time stepping (doc/formulation.md, 'Multi-rate time "
                           "stepping'): the elements of a body component whose stable step "
@@ -145,6 +129,33 @@ namespace IceImpact
                           "slower its interval runs to that limit, the more its sharp wave "
                           "fronts differ from the single-rate run (doc/formulation.md, "
                           "'Multi-rate time stepping', with the table): 0.45 for 1 %.");
+      }
+    } // namespace
+
+
+    void
+    TimeSettings::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      {
+        const ScopedSubsection scope(prm, "Time");
+        prm.declare_entry("End time", "0.1", dealii::Patterns::Double(),
+                          "Simulated duration [s]; must be positive.");
+        prm.declare_entry("Safety factor", "0.9", dealii::Patterns::Double(),
+                          "Fraction of the stable time step min(l/c) that is used "
+                          "(LS-DYNA TSSFAC default 0.9); in (0, 1].");
+        prm.declare_entry("Fixed time step", "0", dealii::Patterns::Double(0),
+                          "If positive, this time step [s] is used throughout; it must not "
+                          "exceed the stable one. 0: the stable step, re-estimated.");
+        prm.declare_entry("Time step update interval", "10", dealii::Patterns::Integer(1),
+                          "Steps between estimates of the stable time step (elements "
+                          "distort, so it changes during the run).");
+        prm.declare_entry("Energy error limit", "0.5", dealii::Patterns::Double(0),
+                          "The run stops (as for NaN or an inverted element) when the "
+                          "energy balance error |E_total - E_kin,0 - W_ext| / E_scale "
+                          "(doc/running.md, 'When a run fails') exceeds this, checked at "
+                          "every time-history row: a sound run stays within a few %, so "
+                          "0.5 means energy is being created, a blow-up. 0: no check.");
+        declare_subcycling_parameters(prm);
       }
       const ScopedSubsection scope(prm, "Erosion");
       prm.declare_entry("Removal interval", "10", dealii::Patterns::Integer(1),

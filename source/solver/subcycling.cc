@@ -105,14 +105,10 @@ namespace IceImpact
     }
 
 
-    std::vector<unsigned int>
-    Subcycling::updated_rates(const unsigned int step) const
+    bool
+    Subcycling::updated(const unsigned int rate, const unsigned int step) const
     {
-      std::vector<unsigned int> due;
-      for (unsigned int r = largest; r >= 2; r /= 2)
-        if (updated_in(r, step) && std::find(rates.begin(), rates.end(), r) != rates.end())
-          due.push_back(r);
-      return due;
+      return updated_in(rate, step) && std::find(rates.begin(), rates.end(), rate) != rates.end();
     }
 
 

@@ -213,7 +213,8 @@ namespace IceImpact
       // Each rate's elements see their nodes' mean velocity over their
       // interval T and give the impulse T f at its end (solver/subcycling.h).
       unsigned int computed = 0;
-      for (const unsigned int rate : subcycling.updated_rates(step_number))
+      for (unsigned int rate = subcycling.largest_rate(); rate >= 2; rate /= 2)
+        if (subcycling.updated(rate, step_number))
         {
           const NodalView view = subcycling.view(rate, nodal.reference_position, nodal.displacement);
           for (const bool boundary : {true, false})

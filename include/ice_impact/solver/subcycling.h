@@ -114,9 +114,16 @@ namespace IceImpact
       bool
       time_step_may_change(const unsigned int step) const;
 
-      /** The rates above 1 that some part has and that are updated in step @p step, largest first. */
-      std::vector<unsigned int>
-      updated_rates(const unsigned int step) const;
+      /** The largest rate (1 when off): rates above 1 are the powers of 2 up to it. */
+      unsigned int
+      largest_rate() const
+      {
+        return largest;
+      }
+
+      /** Whether some part has rate @p rate and its interval ends in step @p step (no allocation: the time loop asks). */
+      bool
+      updated(const unsigned int rate, const unsigned int step) const;
 
       /** Add the step's length @p time_step to every rate's interval, at the start of a step. */
       void
