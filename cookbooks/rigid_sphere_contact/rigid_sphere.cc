@@ -160,7 +160,8 @@ namespace RigidSphere
       dealii::Utilities::MPI::sum(moments, view.communicator, moments);
       const double advance = time * speed - time * (view.body_velocity * velocity) / (speed > 0 ? speed : 1) -
                              initial_gap;
-      report.penetration = std::max(0., advance - (moments[1] > 0 ? moments[0] / moments[1] : 0.));
+      report.spring_compression = moments[1] > 0 ? moments[0] / moments[1] : 0.;
+      report.penetration        = std::max(0., advance - report.spring_compression);
       return report;
     }
 

@@ -432,6 +432,25 @@ namespace IceImpact
     }
 
 
+    double
+    NodeToSurface::spring_compression(const VectorType &state) const
+    {
+      double moments[2] = {0, 0}; // Σ m c, Σ m
+      if (!parameters.kinematic)
+        for (const unsigned int i : slaves)
+          {
+            const double *entry = state.begin() + i;
+            if (entry[1] != 0 && entry[2] < 0)
+              {
+                moments[0] -= view.mass->local_element(i) * entry[2];
+                moments[1] += view.mass->local_element(i);
+              }
+          }
+      Utilities::MPI::sum(moments, view.communicator, moments);
+      return moments[1] > 0 ? moments[0] / moments[1] : 0.;
+    }
+
+
     bool
     NodeToSurface::search_due(const double time_step)
     {

@@ -101,5 +101,14 @@ namespace IceImpact
     {
       return Utilities::MPI::sum(engine.friction_dissipation(), view.communicator);
     }
+
+
+    ContactReport
+    NodeToSurfaceInterface::report(const double time, const NodalHistory &history, const bool with_areas) const
+    {
+      ContactReport report      = Interface::report(time, history, with_areas);
+      report.spring_compression = engine.spring_compression(history.state);
+      return report;
+    }
   } // namespace Contact
 } // namespace IceImpact

@@ -140,6 +140,7 @@ namespace IceImpact
         time * (plate.velocity * plate.normal) - body_shift * plate.normal - initial_gap;
       const double compression = spring_compression(time);
       report.penetration       = std::max(0., advance - compression);
+      report.spring_compression = compression;
       if (!with_areas)
         return report;
 

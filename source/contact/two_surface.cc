@@ -62,6 +62,7 @@ namespace IceImpact
         ContactReport on_first = sum_nodal_forces(view.communicator, nodes, history.force);
         on_first.n_contact_nodes =
           sum_nodal_forces(view.communicator, view.surface->owned_nodes, history.force).n_contact_nodes;
+        on_first.spring_compression = engine.spring_compression(history.state);
         return on_first;
       }
 

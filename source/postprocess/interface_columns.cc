@@ -6,8 +6,8 @@ namespace IceImpact
   {
     /**
      * Per contact interface (as LS-DYNA's SLEOUT and RCFORC): the energy it
-     * stores and dissipates, its nodes in contact and the force its
-     * springs put on the bodies it lists first.
+     * stores and dissipates, its nodes in contact, the force its
+     * springs put on the bodies it lists first and their mean compression.
      */
     class InterfaceColumns : public Interface
     {
@@ -26,12 +26,13 @@ namespace IceImpact
             columns.add("force_x:" + name, report.force[0]);
             columns.add("force_y:" + name, report.force[1]);
             columns.add("force_z:" + name, report.force[2]);
+            columns.add("spring_compression:" + name, report.spring_compression);
           }
       }
     };
 
     ICE_IMPACT_REGISTER_POSTPROCESSOR(InterfaceColumns, "interfaces",
-                                      "contact_energy, contact_nodes, force_x/y/z of each contact "
-                                      "interface, as '<column>:<interface>'")
+                                      "contact_energy, contact_nodes, force_x/y/z, spring_compression of "
+                                      "each contact interface, as '<column>:<interface>'")
   } // namespace Postprocess
 } // namespace IceImpact

@@ -127,6 +127,14 @@ namespace IceImpact
       double               penetration  = 0; ///< approach since first touch [m]
       double               nominal_area = 0; ///< undeformed body ∩ struck plane [m²]
       double               actual_area  = 0; ///< tributary area of nodes in contact [m²]
+      /**
+       * Mean compression of the penalty springs in contact, F / k: the
+       * mass-weighted mean depth of the nodes behind the surface they
+       * touch (k ∝ m), zero for constraint methods [m]. Subtracted from an
+       * approach it gives the bodies' own (doc/formulation.md,
+       * "Penalty compliance").
+       */
+      double               spring_compression = 0;
       unsigned int         n_contact_nodes = 0;
     };
 

@@ -112,6 +112,15 @@ namespace IceImpact
                          NodalHistory &    history,
                          double &          kinetic_correction);
 
+      /**
+       * The springs' mean compression Σ m_i c_i / Σ m_i over the owned
+       * slaves whose spring is compressed, c_i their depth behind the face
+       * in @p state (see spring_depth()); zero for the kinematic method
+       * (collective) [m].
+       */
+      double
+      spring_compression(const VectorType &state) const;
+
       /** Friction work of all steps so far on this rank (part of contact_work). */
       double
       friction_dissipation() const
@@ -362,6 +371,10 @@ namespace IceImpact
       /** Friction work of all steps so far, all ranks (collective) [J]. */
       double
       friction_dissipation() const;
+
+      /** The sum over all surface nodes, with the springs' compression (collective). */
+      ContactReport
+      report(const double time, const NodalHistory &history, const bool with_areas) const override;
 
     protected:
       /**
