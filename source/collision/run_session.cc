@@ -1,6 +1,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <ice_impact/collision/collision_run.h>
+#include <ice_impact/collision/remaining_time.h>
 #include <ice_impact/utilities/input_error.h>
 
 #include "run_state.h"
@@ -147,6 +148,8 @@ namespace IceImpact
       std::string                             csv_header;
       double                                  next_progress   = 0;
       double                                  last_checkpoint = 0;
+      /** The progress line's recent pace and ETA. */
+      RemainingTime                           remaining;
       std::optional<StopSignals>              signals;
     };
 
@@ -169,6 +172,7 @@ namespace IceImpact
         start_new_run();
       first_step = solver->get_step();
       first_time = solver->get_time();
+      remaining.add(wall(), first_time, first_step);
       print_setup();
       open_time_history();
     }
@@ -408,12 +412,11 @@ namespace IceImpact
         return;
       const double end_time = scenario.time.end_time;
       const double fraction = solver->get_time() / end_time;
-      // Of what this session set out to do (it may be a resume).
-      const double done = (solver->get_time() - first_time) / (end_time - first_time);
+      remaining.add(wall(), solver->get_time(), solver->get_step());
       out << "  t = " << std::scientific << std::setprecision(3) << solver->get_time() << " s (" << std::fixed
           << std::setprecision(1) << 100 * fraction << " %), step " << solver->get_step() << ", "
-          << std::setprecision(0) << (solver->get_step() - first_step) / wall() << " steps/s, ETA "
-          << hms(wall() * (1 - done) / std::max(done, 1e-12)) << std::endl;
+          << std::setprecision(0) << remaining.steps_per_second() << " steps/s, ETA "
+          << hms(remaining.seconds_left(end_time)) << std::endl;
       out.unsetf(std::ios::floatfield);
       out << std::setprecision(6);
       next_progress += scenario.history.progress_interval;
