@@ -8,10 +8,9 @@
 // meshes (whose thin cells already move the contact time 7 % off
 // 2 L_s / c for the kinematic contact without bulk viscosity), and the
 // conservation laws.
-// Checks, for the kinematic contact with bulk viscosity off and on and the
-// penalty contact with 'Penalty release = no push' without it (with bulk
-// viscosity that release lets go of these bars after 11 us even at a
-// single rate): the long bar at rate 2; momentum exact between the bars;
+// Checks, for the kinematic contact and the penalty contact with 'Penalty
+// release = no push', each with bulk viscosity off and on: the long bar at
+// rate 2; momentum exact between the bars;
 // the contact time at half force within 2 % and the bars' velocities
 // within 1 % of v0 of the single-rate run's; the energy balance within
 // 0.5 % (measured 0.08-0.11 %; at rate 4 it was 1.4-6 %). On 2 ranks the
@@ -134,7 +133,7 @@ main(int argc, char **argv)
   const unsigned int n_ranks = dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD);
   const double       c       = std::sqrt(E / rho);
   for (const auto &[method, viscosity] : std::vector<std::pair<std::string, bool>>{
-         {"kinematic", false}, {"kinematic", true}, {"penalty (no push)", false}})
+         {"kinematic", false}, {"kinematic", true}, {"penalty (no push)", false}, {"penalty (no push)", true}})
     {
       const Result      single = run(MPI_COMM_WORLD, method, viscosity, false);
       const Result      r      = run(MPI_COMM_WORLD, method, viscosity, true);

@@ -95,32 +95,49 @@ namespace IceImpact
     }
 
 
+    // Of the faces the node has entered (projection on the face,
+    // -d_max < g < 0), the shallowest decides -- unless the node lies in
+    // front of a face that is nearer still: then it is outside the other
+    // body, e.g. just below its bottom edge but within the projection
+    // tolerance of its side face. Gaps within a band about zero count
+    // neither way: at an edge of the other body the node may also lie in
+    // the plane of a side face (bodies of one cross-section meeting end
+    // to end), and must be pushed out through the face it entered. A
+    // deforming side face tilts, so the node is found in front of it or
+    // behind it by more than round-off (6e-11 m at 50 mm faces in test
+    // two_bar_unequal); counted, the side face would be chosen or the
+    // node judged outside, and its contact would drop for a step and come
+    // back as a new, deep one that the penetration offset only holds. So
+    // the band is 1e-6 of the face size, not round-off (doc/formulation.md,
+    // "Node-to-surface penalty contact").
+    // A node that was in contact at the last step (@p last_gap) follows
+    // the face whose gap continues its own (nearest to the last gap, in
+    // front or behind): if that face is now in front, the node has left
+    // through it; if it is still entered, the node stays in contact with
+    // it unless it lies in front of another face by more than the
+    // projection tolerance (0.005 of the face size, |ξ| ≤ 1.01), since its
+    // tributary area still bears on the face it entered. At an edge where
+    // the bodies' sections meet, one end face bulging past the other's by
+    // less (bulk viscosity's lateral pressure: 0.3 µm at 50 mm in test
+    // subcycled_two_bar) would otherwise take the node out of contact, and
+    // the other body's edge node would be pushed sideways through the
+    // shallow side face instead of back through the end face.
     int
     NodeToSurface::entered_face(const unsigned int             s,
                                 const VectorType &             positions,
                                 const std::vector<FacePlane> & face_planes,
                                 Projection &                   point,
-                                bool *                         on_a_face) const
+                                bool *                         on_a_face,
+                                const double *                 last_gap) const
     {
-      // Of the faces the node has entered (projection on the face,
-      // -d_max < g < 0), the shallowest decides -- unless the node lies in
-      // front of a face that is nearer still: then it is outside the other
-      // body, e.g. just below its bottom edge but within the projection
-      // tolerance of its side face. Gaps within a band about zero count
-      // neither way: at an edge of the other body the node may also lie in
-      // the plane of a side face (bodies of one cross-section meeting end
-      // to end), and must be pushed out through the face it entered. A
-      // deforming side face tilts, so the node is found in front of it or
-      // behind it by more than round-off (6e-11 m at 50 mm faces in test
-      // two_bar_unequal); counted, the side face would be chosen or the
-      // node judged outside, and its contact would drop for a step and come
-      // back as a new, deep one that the penetration offset only holds. So
-      // the band is 1e-6 of the face size, not round-off (doc/formulation.md,
-      // "Node-to-surface penalty contact").
       const double *x      = positions.begin() + slaves[s];
       double        best   = -std::numeric_limits<double>::infinity();
       double        front  = std::numeric_limits<double>::infinity();
-      int           chosen = -1;
+      double        beyond = std::numeric_limits<double>::infinity(); ///< in front by more than the tolerance
+      int           chosen = -1, continued = -1;
+      double        continuation = std::numeric_limits<double>::infinity(); ///< |g - last gap|
+      bool          continued_in_front = false;
+      Projection    continued_point;
       for (unsigned int c = offsets[s]; c < offsets[s + 1]; ++c)
         {
           const FacePlane &plane = face_planes[candidates[c]];
@@ -138,14 +155,42 @@ namespace IceImpact
           const double band = 1e-6 * size;
           if (on_a_face && std::abs(p.gap) <= band)
             *on_a_face = true;
-          if (p.gap > band)
-            front = std::min(front, p.gap);
-          else if (p.gap < -band && p.gap > best && p.gap > -depth)
+          const bool in_front = p.gap > band, entered = p.gap < -band && p.gap > -depth;
+          if (in_front)
+            {
+              front = std::min(front, p.gap);
+              if (p.gap > 0.005 * size)
+                beyond = std::min(beyond, p.gap);
+            }
+          if (entered && p.gap > best)
             {
               best   = p.gap;
               chosen = candidates[c];
               point  = p;
             }
+          if (last_gap && (in_front || entered) && std::abs(p.gap - *last_gap) < continuation)
+            {
+              continuation       = std::abs(p.gap - *last_gap);
+              continued          = candidates[c];
+              continued_in_front = in_front;
+              continued_point    = p;
+            }
+        }
+      if (continued >= 0)
+        {
+          if (continued_in_front)
+            return -1;
+          // The shallowest face would be a jump of the gap that no motion of
+          // this step explains, the continued one is not: keep to it.
+          const double jump = largest_approach + 1e-9 * face_planes[continued].size;
+          if (continuation <= jump && (chosen < 0 || std::abs(best - *last_gap) > jump))
+            {
+              if (beyond <= -continued_point.gap)
+                return -1;
+              point = continued_point;
+              return continued;
+            }
+          return chosen >= 0 && beyond > -best ? chosen : -1;
         }
       return chosen >= 0 && front > -best ? chosen : -1;
     }
@@ -462,6 +507,7 @@ namespace IceImpact
         }
       fastest = std::sqrt(Utilities::MPI::max(fastest, view.communicator));
       moved += fastest * time_step;
+      largest_approach = 2 * fastest * time_step;
       // Two nodes approach by at most twice the largest motion.
       return 2 * moved > margin;
     }
@@ -517,8 +563,9 @@ namespace IceImpact
         {
           const unsigned int i = slaves[s];
           Projection         contact_point;
-          const int  chosen = entered_face(s, contact_point);
           double *history_entry = &history.state.local_element(i); // see spring_depth()
+          const double last_gap = history_entry[0] + history_entry[2];
+          const int    chosen   = entered_face(s, contact_point, nullptr, history_entry[1] != 0 && history_entry[0] == 0 ? &last_gap : nullptr);
           if (chosen < 0)
             {
               history_entry[0] = history_entry[1] = history_entry[2] = 0;

@@ -202,12 +202,15 @@ namespace IceImpact
       /**
        * The face that slave @p s has entered (-1 if none), and where; if
        * @p on_a_face is given, it is set when the node lies on a face
-       * (gap within 1e-6 of the face size of zero).
+       * (gap within 1e-6 of the face size of zero). @p last_gap: the
+       * node's gap at the last step if it was in contact then (it keeps
+       * to the face that continues it), else null.
        */
       int
-      entered_face(const unsigned int s, Projection &point, bool *on_a_face = nullptr) const
+      entered_face(const unsigned int s, Projection &point, bool *on_a_face = nullptr,
+                   const double *last_gap = nullptr) const
       {
-        return entered_face(s, position, planes, point, on_a_face);
+        return entered_face(s, position, planes, point, on_a_face, last_gap);
       }
       /** The same in the configuration of nodal positions @p x and face planes @p p. */
       int
@@ -215,7 +218,8 @@ namespace IceImpact
                    const VectorType &             x,
                    const std::vector<FacePlane> & p,
                    Projection &                   point,
-                   bool *                         on_a_face = nullptr) const;
+                   bool *                         on_a_face = nullptr,
+                   const double *                 last_gap  = nullptr) const;
       /**
        * Depth g - g₀ < 0 that the penalty spring of a node in contact
        * with gap @p gap sees, from its penetration offset g₀ kept in
@@ -325,6 +329,7 @@ namespace IceImpact
       std::vector<unsigned int> candidate_faces;
       double       margin        = 0;
       double       moved         = 0; ///< bound on any surface node's motion since the search
+      double       largest_approach = 0; ///< bound on two surface nodes' approach in this step
       double       friction_work = 0;
       double       deepest_initial = 0;
       unsigned int searches      = 0;
