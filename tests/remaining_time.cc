@@ -16,6 +16,7 @@
 #include <ice_impact/collision/remaining_time.h>
 
 #include <functional>
+#include <string>
 
 #include "tests.h"
 
@@ -58,6 +59,19 @@ namespace
       sum += pace(t + (k + 0.5) * (end - t) / n) * (end - t) / n;
     return sum;
   }
+
+  /** At t = 0.75 of a run of pace @p pace, the ETA against the exact remaining time within @p tolerance. */
+  void
+  check_against_exact(const std::string &what, const std::function<double(double)> &pace, const double tolerance)
+  {
+    double     t;
+    const auto [estimate, wall] = sampled(pace, 0.75, t);
+    const double exact = wall_to_end(pace, t, 1), session_average = wall / t * (1 - t);
+    check(testing::relatively_close(estimate.seconds_left(1), exact, tolerance),
+          what + ", at t = " + fmt(t, 3) + ": ETA " + fmt(estimate.seconds_left(1), 4) + " s, exact " +
+            fmt(exact, 4) + " s (within " + fmt(100 * tolerance, 2) + "%); the session average " +
+            fmt(session_average, 4) + " s");
+  }
 } // namespace
 
 int
@@ -73,26 +87,8 @@ main(int argc, char **argv)
     check(testing::relatively_close(estimate.steps_per_second(), 10, 1e-9),
           "constant pace: " + fmt(estimate.steps_per_second(), 6) + " steps/s, exact 10");
   }
-  {
-    const auto halving = [](const double t) { return t < 0.5 ? 1000. : 2000.; };
-    double     t;
-    const auto [estimate, wall] = sampled(halving, 0.75, t);
-    const double exact = wall_to_end(halving, t, 1), session_average = wall / t * (1 - t);
-    check(testing::relatively_close(estimate.seconds_left(1), exact, 0.01),
-          "pace halved at t = 0.5, at t = " + fmt(t, 3) + ": ETA " + fmt(estimate.seconds_left(1), 4) +
-            " s, exact " + fmt(exact, 4) + " s (within 1%); the session average " + fmt(session_average, 4) +
-            " s");
-  }
-  {
-    const auto slowing = [](const double t) { return 1000. * (1 + t); };
-    double     t;
-    const auto [estimate, wall] = sampled(slowing, 0.75, t);
-    const double exact = wall_to_end(slowing, t, 1), session_average = wall / t * (1 - t);
-    check(testing::relatively_close(estimate.seconds_left(1), exact, 0.12),
-          "pace growing with t, at t = " + fmt(t, 3) + ": ETA " + fmt(estimate.seconds_left(1), 4) +
-            " s, exact " + fmt(exact, 4) + " s (within 12%); the session average " + fmt(session_average, 4) +
-            " s");
-  }
+  check_against_exact("pace halved at t = 0.5", [](const double t) { return t < 0.5 ? 1000. : 2000.; }, 0.01);
+  check_against_exact("pace growing with t", [](const double t) { return 1000. * (1 + t); }, 0.12);
   const int result = testing::finish();
   MPI_Finalize();
   return result;
