@@ -110,13 +110,16 @@ namespace IceImpact
     // back as a new, deep one that the penetration offset only holds. So
     // the band is 1e-6 of the face size, not round-off (doc/formulation.md,
     // "Node-to-surface penalty contact").
-    // A node that was in contact at the last step (@p last_gap) follows
+    // A node that was in contact at the last step (@p last_gap) looks for
     // the face whose gap continues its own (nearest to the last gap, in
     // front or behind): if that face is now in front, the node has left
-    // through it; if it is still entered, the node stays in contact with
-    // it unless it lies in front of another face by more than the
-    // projection tolerance (0.005 of the face size, |ξ| ≤ 1.01), since its
-    // tributary area still bears on the face it entered. At an edge where
+    // through it; if the shallowest face would be a jump of the gap that
+    // no motion of the step explains and the continued one is not, it
+    // keeps to the continued one. It counts as outside only if it lies in
+    // front of another face by more than the projection tolerance (0.005
+    // of the face size, |ξ| ≤ 1.01), since its tributary area still bears
+    // on the face it entered (doc/formulation.md, "Contact that
+    // continues"). At an edge where
     // the bodies' sections meet, one end face bulging past the other's by
     // less (bulk viscosity's lateral pressure: 0.3 µm at 50 mm in test
     // subcycled_two_bar) would otherwise take the node out of contact, and
