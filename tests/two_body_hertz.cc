@@ -25,6 +25,15 @@
 // meshed with hexahedra graded from 7.5 mm at the contact (8 cells across
 // the largest contact radius) growing by 1.25 per cell. Also: the interface
 // conserves momentum (its forces sum to zero). On 2 ranks.
+// Multi-rate time stepping across the contact (doc/formulation.md,
+// "Multi-rate time stepping"): the same press with the block 13 times
+// heavier than the cap (12 000 kg/m³; Hertz does not depend on the
+// density), whose stable step is then 2.5 times the cap's, so that with
+// 'Subcycling' on it steps every 2nd step while the contact acts every step
+// on both sides. Hertz holds as above, and the forces agree with the
+// single-rate run of the same bodies within 1 %. Every run's energy account
+// closes within 0.3 % (single rate: < 1e-7; at rate 2: -0.15 %, the
+// account's kinetic product over the two-step impulses).
 
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
@@ -34,6 +43,7 @@
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/explicit_solver.h>
 
+#include <array>
 #include <cmath>
 
 #include <ice_impact/geometry/graded_steps.h>
@@ -68,7 +78,7 @@ namespace
   }
 
   std::shared_ptr<const Material::Interface>
-  elastic(const double E, const double nu)
+  elastic(const double E, const double nu, const double density)
   {
     dealii::ParameterHandler prm;
     Material::declare_parameters(prm);
@@ -76,13 +86,17 @@ namespace
     prm.enter_subsection("linear elastic");
     prm.set("Young's modulus", E);
     prm.set("Poisson's ratio", nu);
+    prm.set("Density", density);
     prm.leave_subsection();
     prm.leave_subsection();
     return Material::create("linear elastic", prm);
   }
-  /** The two bodies: the block below, fixed at its base; the capped body above, driven down at @p speed. */
+  /**
+   * The two bodies: the block below (of density @p block_density), fixed
+   * at its base; the capped body above, driven down at @p speed.
+   */
   std::vector<Solver::Body>
-  bodies(const double gap, const double speed)
+  bodies(const double gap, const double speed, const double block_density)
   {
     const double E1 = 9.5e9, nu1 = 0.3, E2 = 19e9, nu2 = 0.2;
     // The cap z = H + gap + r²/(2R) out to r_cap = 5 a_max, then the
@@ -92,7 +106,7 @@ namespace
     // Non-matching meshes (7.5 and 6 mm at the contact), as bodies in
     // contact usually are: no node meets a node of the other body.
     bodies[0].mesh                                = box(0, a_max / 10, true);
-    bodies[0].material                            = elastic(E2, nu2);
+    bodies[0].material                            = elastic(E2, nu2, block_density);
     bodies[0].boundary_conditions.fixed           = Solver::NodeSelector("boundary 4", "Fixed nodes");
     bodies[0].boundary_conditions.symmetry_planes = {{0, 0.}, {1, 0.}};
     auto         cap   = box(H + gap, a_max / 8, false);
@@ -106,7 +120,7 @@ namespace
       *cap);
     bodies[1].name      = "cap";
     bodies[1].mesh      = cap;
-    bodies[1].material  = elastic(E1, nu1);
+    bodies[1].material  = elastic(E1, nu1, 900);
     auto &bc            = bodies[1].boundary_conditions;
     bc.driven           = Solver::NodeSelector("boundary 5", "Driven nodes");
     bc.driven_velocity  = dealii::Tensor<1, 3>({0., 0., -speed});
@@ -126,9 +140,13 @@ namespace
     return -1;
   }
 
-  /** The load at the step of @p safety_factor, checked against Hertz. */
-  void
-  press(const MPI_Comm communicator, const double safety_factor)
+  /**
+   * The load at the step of @p safety_factor, checked against Hertz; the
+   * mean forces at the three approaches. With @p subcycling the block must
+   * step at rate 2.
+   */
+  std::array<double, 3>
+  press(const MPI_Comm communicator, const double safety_factor, const double block_density, const bool subcycling)
   {
     const double E1 = 9.5e9, nu1 = 0.3, E2 = 19e9, nu2 = 0.2;
     const double E_star    = 1. / ((1 - nu1 * nu1) / E1 + (1 - nu2 * nu2) / E2);
@@ -154,8 +172,12 @@ namespace
     Solver::TimeSettings    time;
     time.end_time      = load_time;
     time.safety_factor = safety_factor;
-    Solver::ExplicitSolver solver(communicator, bodies(gap, speed), interfaces, element, time);
+    time.subcycling    = subcycling;
+    Solver::ExplicitSolver solver(communicator, bodies(gap, speed, block_density), interfaces, element, time);
     solver.setup();
+    if (subcycling)
+      check(solver.subcycling_description() == "'block' every 2 steps",
+            "subcycling: " + solver.subcycling_description());
 
     // The cap's pole (0, 0, H + gap) and the block's top centre (0, 0, H).
     const auto &X      = solver.get_reference_position();
@@ -207,13 +229,16 @@ namespace
       }
     prm.enter_subsection("Contact");
     testing::log() << "safety factor " << safety_factor << ", default penalty scale "
-                   << prm.get_double("Penalty scale") << ":\n";
+                   << prm.get_double("Penalty scale") << ", block density " << block_density << " kg/m3"
+                   << (subcycling ? ", subcycling" : "") << ":\n";
     prm.leave_subsection();
+    std::array<double, 3> forces;
     for (unsigned int k = 0; k < 3; ++k)
       {
         const double n       = std::max(sums[k][2], 1.);
         const double d       = std::pow(sums[k][0] / n, 2. / 3.);
         const double F       = sums[k][1] / n;
+        forces[k]            = F;
         const double F_hertz = 4. / 3. * E_star * std::sqrt(R) * sums[k][0] / n;
         check(sums[k][2] > 0 && testing::relatively_close(F, F_hertz, 0.05),
               "delta = " + fmt(d * 1e3, 3) + " mm (a = " + fmt(std::sqrt(R * d) * 1e3, 3) +
@@ -224,6 +249,10 @@ namespace
                 fmt(sums[k][3] / sums[k][4], 2) + ")");
       }
     check(worst_momentum < 1e-9, "the interface forces sum to zero (momentum conserved)");
+    const double balance = solver.energies().relative_error();
+    check(std::abs(balance) <= 3e-3,
+          "energy account closes within 0.3 % (" + fmt(std::round(1e4 * balance) / 100, 2) + " %)");
+    return forces;
   }
 } // namespace
 
@@ -232,6 +261,12 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   for (const double safety_factor : {0.9, 0.45})
-    press(MPI_COMM_WORLD, safety_factor);
+    press(MPI_COMM_WORLD, safety_factor, 900, false);
+  const auto single = press(MPI_COMM_WORLD, 0.9, 12000, false);
+  const auto multi  = press(MPI_COMM_WORLD, 0.9, 12000, true);
+  for (unsigned int k = 0; k < 3; ++k)
+    check(testing::relatively_close(multi[k], single[k], 0.01),
+          "subcycled block: F = " + fmt(multi[k] / 1e3, 4) + " kN, single rate " + fmt(single[k] / 1e3, 4) +
+            " kN (within 1%)");
   return testing::finish();
 }
