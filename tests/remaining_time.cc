@@ -11,6 +11,12 @@
 //   12 % of the time it then takes, where the average since the start
 //   reads 27 % short. (An estimate from the recent pace cannot see the
 //   slowing still to come: it reads about 10 % short here.)
+// - a run whose first step is slow (1.5 s of wall time for 10 µs of
+//   simulated time: the first contact search and output), then keeps a
+//   constant pace: one minute later the ETA is within 2 % of the pace's,
+//   where a mean of the samples' paces, started from the first one's
+//   (150 000 s/s), still read 55 times too long (as the progress lines
+//   of a 50 000-element run did).
 // Progress samples every 5 s of wall time, as `Progress interval` does.
 
 #include <ice_impact/collision/remaining_time.h>
@@ -89,6 +95,23 @@ main(int argc, char **argv)
   }
   check_against_exact("pace halved at t = 0.5", [](const double t) { return t < 0.5 ? 1000. : 2000.; }, 0.01);
   check_against_exact("pace growing with t", [](const double t) { return 1000. * (1 + t); }, 0.12);
+  {
+    RemainingTime estimate;
+    estimate.add(0, 0, 0);
+    estimate.add(1.5, 1e-5, 1);
+    double wall = 1.5, t = 1e-5;
+    for (unsigned int k = 0; k < 12; ++k)
+      {
+        wall += 5;
+        t += 5. / 1000;
+        estimate.add(wall, t, 1 + 1e5 * (t - 1e-5));
+      }
+    check(testing::relatively_close(estimate.seconds_left(1), 1000 * (1 - t), 0.02),
+          "a slow first step, one minute on: ETA " + fmt(estimate.seconds_left(1), 4) + " s, exact " +
+            fmt(1000 * (1 - t), 4) + " s (within 2%); the session average " + fmt(wall / t * (1 - t), 4) + " s");
+    check(testing::relatively_close(estimate.steps_per_second(), 100, 0.02),
+          "a slow first step, one minute on: " + fmt(estimate.steps_per_second(), 4) + " steps/s, exact 100");
+  }
   const int result = testing::finish();
   MPI_Finalize();
   return result;
