@@ -18,13 +18,13 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
 
-#include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/explicit_solver.h>
 
 #include <cmath>
 #include <map>
 
+#include "contact_interfaces.h"
 #include "elastic_material.h"
 #include "tests.h"
 
@@ -61,9 +61,7 @@ namespace
   Result
   run(const double xi)
   {
-    dealii::ParameterHandler prm;
-    Contact::declare_parameters(prm);
-    prm.parse_input_from_string(R"(
+    const auto interfaces = testing::contact_interfaces(R"(
       subsection Contact
         set Interfaces           = two surface
         set Friction coefficient = 0
@@ -87,9 +85,6 @@ namespace
     bodies[0].material = testing::linear_elastic(9.5e9, 0.3, 900);
     bodies[1].material = testing::rigid(900);
     bodies[0].boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({0., 0., -v0});
-    std::vector<std::shared_ptr<Contact::Interface>> interfaces;
-    for (auto &i : Contact::create_interfaces(prm))
-      interfaces.push_back(std::move(i));
     Solver::ElementSettings element;
     element.bulk_viscosity = false;
     Solver::TimeSettings time;

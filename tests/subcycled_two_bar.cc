@@ -19,13 +19,13 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
 
-#include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/solver/explicit_solver.h>
 
 #include <cmath>
 #include <utility>
 #include <vector>
 
+#include "contact_interfaces.h"
 #include "elastic_material.h"
 #include "serial_reference.h"
 #include "tests.h"
@@ -53,9 +53,7 @@ namespace
   run(const MPI_Comm communicator, const std::string &method, const bool bulk_viscosity, const bool subcycling)
   {
     const bool               no_push = method == "penalty (no push)";
-    dealii::ParameterHandler prm;
-    Contact::declare_parameters(prm);
-    prm.parse_input_from_string(R"(
+    const auto interfaces = testing::contact_interfaces(R"(
       subsection Contact
         set Interfaces = two surface
         set Friction coefficient = 0
@@ -78,9 +76,6 @@ namespace
         bodies[k].material = testing::linear_elastic(E, 0, rho);
       }
     bodies[0].boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({v0, 0., 0.});
-    std::vector<std::shared_ptr<Contact::Interface>> interfaces;
-    for (auto &i : Contact::create_interfaces(prm))
-      interfaces.push_back(std::move(i));
     Solver::ElementSettings element;
     element.bulk_viscosity = bulk_viscosity;
     Solver::TimeSettings time;

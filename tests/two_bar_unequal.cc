@@ -28,12 +28,12 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
 
-#include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/explicit_solver.h>
 
 #include <cmath>
 
+#include "contact_interfaces.h"
 #include "elastic_material.h"
 #include "serial_reference.h"
 #include "tests.h"
@@ -65,9 +65,7 @@ namespace
     const bool        no_push = method == "penalty (no push)";
     const std::string entries = "set Method = " + std::string(no_push ? "penalty" : method) +
                                 (no_push ? "\n set Penalty release = no push" : "") + "\n";
-    dealii::ParameterHandler prm;
-    Contact::declare_parameters(prm);
-    prm.parse_input_from_string(R"(
+    const auto interfaces = testing::contact_interfaces(R"(
       subsection Contact
         set Interfaces = )" + interface + R"(
         set Friction coefficient = 0
@@ -100,9 +98,6 @@ namespace
         bodies[k].material = testing::linear_elastic(E, nu, rho);
       }
     bodies[0].boundary_conditions.initial_velocity = dealii::Tensor<1, 3>({v0, 0., 0.});
-    std::vector<std::shared_ptr<Contact::Interface>> interfaces;
-    for (auto &i : Contact::create_interfaces(prm))
-      interfaces.push_back(std::move(i));
     Solver::ElementSettings element;
     element.bulk_viscosity = bulk_viscosity;
     Solver::TimeSettings time;

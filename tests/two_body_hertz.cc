@@ -39,7 +39,6 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 
-#include <ice_impact/contact/contact_interface.h>
 #include <ice_impact/material/material_model.h>
 #include <ice_impact/solver/explicit_solver.h>
 
@@ -47,6 +46,8 @@
 #include <cmath>
 
 #include <ice_impact/geometry/graded_steps.h>
+#include "contact_interfaces.h"
+#include "elastic_material.h"
 #include "tests.h"
 
 using namespace IceImpact;
@@ -77,20 +78,6 @@ namespace
     return mesh;
   }
 
-  std::shared_ptr<const Material::Interface>
-  elastic(const double E, const double nu, const double density)
-  {
-    dealii::ParameterHandler prm;
-    Material::declare_parameters(prm);
-    prm.enter_subsection("Material models");
-    prm.enter_subsection("linear elastic");
-    prm.set("Young's modulus", E);
-    prm.set("Poisson's ratio", nu);
-    prm.set("Density", density);
-    prm.leave_subsection();
-    prm.leave_subsection();
-    return Material::create("linear elastic", prm);
-  }
   /**
    * The two bodies: the block below (of density @p block_density), fixed
    * at its base; the capped body above, driven down at @p speed.
@@ -106,7 +93,7 @@ namespace
     // Non-matching meshes (7.5 and 6 mm at the contact), as bodies in
     // contact usually are: no node meets a node of the other body.
     bodies[0].mesh                                = box(0, a_max / 10, true);
-    bodies[0].material                            = elastic(E2, nu2, block_density);
+    bodies[0].material                            = testing::linear_elastic(E2, nu2, block_density);
     bodies[0].boundary_conditions.fixed           = Solver::NodeSelector("boundary 4", "Fixed nodes");
     bodies[0].boundary_conditions.symmetry_planes = {{0, 0.}, {1, 0.}};
     auto         cap   = box(H + gap, a_max / 8, false);
@@ -120,7 +107,7 @@ namespace
       *cap);
     bodies[1].name      = "cap";
     bodies[1].mesh      = cap;
-    bodies[1].material  = elastic(E1, nu1, 900);
+    bodies[1].material  = testing::linear_elastic(E1, nu1, 900);
     auto &bc            = bodies[1].boundary_conditions;
     bc.driven           = Solver::NodeSelector("boundary 5", "Driven nodes");
     bc.driven_velocity  = dealii::Tensor<1, 3>({0., 0., -speed});
@@ -155,8 +142,7 @@ namespace
     const double speed     = 1.5 * delta_max / load_time;
 
     dealii::ParameterHandler prm;
-    Contact::declare_parameters(prm);
-    prm.parse_input_from_string(R"(
+    const auto               interfaces = testing::contact_interfaces(R"(
       subsection Contact
         set Interfaces           = two surface
         set Friction coefficient = 0
@@ -164,10 +150,8 @@ namespace
           set Bodies = block, cap
         end
       end
-    )");
-    std::vector<std::shared_ptr<Contact::Interface>> interfaces;
-    for (auto &i : Contact::create_interfaces(prm))
-      interfaces.push_back(std::move(i));
+    )",
+                                                                     prm);
     Solver::ElementSettings element;
     Solver::TimeSettings    time;
     time.end_time      = load_time;
