@@ -163,7 +163,6 @@ namespace IceImpact
       , state(run.vtu_series.size())
       , postprocessors(run.create_postprocessors())
       , csv_name(run.output.directory + "/time_history.csv")
-      , next_progress(run.history.progress_interval)
     {
       // Set up first: a scenario that cannot start leaves no output behind.
       if (resume)
@@ -172,7 +171,6 @@ namespace IceImpact
         start_new_run();
       first_step = solver->get_step();
       first_time = solver->get_time();
-      remaining.add(wall(), first_time, first_step);
       print_setup();
       open_time_history();
     }
@@ -472,6 +470,11 @@ namespace IceImpact
               for (unsigned int k = 0; k < scenario.vtu_series.size(); ++k)
                 state.series[k].next = scenario.vtu_series[k].interval;
             }
+          // The pace is the stepping's: the setup and the first snapshot
+          // (seconds for a large mesh, at t = 0) are not in it, and the
+          // first progress line comes one interval into the stepping.
+          remaining.add(wall(), solver->get_time(), solver->get_step());
+          next_progress = wall() + scenario.history.progress_interval;
           while (!solver->finished())
             {
               solver->advance();

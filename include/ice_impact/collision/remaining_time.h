@@ -24,11 +24,11 @@ namespace IceImpact
      * but at least one minute: long enough to average out the step-to-step
      * noise of erosion and output, short enough to follow a change within a
      * tenth of the run. A ratio of sums weights each sample by its own
-     * length, so a short, slow first sample (the first step: the first
-     * contact search and output, seconds for microseconds of simulated
-     * time) counts for its seconds only; a mean of the samples' paces
-     * would start from that one sample's pace, thousands of times too
-     * slow, and take many memories to forget it.
+     * length, so a short, slow sample (a first step with the first contact
+     * search and snapshot, seconds for microseconds of simulated time)
+     * counts for its seconds only; a mean of the samples' paces would start
+     * from that one sample's pace, thousands of times too slow, and take
+     * many memories to forget it.
      */
     class RemainingTime
     {
