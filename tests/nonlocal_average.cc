@@ -13,7 +13,10 @@
 // - the number of passes is round(2 l^2 / h^2): 1 for l = h / sqrt(2),
 //   2 for l = h, 8 for l = 2 h;
 // - the strain measure is averaged with the same kernel where the range
-//   asks for it, and left as it is where it does not.
+//   asks for it, and left as it is where it does not;
+// - an element that fails between two averages drops out as one failed
+//   from the start (uniform pressure again), and a rank that holds none of
+//   the averaged elements still takes part in the exchanges.
 // On 2 ranks the grid is split between them and the same values must come
 // out: the passes cross the ranks through the nodal sums.
 
@@ -155,6 +158,54 @@ main(int argc, char **argv)
   check(uniform_error < 1e-6 && uniform_strain_error < 1e-15,
         "uniform -3 MPa and strain 0.02, one element eroded: every average the same (errors " +
           fmt(uniform_error) + " Pa, " + fmt(uniform_strain_error) + ")");
+
+  // An element that fails between two averages (no reinit between them)
+  // leaves the average as one eroded from the start does: the uniform
+  // pressure stays its own average, and the values are those of a new
+  // reinit to the last bit.
+  for (unsigned int e = 0; e < grid.cells.size(); ++e)
+    grid.set(e, -3e6, 0.02);
+  if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    for (unsigned int e = 0; e < grid.cells.size(); ++e)
+      if (grid.position(e) == std::array<int, 3>{{1, 0, 0}})
+        grid.elements.states[e].failed = true;
+  nonlocal.average(grid.elements);
+  const std::vector<double> after_failure = grid.elements.nonlocal_pressure;
+  const double              failed_error =
+    largest_error(grid, after_failure, [](const std::array<int, 3> &) { return -3e6; });
+  for (unsigned int e = 0; e < grid.cells.size(); ++e)
+    grid.set(e, -3e6, 0.02);
+  reinit(2 * h, true);
+  nonlocal.average(grid.elements);
+  bool same = true;
+  for (unsigned int e = 0; e < grid.cells.size(); ++e)
+    same = same && (grid.elements.states[e].failed || grid.elements.nonlocal_pressure[e] == after_failure[e]);
+  same = Utilities::MPI::min(same ? 1u : 0u, MPI_COMM_WORLD) == 1;
+  check(failed_error < 1e-6 && same,
+        "a second element failing between two averages: every average still -3 MPa (error " + fmt(failed_error) +
+          " Pa), bitwise those of a new reinit");
+
+  // A rank with no element of the averaged body takes part in the passes'
+  // exchanges all the same; the elements that are averaged keep a uniform
+  // pressure as their own average.
+  {
+    const bool     first = Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+    const unsigned n     = first ? grid.cells.size() : 0;
+    for (unsigned int e = 0; e < grid.cells.size(); ++e)
+      {
+        grid.elements.states[e].failed = false;
+        grid.set(e, first ? -3e6 : 5e6, 0.02);
+      }
+    NonlocalAverage partial;
+    partial.reinit({{0, n, 0, 2 * h, true}}, grid.elements, grid.layout, MPI_COMM_WORLD);
+    partial.average(grid.elements);
+    double error = 0;
+    for (unsigned int e = 0; e < n; ++e)
+      error = std::max(error, std::abs(grid.elements.nonlocal_pressure[e] + 3e6));
+    error = Utilities::MPI::max(error, MPI_COMM_WORLD);
+    check(error < 1e-6, "the body on the first rank only: its uniform pressure its own average (error " + fmt(error) +
+                          " Pa)");
+  }
 
   // One element at -8 MPa and strain 0.04 at the centre (3, 3, 3).
   const auto centre_only = [&] {

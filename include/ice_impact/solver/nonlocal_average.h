@@ -90,14 +90,70 @@ namespace IceImpact
       }
 
     private:
+      /**
+       * The nodes that the elements of some ranges touch, each with those
+       * elements in the order the element loop meets them: a pass adds up
+       * each node's sums from its list, in the same order as a loop over
+       * the elements scattering to their nodes would, so the result is
+       * that loop's to the last bit, without its read-modify-writes.
+       */
+      struct NodeTable
+      {
+        /** The table serves the passes p < passes (and ≥ the next table's). */
+        unsigned int passes = 0;
+        /** Per listed node: its entry in the nodal vector (component 0); the owned nodes first. */
+        std::vector<unsigned int> entry;
+        /** Per listed node: its first slot, and its live slots (elements fail). */
+        std::vector<unsigned int> first, count;
+        /** 2 × the index of each element of each listed node. */
+        std::vector<unsigned int> slot;
+        /** Per node (entry / 3): its place in the list, or `none`. */
+        std::vector<unsigned int> listed_node;
+        /** The owned nodes among the listed. */
+        std::size_t n_owned = 0;
+      };
+
+      static constexpr unsigned int none = static_cast<unsigned int>(-1);
+
+      /** Whether the elements of range k take part in pass @p pass. */
+      bool
+      in_pass(const unsigned int k, const unsigned int pass) const
+      {
+        return pass < body_passes[ranges[k].body];
+      }
+
+      /**
+       * Bring the active elements and the node tables up to date with the
+       * elements' failed flags; true if they changed on any rank. Collective.
+       */
+      bool
+      update_active(const ElementArrays &elements);
+
+      /** Build the node tables of the active elements. */
+      void
+      build_tables(const ElementArrays &elements);
+
+      /** Remove element @p e of range @p k from the tables. */
+      void
+      remove_from_tables(unsigned int e, unsigned int k, const ElementArrays &elements);
+
       std::vector<Range>        ranges;
       std::vector<unsigned int> body_passes;
       std::vector<double>       body_mean_size;
       unsigned int              max_passes = 0;
-      /** Per node: Σ V p at component 0, 1 / Σ V at component 1, Σ V ε at component 2. */
+      MPI_Comm                  communicator = MPI_COMM_SELF;
+      /** Per node: Σ V p at component 0, Σ V ε at component 1, 1 / Σ V at component 2. */
       VectorType sums;
-      /** Scratch: the active elements of each range during average(). */
-      std::vector<std::vector<unsigned int>> active;
+      /** The active elements of each range at the last average(); of them those with only owned nodes and the rest. */
+      std::vector<std::vector<unsigned int>> active, interior, boundary;
+      /** Whether `active` and the 1 / Σ V of `sums` hold (not before the first average after reinit()). */
+      bool tables_valid = false;
+      /** One per distinct number of passes among the bodies, most passes first. */
+      std::vector<NodeTable> tables;
+      /** Per element: V p at 2 e, V ε at 2 e + 1, of the pass's element values. */
+      std::vector<double> weights;
+      /** Scratch: the active elements of a range as the flags now say. */
+      std::vector<unsigned int> now_active;
     };
   } // namespace Solver
 } // namespace IceImpact
