@@ -196,31 +196,78 @@ namespace IceImpact
 
 
     void
+    NonlocalAverage::update_volumes(const ElementArrays &elements)
+    {
+      sums.zero_out_ghost_values();
+      sums = 0.;
+      for (unsigned int k = 0; k < ranges.size(); ++k)
+        for (const unsigned int e : active[k])
+          for (const unsigned int i : elements.nodes[e])
+            sums.local_element(i + 2) += elements.reference_volume[e];
+      sums.compress(VectorOperation::add);
+      sums.update_ghost_values();
+      double *const     values    = sums.begin();
+      const std::size_t n_entries = sums.locally_owned_size() + sums.get_partitioner()->n_ghost_indices();
+      for (std::size_t i = 0; i < n_entries; i += 3)
+        values[i + 2] = values[i + 2] > 0 ? 1. / values[i + 2] : 0.;
+    }
+
+
+    void
+    NonlocalAverage::add_node_sums(const NodeTable &table, const std::size_t begin, const std::size_t end)
+    {
+      double *const values = sums.begin();
+      for (std::size_t n = begin; n < end; ++n)
+        {
+          Pair                      sum  = 0.;
+          const unsigned int *const slot = &table.slot[table.first[n]];
+          for (unsigned int s = 0; s < table.count[n]; ++s)
+            sum += Pair(&weights[slot[s]], std::experimental::element_aligned);
+          sum.copy_to(&values[table.entry[n]], std::experimental::element_aligned);
+        }
+    }
+
+
+    void
+    NonlocalAverage::element_means(ElementArrays &elements, const unsigned int k, const unsigned int pass,
+                                   const std::vector<unsigned int> &list)
+    {
+      // Every node of an active element has its volume in Σ V. The
+      // element's mean is the next pass's weight, or after its last pass
+      // its average.
+      const double *const values = sums.begin();
+      const bool          last   = !in_pass(k, pass + 1);
+      for (const unsigned int e : list)
+        {
+          Pair sum = 0.;
+          for (const unsigned int i : elements.nodes[e])
+            sum += Pair(&values[i], std::experimental::element_aligned);
+          const double pressure = sum[0] / 8., strain = sum[1] / 8.;
+          if (last)
+            {
+              elements.nonlocal_pressure[e] = pressure;
+              if (ranges[k].strain)
+                elements.nonlocal_strain[e] = strain;
+            }
+          else
+            {
+              const double V     = elements.reference_volume[e];
+              weights[2 * e]     = V * pressure;
+              weights[2 * e + 1] = ranges[k].strain ? V * strain : 0.;
+            }
+        }
+    }
+
+
+    void
     NonlocalAverage::average(ElementArrays &elements)
     {
       if (max_passes == 0)
         return;
-      const std::size_t      n_entries = sums.locally_owned_size() + sums.get_partitioner()->n_ghost_indices();
-      const auto             exchange  = [&] {
-        sums.compress(VectorOperation::add);
-        sums.update_ghost_values();
-      };
-      double *const values = sums.begin();
       // Σ V per node, the same in every pass and every average until an
       // element fails: its inverse at component 2.
       if (update_active(elements))
-        {
-          sums.zero_out_ghost_values();
-          sums = 0.;
-          for (unsigned int k = 0; k < ranges.size(); ++k)
-            for (const unsigned int e : active[k])
-              for (const unsigned int i : elements.nodes[e])
-                sums.local_element(i + 2) += elements.reference_volume[e];
-          exchange();
-          for (std::size_t i = 0; i < n_entries; i += 3)
-            values[i + 2] = values[i + 2] > 0 ? 1. / values[i + 2] : 0.;
-        }
-
+        update_volumes(elements);
       for (unsigned int k = 0; k < ranges.size(); ++k)
         for (const unsigned int e : active[k])
           {
@@ -228,37 +275,28 @@ namespace IceImpact
             weights[2 * e]     = V * elements.nonlocal_pressure[e];
             weights[2 * e + 1] = ranges[k].strain ? V * elements.nonlocal_strain[e] : 0.;
           }
+      double *const     values  = sums.begin();
       const std::size_t n_owned = sums.locally_owned_size();
       for (unsigned int pass = 0; pass < max_passes; ++pass)
         {
           // Components 0 and 1 gather Σ V p and Σ V ε, node by node, the
           // ghost nodes first, so that their sums travel to their owners
           // while the owned nodes' are computed; component 2 keeps 1 / Σ V.
+          // compress() adds the ghost entries of components 0 and 1 to
+          // their owners; component 2 is zero there after
+          // zero_out_ghost_values() and so unchanged. A rank may hold no
+          // element of an averaged body, and no table.
           sums.zero_out_ghost_values();
           for (std::size_t i = 0; i < n_owned; i += 3)
             values[i] = values[i + 1] = 0.;
-          // A rank may hold no element of an averaged body, and no table.
           unsigned int g = 0;
           while (g + 1 < tables.size() && pass >= tables[g + 1].passes)
             ++g;
-          static const NodeTable no_nodes;
-          const NodeTable       &table     = tables.empty() ? no_nodes : tables[g];
-          const auto             add_nodes = [&](const std::size_t begin, const std::size_t end) {
-            for (std::size_t n = begin; n < end; ++n)
-              {
-                Pair                      sum  = 0.;
-                const unsigned int *const slot = &table.slot[table.first[n]];
-                for (unsigned int s = 0; s < table.count[n]; ++s)
-                  sum += Pair(&weights[slot[s]], std::experimental::element_aligned);
-                sum.copy_to(&values[table.entry[n]], std::experimental::element_aligned);
-              }
-          };
-          add_nodes(table.n_owned, table.entry.size());
-          // compress() adds the ghost entries of components 0 and 1 to their
-          // owners; component 2 is zero there after zero_out_ghost_values()
-          // and so unchanged.
+          if (!tables.empty())
+            add_node_sums(tables[g], tables[g].n_owned, tables[g].entry.size());
           sums.compress_start(0, VectorOperation::add);
-          add_nodes(0, table.n_owned);
+          if (!tables.empty())
+            add_node_sums(tables[g], 0, tables[g].n_owned);
           sums.compress_finish(VectorOperation::add);
           // The ghosts receive the owners' averages.
           for (std::size_t i = 0; i < n_owned; i += 3)
@@ -267,38 +305,13 @@ namespace IceImpact
               values[i + 1] *= values[i + 2];
             }
           sums.update_ghost_values_start(0);
-          // Every node of an active element has its volume in Σ V. The
-          // element's mean is the next pass's weight, or after its last
-          // pass its average.
-          const auto element_means = [&](const unsigned int k, const std::vector<unsigned int> &list) {
-            const bool last = !in_pass(k, pass + 1);
-            for (const unsigned int e : list)
-              {
-                Pair sum = 0.;
-                for (const unsigned int i : elements.nodes[e])
-                  sum += Pair(&values[i], std::experimental::element_aligned);
-                const double pressure = sum[0] / 8., strain = sum[1] / 8.;
-                if (last)
-                  {
-                    elements.nonlocal_pressure[e] = pressure;
-                    if (ranges[k].strain)
-                      elements.nonlocal_strain[e] = strain;
-                  }
-                else
-                  {
-                    const double V     = elements.reference_volume[e];
-                    weights[2 * e]     = V * pressure;
-                    weights[2 * e + 1] = ranges[k].strain ? V * strain : 0.;
-                  }
-              }
-          };
           for (unsigned int k = 0; k < ranges.size(); ++k)
             if (in_pass(k, pass))
-              element_means(k, interior[k]);
+              element_means(elements, k, pass, interior[k]);
           sums.update_ghost_values_finish();
           for (unsigned int k = 0; k < ranges.size(); ++k)
             if (in_pass(k, pass))
-              element_means(k, boundary[k]);
+              element_means(elements, k, pass, boundary[k]);
         }
     }
   } // namespace Solver

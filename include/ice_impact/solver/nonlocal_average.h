@@ -133,6 +133,22 @@ namespace IceImpact
       void
       build_tables(const ElementArrays &elements);
 
+      /** Σ V of the active elements at each node, inverted into component 2 of `sums`. Collective. */
+      void
+      update_volumes(const ElementArrays &elements);
+
+      /** Components 0 and 1 of `sums` at the listed nodes [begin, end) of @p table, from `weights`. */
+      void
+      add_node_sums(const NodeTable &table, std::size_t begin, std::size_t end);
+
+      /**
+       * The mean of its nodes' averages for each element of @p list (of
+       * range @p k): the next pass's weight, or after the range's last pass
+       * its non-local measures.
+       */
+      void
+      element_means(ElementArrays &elements, unsigned int k, unsigned int pass, const std::vector<unsigned int> &list);
+
       /** Remove element @p e of range @p k from the tables. */
       void
       remove_from_tables(unsigned int e, unsigned int k, const ElementArrays &elements);
