@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numeric>
 
@@ -35,6 +36,68 @@ namespace IceImpact
         const double n[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
                              d1[0] * d2[1] - d1[1] * d2[0]};
         return std::sqrt(0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]));
+      }
+
+
+      /**
+       * The slaves and faces that can form a candidate pair at all. A
+       * candidate pair is a slave inside a face's grown box whose bodies the
+       * rule pairs; so a slave of body b must lie in the union of the grown
+       * boxes of the faces of a body that b pairs with, and a face must
+       * reach the box of the slaves of a body it pairs with (boxes per body
+       * over all ranks). Leaving the others out of the bucket grid changes
+       * no candidate list, and keeps the search to where the bodies meet:
+       * on the FPSO segment the hull away from the ice, 90 % of the surface,
+       * and all of it for the ice's own self-contact.
+       */
+      void
+      reachable_pairs(const std::vector<Box> &face_boxes, const std::vector<unsigned int> &face_bodies,
+                      const std::vector<const double *> &slave_positions,
+                      const std::vector<unsigned int> &slave_bodies, const unsigned int n_bodies,
+                      const std::function<bool(unsigned int, unsigned int)> &pairing,
+                      const MPI_Comm communicator, std::vector<unsigned int> &faces,
+                      std::vector<bool> &slaves)
+      {
+        // Per body: the box of its slaves, then the union of its faces'
+        // boxes; lows negated so that one maximum over the ranks takes both.
+        std::vector<double> bounds(12 * n_bodies, -std::numeric_limits<double>::infinity());
+        const auto          include = [&](const unsigned int part, const unsigned int body,
+                                 const double *low, const double *high) {
+          double *b = &bounds[(2 * body + part) * 6];
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              b[d]     = std::max(b[d], -low[d]);
+              b[d + 3] = std::max(b[d + 3], high[d]);
+            }
+        };
+        for (unsigned int s = 0; s < slave_positions.size(); ++s)
+          include(0, slave_bodies[s], slave_positions[s], slave_positions[s]);
+        for (unsigned int k = 0; k < face_boxes.size(); ++k)
+          include(1, face_bodies[k], &face_boxes[k][0], &face_boxes[k][3]);
+        Utilities::MPI::max(bounds, communicator, bounds);
+        const auto box_of = [&](const unsigned int part, const unsigned int body) {
+          const double *b = &bounds[(2 * body + part) * 6];
+          return Box{{-b[0], -b[1], -b[2], b[3], b[4], b[5]}};
+        };
+
+        faces.clear();
+        for (unsigned int k = 0; k < face_boxes.size(); ++k)
+          for (unsigned int b = 0; b < n_bodies; ++b)
+            if (pairing(b, face_bodies[k]) && overlap(face_boxes[k], box_of(0, b), 0))
+              {
+                faces.push_back(k);
+                break;
+              }
+        slaves.assign(slave_positions.size(), false);
+        for (unsigned int s = 0; s < slave_positions.size(); ++s)
+          for (unsigned int c = 0; c < n_bodies && !slaves[s]; ++c)
+            if (pairing(slave_bodies[s], c))
+              {
+                const Box     box = box_of(1, c);
+                const double *x   = slave_positions[s];
+                slaves[s]         = x[0] >= box[0] && x[1] >= box[1] && x[2] >= box[2] &&
+                            x[0] <= box[3] && x[1] <= box[4] && x[2] <= box[5];
+              }
       }
     } // namespace
 
@@ -299,17 +362,35 @@ namespace IceImpact
           x[d] = view.reference_position->local_element(i + d) + view.displacement->local_element(i + d);
       };
 
-      // Where this rank's slave nodes are; faces within reach of another
-      // rank's box go to that rank.
-      Box mine = empty_box();
-      for (const auto dof : slave_dofs)
+      // Where this rank's slave nodes are, body by body; a face goes to
+      // another rank if it is within reach of that rank's slaves of a body
+      // it pairs with. (One box per rank instead sent every face of the ice
+      // to the rank of the FPSO hull, whose nodes surround the ice's box,
+      // and of the hull to the ice's rank, for either interface.)
+      const unsigned int  n_bodies = view.body_names.size();
+      std::vector<double> mine(6 * n_bodies);
+      for (unsigned int b = 0; b < n_bodies; ++b)
+        std::copy_n(empty_box().begin(), 6, mine.begin() + 6 * b);
+      for (unsigned int s = 0; s < slave_dofs.size(); ++s)
         {
           double x[3];
-          current(dof, x);
-          extend(mine, x);
+          current(slave_dofs[s], x);
+          Box box;
+          std::copy_n(mine.begin() + 6 * slave_bodies[s], 6, box.begin());
+          extend(box, x);
+          std::copy_n(box.begin(), 6, mine.begin() + 6 * slave_bodies[s]);
         }
-      const std::vector<Box> boxes = Utilities::MPI::all_gather(view.communicator, mine);
-      const unsigned int     me    = Utilities::MPI::this_mpi_process(view.communicator);
+      const unsigned int  n_ranks = Utilities::MPI::n_mpi_processes(view.communicator);
+      std::vector<double> gathered(6 * n_bodies * n_ranks);
+      const int ierr = MPI_Allgather(mine.data(), 6 * n_bodies, MPI_DOUBLE, gathered.data(),
+                                     6 * n_bodies, MPI_DOUBLE, view.communicator);
+      AssertThrowMPI(ierr);
+      const auto slave_box = [&](const unsigned int rank, const unsigned int body) {
+        Box box;
+        std::copy_n(gathered.begin() + 6 * (rank * n_bodies + body), 6, box.begin());
+        return box;
+      };
+      const unsigned int me = Utilities::MPI::this_mpi_process(view.communicator);
       double                 largest_face = 0;
       std::vector<Box>       face_boxes(owned_faces.size(), empty_box());
       for (unsigned int k = 0; k < owned_faces.size(); ++k)
@@ -326,11 +407,19 @@ namespace IceImpact
       const double reach = margin + parameters.max_penetration_factor * largest_face;
 
       std::map<unsigned int, std::vector<SurfaceFace>> outgoing;
-      for (unsigned int r = 0; r < boxes.size(); ++r)
-        if (r != me && boxes[r][0] <= boxes[r][3])
+      for (unsigned int r = 0; r < n_ranks; ++r)
+        if (r != me)
           for (unsigned int k = 0; k < owned_faces.size(); ++k)
-            if (overlap(face_boxes[k], boxes[r], reach))
-              outgoing[r].push_back(owned_faces[k]);
+            for (unsigned int b = 0; b < n_bodies; ++b)
+              {
+                const Box box = slave_box(r, b);
+                if (box[0] <= box[3] && pairing(b, owned_faces[k].body) &&
+                    overlap(face_boxes[k], box, reach))
+                  {
+                    outgoing[r].push_back(owned_faces[k]);
+                    break;
+                  }
+              }
       const auto incoming = Utilities::MPI::some_to_some(view.communicator, outgoing);
 
       std::vector<SurfaceFace> all = owned_faces;
@@ -345,14 +434,20 @@ namespace IceImpact
     {
       const IndexSet &owned = view.displacement->get_partitioner()->locally_owned_range();
       IndexSet        ghosts(owned.size());
-      std::vector<types::global_dof_index> ghost_dofs;
+      // Sorted and unique by a mark per node rather than a sort: every rank
+      // may know most of the faces (a hull that spans the ice's whole box),
+      // and sorting their ~10⁶ DoFs at each search took a tenth of the
+      // FPSO run's time once erosion made the searches frequent.
+      std::vector<bool> ghost_node(owned.size(), false);
       for (const auto &face : known)
         for (const auto node : face.nodes)
           if (!owned.is_element(node))
-            for (unsigned int d = 0; d < 3; ++d)
-              ghost_dofs.push_back(node + d);
-      std::sort(ghost_dofs.begin(), ghost_dofs.end());
-      ghost_dofs.erase(std::unique(ghost_dofs.begin(), ghost_dofs.end()), ghost_dofs.end());
+            ghost_node[node] = true;
+      std::vector<types::global_dof_index> ghost_dofs;
+      for (types::global_dof_index node = 0; node < ghost_node.size(); ++node)
+        if (ghost_node[node])
+          for (unsigned int d = 0; d < 3; ++d)
+            ghost_dofs.push_back(node + d);
       ghosts.add_indices(ghost_dofs.begin(), ghost_dofs.end());
       ghosts.compress();
       // Creating a partitioner is collective: rebuild everywhere if any
@@ -411,8 +506,8 @@ namespace IceImpact
       std::vector<unsigned int> all_faces(faces.size()); // a search needs every plane
       std::iota(all_faces.begin(), all_faces.end(), 0u);
       update_planes(all_faces);
-      std::vector<Box> boxes(faces.size(), empty_box());
-      Box              all = empty_box();
+      std::vector<Box>          boxes(faces.size(), empty_box());
+      std::vector<unsigned int> face_bodies(faces.size());
       for (unsigned int k = 0; k < faces.size(); ++k)
         {
           for (unsigned int a = 0; a < 4; ++a)
@@ -420,26 +515,49 @@ namespace IceImpact
           const double reach = margin + parameters.max_penetration_factor * planes[k].size;
           for (unsigned int d = 0; d < 3; ++d)
             boxes[k][d] -= reach, boxes[k][d + 3] += reach;
-          extend(all, &boxes[k][0]);
-          extend(all, &boxes[k][3]);
+          face_bodies[k] = faces[k].source.body;
         }
+      std::vector<const double *> slave_positions(slaves.size());
+      for (unsigned int s = 0; s < slaves.size(); ++s)
+        slave_positions[s] = &position.local_element(slaves[s]);
+      std::vector<unsigned int> reachable_faces;
+      std::vector<bool>         reachable_slaves;
+      reachable_pairs(boxes, face_bodies, slave_positions, slave_bodies, view.body_names.size(),
+                      pairing, view.communicator, reachable_faces, reachable_slaves);
 
       offsets.assign(slaves.size() + 1, 0);
       candidates.clear();
       candidate_faces.clear();
       ++searches;
-      moved = 0;
-      if (faces.empty() || slaves.empty())
+      moved        = 0;
+      moved_before = 0;
+      searched_at.resize(3 * slaves.size());
+      for (unsigned int s = 0; s < slaves.size(); ++s)
+        std::copy_n(slave_positions[s], 3, &searched_at[3 * s]);
+      if (reachable_faces.empty() || slaves.empty())
         return;
 
-      const BucketGrid grid(boxes, all);
+      // The grid over the reachable faces, listed in increasing face order
+      // as before: each slave's candidates keep their order.
+      std::vector<Box> grid_boxes(reachable_faces.size());
+      Box              all = empty_box();
+      for (unsigned int q = 0; q < reachable_faces.size(); ++q)
+        {
+          grid_boxes[q] = boxes[reachable_faces[q]];
+          extend(all, &grid_boxes[q][0]);
+          extend(all, &grid_boxes[q][3]);
+        }
+      const BucketGrid grid(grid_boxes, all);
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
-          const double *     x = &position.local_element(slaves[s]);
+          offsets[s + 1] = candidates.size();
+          if (!reachable_slaves[s])
+            continue;
+          const double *     x = slave_positions[s];
           const unsigned int b = grid.bucket_of(x);
           for (unsigned int q = grid.offsets[b]; q < grid.offsets[b + 1]; ++q)
             {
-              const unsigned int k    = grid.items[q];
+              const unsigned int k    = reachable_faces[grid.items[q]];
               const Face &       face = faces[k];
               bool               near = true;
               for (unsigned int d = 0; d < 3; ++d)
@@ -474,6 +592,7 @@ namespace IceImpact
       // search again with it, then continue the count of motion since.
       margin = global[0];
       search();
+      moved_before  = global[1];
       moved         = global[1];
       searches      = static_cast<unsigned int>(global[2]);
       friction_work = local[0];
@@ -502,16 +621,33 @@ namespace IceImpact
     bool
     NodeToSurface::search_due(const double time_step)
     {
-      double fastest = 0;
-      for (const unsigned int i : view.surface->owned_nodes)
+      // The largest motion of a surface node since the search, from where
+      // it is, not from the sum of the fastest speeds: a light node ringing
+      // at hundreds of m/s in the crushed ice (one element's corner, pushed
+      // by its spring) moves a fraction of a millimetre, and the speed sum
+      // had it trigger a search every 5 steps on the paper-resolution FPSO
+      // run. A face point moves at most as far as the farthest of its nodes,
+      // so a node and a face approach by at most twice the largest motion.
+      double fastest = 0, farthest = 0; // squared
+      for (unsigned int s = 0; s < slaves.size(); ++s)
         {
-          const double *v = view.velocity->begin() + i;
-          fastest         = std::max(fastest, v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+          const unsigned int i = slaves[s];
+          const double *     v = view.velocity->begin() + i;
+          fastest              = std::max(fastest, v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+          double r2            = 0;
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              const double r = view.reference_position->local_element(i + d) +
+                               view.displacement->local_element(i + d) - searched_at[3 * s + d];
+              r2 += r * r;
+            }
+          farthest = std::max(farthest, r2);
         }
-      fastest = std::sqrt(Utilities::MPI::max(fastest, view.communicator));
-      moved += fastest * time_step;
-      largest_approach = 2 * fastest * time_step;
-      // Two nodes approach by at most twice the largest motion.
+      double both[2] = {fastest, farthest};
+      Utilities::MPI::max(both, view.communicator, both);
+      largest_approach = 2 * std::sqrt(both[0]) * time_step;
+      // The positions are those of u^{n+1}, which these forces act at.
+      moved = moved_before + std::sqrt(both[1]);
       return 2 * moved > margin;
     }
 

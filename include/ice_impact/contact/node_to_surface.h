@@ -329,6 +329,13 @@ namespace IceImpact
       std::vector<unsigned int> candidate_faces;
       double       margin        = 0;
       double       moved         = 0; ///< bound on any surface node's motion since the search
+      /**
+       * Where each slave was at the last search (3 per slave), and a bound
+       * on the motion before those positions were taken (nonzero only after
+       * a resume, which searches at the checkpoint's positions).
+       */
+      std::vector<double> searched_at;
+      double              moved_before = 0;
       double       largest_approach = 0; ///< bound on two surface nodes' approach in this step
       double       friction_work = 0;
       double       deepest_initial = 0;
