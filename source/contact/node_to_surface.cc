@@ -364,9 +364,9 @@ namespace IceImpact
 
       // Where this rank's slave nodes are, body by body; a face goes to
       // another rank if it is within reach of that rank's slaves of a body
-      // it pairs with. (One box per rank instead sent every face of the ice
-      // to the rank of the FPSO hull, whose nodes surround the ice's box,
-      // and of the hull to the ice's rank, for either interface.)
+      // it pairs with. (With one box per rank, a rank whose hull nodes
+      // surround the ice got every face of the ice, also for the ice's
+      // self-contact.)
       const unsigned int  n_bodies = view.body_names.size();
       std::vector<double> mine(6 * n_bodies);
       for (unsigned int b = 0; b < n_bodies; ++b)
@@ -622,12 +622,13 @@ namespace IceImpact
     NodeToSurface::search_due(const double time_step)
     {
       // The largest motion of a surface node since the search, from where
-      // it is, not from the sum of the fastest speeds: a light node ringing
-      // at hundreds of m/s in the crushed ice (one element's corner, pushed
-      // by its spring) moves a fraction of a millimetre, and the speed sum
-      // had it trigger a search every 5 steps on the paper-resolution FPSO
-      // run. A face point moves at most as far as the farthest of its nodes,
-      // so a node and a face approach by at most twice the largest motion.
+      // it is, not the path of the fastest node (Σ max|v| Δt): light nodes
+      // at crushed corners of the ice (one element's corner, pushed by its
+      // spring) reach 20-450 m/s in changing directions. On the
+      // paper-resolution FPSO run late in the crushing this searches every
+      // 5.3 steps instead of 4.4. A face point moves at most as far as the
+      // farthest of its nodes, so a node and a face approach by at most
+      // twice the largest motion.
       double fastest = 0, farthest = 0; // squared
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
