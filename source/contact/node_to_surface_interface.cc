@@ -21,9 +21,9 @@ namespace IceImpact
     {
       prm.declare_entry("Search margin", "0.5", Patterns::Double(),
                         "Candidate pairs are those closer than this fraction of the "
-                        "smallest surface face; the bucket search is re-run whenever the "
-                        "fastest surface node may have moved by half of it, so no contact "
-                        "is missed between searches. In (0, 2].");
+                        "smallest surface face; the bucket search is re-run whenever a "
+                        "surface node has moved by half of it since the last search, so no "
+                        "contact is missed between searches. In (0, 2].");
       prm.declare_entry("Maximum penetration", "0.5", Patterns::Double(),
                         "A node deeper behind a face than this fraction of the face size "
                         "is not in contact with it (it has passed through, or the face "
