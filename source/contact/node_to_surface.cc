@@ -99,6 +99,26 @@ namespace IceImpact
                             x[0] <= box[3] && x[1] <= box[4] && x[2] <= box[5];
               }
       }
+
+
+      /**
+       * The bucket grid over the boxes @p which of @p boxes, listed in
+       * increasing order of @p which: each slave's candidates keep the order
+       * of the faces.
+       */
+      BucketGrid
+      grid_over(const std::vector<Box> &boxes, const std::vector<unsigned int> &which)
+      {
+        std::vector<Box> selected(which.size());
+        Box              all = empty_box();
+        for (unsigned int q = 0; q < which.size(); ++q)
+          {
+            selected[q] = boxes[which[q]];
+            extend(all, &selected[q][0]);
+            extend(all, &selected[q][3]);
+          }
+        return BucketGrid(selected, all);
+      }
     } // namespace
 
 
@@ -537,17 +557,7 @@ namespace IceImpact
       if (reachable_faces.empty() || slaves.empty())
         return;
 
-      // The grid over the reachable faces, listed in increasing face order
-      // as before: each slave's candidates keep their order.
-      std::vector<Box> grid_boxes(reachable_faces.size());
-      Box              all = empty_box();
-      for (unsigned int q = 0; q < reachable_faces.size(); ++q)
-        {
-          grid_boxes[q] = boxes[reachable_faces[q]];
-          extend(all, &grid_boxes[q][0]);
-          extend(all, &grid_boxes[q][3]);
-        }
-      const BucketGrid grid(grid_boxes, all);
+      const BucketGrid grid = grid_over(boxes, reachable_faces);
       for (unsigned int s = 0; s < slaves.size(); ++s)
         {
           offsets[s + 1] = candidates.size();
